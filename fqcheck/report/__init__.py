@@ -1,0 +1,1 @@
+"""Report stage: Results -> results.json, HTML (jinja2), PDF (weasyprint), plots."""

@@ -1,0 +1,65 @@
+"""Results: everything one campaign run produced, the input of the report stage."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+from fqcheck.compare.comparison import Comparison
+from fqcheck.criteria.verdict import BoundaryRef, Verdict
+from fqcheck.data.findings import Finding
+from fqcheck.freqresp.response import FrequencyResponse
+from fqcheck.loes.result import CostConvention, FitResult
+
+RESULTS_SCHEMA_VERSION = 1
+
+
+@dataclass(frozen=True)
+class InputFile:
+    path: str  # as written in the spec, relative to the spec file
+    sha256: str
+
+
+@dataclass(frozen=True)
+class DatasetSummary:
+    id: str
+    kind: str  # "measured", "model" or "simulated"
+    source: str  # file path or model description
+    condition: Mapping[str, object]
+    duration_s: float | None = None
+    sample_rate_hz: float | None = None
+
+
+@dataclass(frozen=True)
+class Results:
+    title: str
+    spec_path: str
+    spec_sha256: str
+    spec_text: str
+    inputs: tuple[InputFile, ...]
+    datasets: Mapping[str, DatasetSummary]
+    responses: Mapping[str, FrequencyResponse]
+    fits: Mapping[str, FitResult]
+    checks: tuple[Verdict, ...]
+    comparisons: tuple[Comparison, ...]
+    findings: tuple[Finding, ...]
+    convention: CostConvention
+    boundaries: tuple[BoundaryRef, ...]
+    versions: Mapping[str, str]
+    aircraft: str = ""
+    purpose: str = ""
+    data_date: str = ""
+    fit_datasets: Mapping[str, str] = field(default_factory=dict)  # fit id -> dataset id
+
+    def __post_init__(self) -> None:
+        for name in ("datasets", "responses", "fits", "versions", "fit_datasets"):
+            object.__setattr__(self, name, MappingProxyType(dict(getattr(self, name))))
+
+    @property
+    def verdict(self) -> str:
+        """'pass' when every check and every comparison passes."""
+        ok = all(v.passed for v in self.checks) and all(
+            c.verdict == "pass" for c in self.comparisons
+        )
+        return "pass" if ok else "fail"

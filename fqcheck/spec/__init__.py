@@ -1,0 +1,1 @@
+"""Spec stage: YAML -> validated, immutable Spec with line numbers."""
