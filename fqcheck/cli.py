@@ -1,0 +1,105 @@
+"""Command line: ``fqcheck run | validate | schema | criteria``.
+
+Exit codes (architecture.md): 0 every check and comparison passed; 1 the run
+completed but something failed (the report is written); 2 bad input (one
+message naming file, line and key; nothing written).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from fqcheck import __version__
+from fqcheck.errors import FqcheckError
+
+EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+
+
+def _default_out(spec_path: Path) -> Path:
+    return Path("reports") / spec_path.stem
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from fqcheck import pipeline
+
+    spec_path = Path(args.spec)
+    out = Path(args.out) if args.out else _default_out(spec_path)
+    results = pipeline.run_to(spec_path, out)
+    n_checks = len(results.checks)
+    n_failed = sum(not c.passed for c in results.checks)
+    n_cmp = len(results.comparisons)
+    n_cmp_failed = sum(c.verdict != "pass" for c in results.comparisons)
+    print(f"{results.verdict.upper()}: {n_checks - n_failed}/{n_checks} checks and "
+          f"{n_cmp - n_cmp_failed}/{n_cmp} comparisons pass; report in {out}/report.pdf")
+    return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
+
+
+def _cmd_validate(args: argparse.Namespace) -> int:
+    from fqcheck import pipeline
+
+    spec = pipeline.load(Path(args.spec))
+    print(f"{args.spec}: valid ({len(spec.datasets)} datasets, {len(spec.responses)} responses, "
+          f"{len(spec.fits)} fits, {len(spec.checks)} checks, {len(spec.comparisons)} comparisons)")
+    return EXIT_PASS
+
+
+def _cmd_schema(args: argparse.Namespace) -> int:
+    from fqcheck.spec import json_schema
+
+    print(json.dumps(json_schema(), indent=2, sort_keys=False))
+    return EXIT_PASS
+
+
+def _cmd_criteria(args: argparse.Namespace) -> int:
+    from fqcheck.criteria.registry import list_criteria
+
+    for item in list_criteria():
+        print(f"{item.id:24s} {item.title}")
+        for ref in item.references:
+            print(f"{'':24s}   {ref}")
+    return EXIT_PASS
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="fqcheck", description=__doc__.splitlines()[0])
+    p.add_argument("--version", action="version", version=f"fqcheck {__version__}")
+    sub = p.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run", help="run a campaign spec and write its report")
+    r.add_argument("spec", help="the campaign's YAML spec")
+    r.add_argument("--out", help="report directory (default reports/<spec stem>/)")
+    r.set_defaults(func=_cmd_run)
+    v = sub.add_parser("validate", help="check a spec without running it")
+    v.add_argument("spec")
+    v.set_defaults(func=_cmd_validate)
+    s = sub.add_parser("schema", help="print the spec's JSON Schema")
+    s.set_defaults(func=_cmd_schema)
+    c = sub.add_parser("criteria", help="list the criteria and their references")
+    c.set_defaults(func=_cmd_criteria)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args.func(args))
+    except FqcheckError as exc:
+        print(f"fqcheck: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("fqcheck: interrupted; nothing written", file=sys.stderr)
+        return 130
+    except Exception as exc:  # a bug, not bad input: say so in one line
+        if os.environ.get("FQCHECK_DEBUG"):
+            raise
+        print(f"fqcheck: internal error (please report; set FQCHECK_DEBUG=1 for the traceback): "
+              f"{type(exc).__name__}: {exc}", file=sys.stderr)
+        return EXIT_INTERNAL
+
+
+if __name__ == "__main__":
+    sys.exit(main())
