@@ -27,6 +27,7 @@ class CostConvention:
     coherence_weighting: bool = False
     good_max: float = 25.0
     acceptable_max: float = 50.0
+    tag: str = ""  # confidence tag of the convention's numbers, e.g. "[seed]", "[unverified]"
 
     def rating(self, cost: float) -> str:
         """'good', 'acceptable' or 'poor' against this convention's thresholds."""
@@ -44,7 +45,7 @@ class CostConvention:
         return (
             f"{self.name}: C = {norm} x sum[(dG dB)^2 + {self.K:g} (dphi deg)^2], "
             f"{self.n_points} log-spaced points, {w}; good <= {self.good_max:g}, "
-            f"acceptable <= {self.acceptable_max:g}"
+            f"acceptable <= {self.acceptable_max:g}" + (f" {self.tag}" if self.tag else "")
         )
 
 
@@ -112,6 +113,7 @@ class FitResult:
     correlation: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
     correlation_names: tuple[str, ...] = ()
     warnings: tuple[str, ...] = ()
+    coherence_threshold: float = 0.6  # points below it were not used in the fit
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "params", MappingProxyType(dict(self.params)))
