@@ -21,6 +21,8 @@ class BoundaryRef:
     value: object  # the number, range or polygon used
     source: str
     confidence: str
+    units: str = ""  # units of ``value``, e.g. "s" or "1/(g s^2)"
+    note: str = ""  # e.g. "sources disagree: 0.15 or 0.10"
 
 
 @dataclass(frozen=True)
