@@ -1,5 +1,30 @@
-"""LOES stage: low-order equivalent system fits -> FitResult."""
+"""LOES stage: low-order equivalent system fits -> FitResult.
 
+    from fqcheck.loes import fit, convention, fit_report
+    res = fit([fr], "second_order", (0.3, 30))
+"""
+
+from fqcheck.loes.cost import convention
+from fqcheck.loes.fit import fit
+from fqcheck.loes.forms import FORMS, Form, custom_form, get_form
+from fqcheck.loes.mismatch import mismatch
+from fqcheck.loes.phugoid import PhugoidResult, fit_phugoid
+from fqcheck.loes.report import fit_report
 from fqcheck.loes.result import CostConvention, FitResult, ParamResult, ResponseFit
 
-__all__ = ["CostConvention", "FitResult", "ParamResult", "ResponseFit"]
+__all__ = [
+    "FORMS",
+    "CostConvention",
+    "FitResult",
+    "Form",
+    "ParamResult",
+    "PhugoidResult",
+    "ResponseFit",
+    "convention",
+    "custom_form",
+    "fit",
+    "fit_phugoid",
+    "fit_report",
+    "get_form",
+    "mismatch",
+]
