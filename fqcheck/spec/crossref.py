@@ -1,0 +1,270 @@
+"""Cross-reference checks after the schema: every id that is named exists.
+
+Each check raises one SpecError at the key that holds the bad reference, with
+a did-you-mean hint.  ``Where`` is the small locator the loader hands in.
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+import re
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from pathlib import Path
+
+from fqcheck.errors import SpecError
+from fqcheck.spec.schema import (
+    CustomForm,
+    FileDataset,
+    ModelDataset,
+    SimulateDataset,
+    SpecDocument,
+)
+
+Where = Callable[[str, str, str | None], SpecError]  # (key, message, hint) -> located error
+REF_RE = re.compile(r"^(phugoid|fits)\.([A-Za-z_][A-Za-z0-9_\-]*)\.([^.\s]+)$")
+EXTENSIONS = {".csv": "csv", ".mat": "mat", ".h5": "hdf5", ".hdf5": "hdf5", ".he5": "hdf5",
+              ".parquet": "parquet", ".pq": "parquet"}
+
+
+def did_you_mean(name: str, valid: Iterable[str]) -> str | None:
+    valid = list(valid)
+    close = difflib.get_close_matches(name, valid, n=1, cutoff=0.6)
+    if close:
+        return f"did you mean {close[0]!r}?"
+    if valid:
+        shown = ", ".join(sorted(valid)[:12]) + (", ..." if len(valid) > 12 else "")
+        return f"known: {shown}"
+    return None
+
+
+def channel_names(doc: SpecDocument, dataset_id: str) -> tuple[str, ...]:
+    """Channels a dataset provides: declared ones, or the simulation's input and output."""
+    ds = doc.datasets[dataset_id]
+    if isinstance(ds, FileDataset):
+        return tuple(ds.channels)
+    if isinstance(ds, SimulateDataset):
+        return (ds.simulate.input.channel, ds.simulate.output)
+    return ()
+
+
+def campaign_root(spec_path: Path) -> Path:
+    """The campaign tree: the parent of the spec file's directory (lexical, absolute)."""
+    return Path(os.path.normpath(spec_path.absolute().parent.parent))
+
+
+def resolve_data_path(spec_path: Path, file: str) -> Path:
+    """``file`` relative to the spec file's directory, normalised lexically (symlinks kept)."""
+    p = Path(os.path.expanduser(file))
+    if not p.is_absolute():
+        p = spec_path.absolute().parent / p
+    return Path(os.path.normpath(p))
+
+
+def data_format(ds: FileDataset) -> str | None:
+    return ds.format or EXTENSIONS.get(Path(ds.file).suffix.lower())
+
+
+def _ref(kind: str, name: str, valid: Mapping[str, object], key: str, where: Where) -> None:
+    if name not in valid:
+        raise where(key, f"no {kind} {name!r}", did_you_mean(name, valid))
+
+
+def _form_params(form: object, known_forms: Mapping[str, Sequence[str]]) -> set[str]:
+    if isinstance(form, CustomForm):
+        return set(form.param_names)
+    names = [form] if isinstance(form, str) else list(form)  # type: ignore[call-overload]
+    out: set[str] = set()
+    for n in names:
+        out |= set(known_forms.get(n, ()))
+    return out
+
+
+def check(
+    doc: SpecDocument,
+    spec_path: Path,
+    where: Where,
+    *,
+    known_forms: Mapping[str, Sequence[str]] | None = None,
+    known_criteria: Sequence[str] | None = None,
+    check_files: bool = True,
+) -> None:
+    """Raise the first cross-reference error found, in document order."""
+    root = campaign_root(spec_path)
+    for did, ds in doc.datasets.items():
+        key = f"datasets.{did}"
+        if isinstance(ds, FileDataset):
+            path = resolve_data_path(spec_path, ds.file)
+            if not doc.allow_outside_paths and os.path.commonpath([root, path]) != str(root):
+                raise where(f"{key}.file", f"data file {ds.file!r} is outside the campaign "
+                            f"directory {root}", "move the data under the campaign directory or "
+                            "set 'allow_outside_paths: true'")
+            if data_format(ds) is None:
+                raise where(f"{key}.file", f"cannot tell the format of {ds.file!r} from its "
+                            "extension", "add 'format: csv|mat|hdf5|parquet'")
+            if check_files and not path.is_file():
+                what = "is a directory" if path.is_dir() else "does not exist"
+                raise where(f"{key}.file", f"data file {ds.file!r} {what} ({path})", None)
+        elif isinstance(ds, SimulateDataset):
+            src = ds.simulate.input
+            _ref("dataset", src.dataset, doc.datasets, f"{key}.simulate.input.dataset", where)
+            if not isinstance(doc.datasets[src.dataset], FileDataset):
+                raise where(f"{key}.simulate.input.dataset", f"dataset {src.dataset!r} is not "
+                            "measured time histories (a 'file' dataset)", None)
+            chans = channel_names(doc, src.dataset)
+            if src.channel not in chans:
+                raise where(f"{key}.simulate.input.channel", f"dataset {src.dataset!r} has no "
+                            f"channel {src.channel!r}", did_you_mean(src.channel, chans))
+
+    for rid, r in doc.responses.items():
+        key = f"responses.{rid}"
+        _ref("dataset", r.dataset, doc.datasets, f"{key}.dataset", where)
+        if r.omega is not None:
+            grid = doc.settings.omega.model_dump() | {
+                k: getattr(r.omega, k) for k in r.omega.model_fields_set}
+            if not grid["min"] < grid["max"]:
+                raise where(f"{key}.omega", f"the grid needs min < max, got min={grid['min']:g}, "
+                            f"max={grid['max']:g} (keys not given come from settings.omega)",
+                            None)
+        ds = doc.datasets[r.dataset]
+        if isinstance(ds, ModelDataset):
+            for k in ("input", "output", "windows", "overlap", "coherence_threshold"):
+                if k in r.model_fields_set:
+                    raise where(f"{key}.{k}", f"dataset {r.dataset!r} is an analytic model: "
+                                f"its response takes no {k!r}", f"remove '{k}'")
+            continue
+        chans = channel_names(doc, r.dataset)
+        for k in ("input", "output"):
+            name = getattr(r, k)
+            if name is None:
+                raise where(f"{key}.{k}", f"required key {k!r} is missing (a response of time "
+                            "histories names its input and output channels)",
+                            f"channels of {r.dataset!r}: {', '.join(chans)}")
+            if name not in chans:
+                raise where(f"{key}.{k}", f"dataset {r.dataset!r} has no channel {name!r}",
+                            did_you_mean(name, chans))
+        if r.input == r.output:
+            raise where(f"{key}.output", f"input and output are the same channel {r.input!r}",
+                        None)
+
+    for pid, ph in doc.phugoid.items():
+        key = f"phugoid.{pid}"
+        _ref("dataset", ph.dataset, doc.datasets, f"{key}.dataset", where)
+        chans = channel_names(doc, ph.dataset)
+        if isinstance(doc.datasets[ph.dataset], ModelDataset):
+            raise where(f"{key}.dataset", f"dataset {ph.dataset!r} is an analytic model; a "
+                        "phugoid needs time histories", None)
+        if ph.channel not in chans:
+            raise where(f"{key}.channel", f"dataset {ph.dataset!r} has no channel "
+                        f"{ph.channel!r}", did_you_mean(ph.channel, chans))
+
+    _check_fits(doc, where, known_forms)
+
+    seen: dict[str, int] = {}
+    for i, c in enumerate(doc.checks):
+        key = f"checks[{i}]"
+        if c.fit is not None:
+            _ref("fit", c.fit, doc.fits, f"{key}.fit", where)
+        else:
+            _ref("response", str(c.response), doc.responses, f"{key}.response", where)
+        if known_criteria is not None and c.criterion not in known_criteria:
+            raise where(f"{key}.criterion", f"unknown criterion {c.criterion!r}",
+                        did_you_mean(c.criterion, known_criteria))
+        if c.id in seen:
+            raise where(f"{key}.id" if "id" in c.model_fields_set else key,
+                        f"check id {c.id!r} is used twice (also checks[{seen[c.id]}])",
+                        "give one of them an explicit, distinct 'id'")
+        seen[c.id] = i
+
+    seen = {}
+    subjects = set(doc.fits) | set(doc.responses)
+    for i, cmp in enumerate(doc.comparisons):
+        key = f"comparisons[{i}]"
+        for k in ("baseline", "candidate"):
+            name = getattr(cmp, k)
+            if name not in subjects:
+                raise where(f"{key}.{k}", f"no fit or response {name!r}",
+                            did_you_mean(name, subjects))
+        for j, f in enumerate(cmp.spread or ()):
+            _ref("fit", f, doc.fits, f"{key}.spread[{j}]", where)
+        if cmp.id in seen:
+            raise where(f"{key}.id" if "id" in cmp.model_fields_set else key,
+                        f"comparison id {cmp.id!r} is used twice "
+                        f"(also comparisons[{seen[cmp.id]}])",
+                        "give one of them an explicit, distinct 'id'")
+        seen[cmp.id] = i
+
+
+def _check_fits(doc: SpecDocument, where: Where,
+                known_forms: Mapping[str, Sequence[str]] | None) -> None:
+    deps: dict[str, list[tuple[str, str]]] = {}  # fit -> [(fit it needs, key)]
+    for fid, fit in doc.fits.items():
+        key = f"fits.{fid}"
+        if fit.response is not None:
+            _ref("response", fit.response, doc.responses, f"{key}.response", where)
+        for j, r in enumerate(fit.responses or ()):
+            _ref("response", r, doc.responses, f"{key}.responses[{j}]", where)
+        params: set[str] | None = None
+        if known_forms is not None:
+            names = [fit.form] if isinstance(fit.form, str) else (
+                fit.form if isinstance(fit.form, list) else [])
+            for j, n in enumerate(names):
+                if n not in known_forms:
+                    k = f"{key}.form" if isinstance(fit.form, str) else f"{key}.form[{j}]"
+                    raise where(k, f"unknown LOES form {n!r}", did_you_mean(n, known_forms))
+            params = _form_params(fit.form, known_forms)
+        elif isinstance(fit.form, CustomForm):
+            params = set(fit.form.param_names)
+        if params is not None:
+            for section in ("fixed", "initial", "bounds"):
+                for p in getattr(fit, section):
+                    if p not in params:
+                        raise where(f"{key}.{section}.{p}", f"the form of fit {fid!r} has no "
+                                    f"parameter {p!r}", did_you_mean(p, params))
+        deps[fid] = []
+        for p, v in fit.fixed.items():
+            if not isinstance(v, str):
+                continue
+            k = f"{key}.fixed.{p}"
+            m = REF_RE.match(v)
+            if m is None:
+                raise where(k, f"fixed value {v!r} is neither a number nor a reference",
+                            "a reference reads 'phugoid.<id>.<param>' or 'fits.<id>.<param>'")
+            section, ref_id, ref_param = m.groups()
+            if section == "phugoid":
+                _ref("phugoid identification", ref_id, doc.phugoid, k, where)
+                continue
+            _ref("fit", ref_id, doc.fits, k, where)
+            if ref_id == fid:
+                raise where(k, f"fit {fid!r} fixes {p!r} from its own result {v!r}", None)
+            if known_forms is not None:
+                ref_params = _form_params(doc.fits[ref_id].form, known_forms)
+                if ref_param not in ref_params:
+                    raise where(k, f"the form of fit {ref_id!r} has no parameter {ref_param!r}",
+                                did_you_mean(ref_param, ref_params))
+            deps[fid].append((ref_id, k))
+    order(deps, where)
+
+
+def order(deps: Mapping[str, Sequence[tuple[str, str]]], where: Where) -> list[str]:
+    """Topological order of the fits (a fit after every fit it takes a fixed value from);
+    a cycle is a SpecError at the reference that closes it."""
+    done: list[str] = []
+    state: dict[str, int] = {}  # 1 visiting, 2 done
+
+    def visit(f: str, trail: list[str]) -> None:
+        state[f] = 1
+        for g, key in deps.get(f, ()):
+            if state.get(g) == 1:
+                cycle = [*trail[trail.index(g):], f, g] if g in trail else [f, g]
+                raise where(key, "circular reference between fits: " + " -> ".join(cycle),
+                            "fix one of these values to a number")
+            if state.get(g) is None:
+                visit(g, [*trail, f])
+        state[f] = 2
+        done.append(f)
+
+    for f in deps:
+        if state.get(f) is None:
+            visit(f, [])
+    return done

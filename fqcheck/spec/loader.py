@@ -1,0 +1,404 @@
+"""load_spec: YAML file -> validated, immutable Spec that remembers its lines.
+
+Every error is one SpecError naming the spec file, the line and the dotted key
+(``datasets.orig_cruise.channels.q.column``; list items as ``checks[2]``), on
+one line, with a hint where one helps.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+import types
+import typing
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, PrivateAttr, ValidationError
+
+from fqcheck.errors import FqcheckError, SpecError
+from fqcheck.spec import crossref
+from fqcheck.spec.schema import (
+    UNION_TAGS,
+    CostSettings,
+    FileDataset,
+    OmegaGrid,
+    SpecDocument,
+)
+from fqcheck.spec.yamlload import KeyPath, dotted, load_yaml, parse_dotted
+
+MAX_SPEC_BYTES = 10_000_000
+
+
+class Spec(SpecDocument):
+    """A validated campaign spec (frozen) plus where it came from.
+
+    ``path`` is the spec file (absolute), ``text`` its decoded content, ``sha256``
+    the hex digest of its bytes.  ``line_of('fits.a.range')`` gives the 1-based
+    line of a key (None if the key is not in the file, e.g. a default).
+    """
+
+    _path: Path = PrivateAttr(default=Path())
+    _text: str = PrivateAttr(default="")
+    _sha256: str = PrivateAttr(default="")
+    _lines: Mapping[KeyPath, int] = PrivateAttr(default_factory=dict)
+    _fit_order: tuple[str, ...] = PrivateAttr(default=())
+
+    @property
+    def path(self) -> Path:
+        return self._path
+
+    @property
+    def text(self) -> str:
+        return self._text
+
+    @property
+    def sha256(self) -> str:
+        return self._sha256
+
+    def line_of(self, key_path: str) -> int | None:
+        """Line of a dotted key (``a.b[2].c``; ``a.b.2.c`` also works), or None."""
+        path = self._lookup(key_path)
+        return self._lines.get(path) if path is not None else None
+
+    def nearest_line(self, key_path: str) -> int | None:
+        """Line of the key or of its nearest ancestor that is in the file."""
+        return _nearest(self._lines, _to_path(key_path, self._lines))
+
+    def _lookup(self, key_path: str) -> KeyPath | None:
+        path = _to_path(key_path, self._lines)
+        return path if path in self._lines else None
+
+    def error(self, message: str, key: str, hint: str | None = None,
+              cls: type[FqcheckError] = SpecError) -> FqcheckError:
+        """An error located at ``key`` of this spec (for problems found later by the pipeline)."""
+        return cls(_one_line(message), file=self._path, line=self.nearest_line(key), key=key,
+                   hint=_one_line(hint) if hint else None)
+
+    def locate(self, err: FqcheckError, dataset: str) -> FqcheckError:
+        """Re-locate an error raised while reading ``dataset``'s data file into the spec.
+
+        The result has the spec file, the line of ``datasets.<id>.<err.key>`` and that
+        dotted key; the message ends with the data file as the spec writes it.
+        """
+        ds = self.datasets.get(dataset)
+        data_file = ds.file if isinstance(ds, FileDataset) else (err.file or "")
+        key = f"datasets.{dataset}" + (f".{err.key}" if err.key else "")
+        message = err.message + (f" in data file {data_file}" if data_file else "")
+        new = type(err)(message, file=self._path, line=self.nearest_line(key), key=key,
+                        hint=err.hint)
+        new.__cause__ = err
+        return new
+
+    def data_path(self, dataset: str) -> Path:
+        """Absolute, normalised path of a file dataset's data file."""
+        ds = self.datasets[dataset]
+        if not isinstance(ds, FileDataset):
+            raise KeyError(f"dataset {dataset!r} has no data file")
+        return crossref.resolve_data_path(self._path, ds.file)
+
+    def data_format(self, dataset: str) -> str:
+        """csv | mat | hdf5 | parquet: the ``format`` key or the file extension."""
+        ds = self.datasets[dataset]
+        if not isinstance(ds, FileDataset):
+            raise KeyError(f"dataset {dataset!r} has no data file")
+        return crossref.data_format(ds) or ""
+
+    def channels_of(self, dataset: str) -> tuple[str, ...]:
+        return crossref.channel_names(self, dataset)
+
+    def cost_for(self, fit: str) -> CostSettings:
+        """``settings.cost`` with the keys the fit's ``cost`` gives replaced."""
+        over = self.fits[fit].cost
+        if over is None:
+            return self.settings.cost
+        given = {k: getattr(over, k) for k in over.model_fields_set}
+        return self.settings.cost.model_copy(update=given)
+
+    def omega_for(self, response: str) -> OmegaGrid:
+        """``settings.omega`` with the keys the response's ``omega`` gives replaced
+        (validated again: min < max)."""
+        over = self.responses[response].omega
+        if over is None:
+            return self.settings.omega
+        merged = self.settings.omega.model_dump() | {
+            k: getattr(over, k) for k in over.model_fields_set
+        }
+        try:
+            return OmegaGrid(**merged)
+        except ValidationError as exc:
+            raise self.error(f"omega grid: {_clean(exc.errors()[0]['msg'])}",
+                             f"responses.{response}.omega") from None
+
+    def coherence_threshold_for(self, response: str) -> float:
+        r = self.responses[response]
+        return (r.coherence_threshold if r.coherence_threshold is not None
+                else self.settings.coherence_threshold)
+
+    @property
+    def fit_order(self) -> tuple[str, ...]:
+        """Fits in an order where each comes after the fits it takes fixed values from."""
+        return self._fit_order
+
+
+def json_schema() -> dict[str, Any]:
+    """The spec's JSON Schema (for ``fqcheck schema`` and editors)."""
+    schema = SpecDocument.model_json_schema()
+    schema["title"] = "fqcheck campaign spec, version 1"
+    return schema
+
+
+def load_spec(
+    path: str | Path,
+    *,
+    known_forms: Mapping[str, Sequence[str]] | None = None,
+    known_criteria: Sequence[str] | None = None,
+    check_files: bool = True,
+) -> Spec:
+    """Read, parse and validate a spec file.
+
+    ``known_forms`` ({form name: parameter names}) and ``known_criteria`` (criterion
+    ids), when given, are checked too.  ``check_files`` also requires every data file
+    to exist.  Any problem is one SpecError (file, line, key, hint).
+    """
+    p = Path(path)
+    fname = str(path)
+    try:
+        raw = p.read_bytes()
+    except FileNotFoundError:
+        raise SpecError("spec file not found", file=fname) from None
+    except IsADirectoryError:
+        raise SpecError("is a directory, not a spec file", file=fname) from None
+    except OSError as exc:
+        raise SpecError(f"cannot read the spec: {_one_line(exc.strerror or str(exc))}",
+                        file=fname) from None
+    if len(raw) > MAX_SPEC_BYTES:
+        raise SpecError(f"the spec is {len(raw)} bytes; more than {MAX_SPEC_BYTES} is not a "
+                        "spec", file=fname)
+    if b"\x00" in raw:
+        raise SpecError("the spec contains NUL bytes (a binary file?)", file=fname,
+                        line=raw[: raw.index(b"\x00")].count(b"\n") + 1)
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise SpecError(f"the spec is not UTF-8 text (bad byte at offset {exc.start})",
+                        file=fname, line=raw[: exc.start].count(b"\n") + 1) from None
+
+    data, lines = load_yaml(text, fname)
+    if not isinstance(data, dict):
+        raise SpecError(f"the spec must be a mapping of keys (fqcheck, title, datasets, ...), "
+                        f"not a {_kind(data)}", file=fname, line=lines.get((), 1))
+    try:
+        spec = Spec.model_validate(data)
+    except ValidationError as exc:
+        raise _from_validation_error(exc, data, lines, fname) from None
+
+    def where(key: str, message: str, hint: str | None) -> SpecError:
+        return SpecError(_one_line(message), file=fname,
+                         line=_nearest(lines, _to_path(key, lines)), key=key,
+                         hint=_one_line(hint) if hint else None)
+
+    crossref.check(spec, p, where, known_forms=known_forms, known_criteria=known_criteria,
+                   check_files=check_files)
+    deps = {fid: [(m.group(2), f"fits.{fid}.fixed.{k}")
+                  for k, v in f.fixed.items()
+                  if isinstance(v, str) and (m := crossref.REF_RE.match(v)) and
+                  m.group(1) == "fits"]
+            for fid, f in spec.fits.items()}
+    spec._path = p.absolute()
+    spec._text = text
+    spec._sha256 = hashlib.sha256(raw).hexdigest()
+    spec._lines = types.MappingProxyType(dict(lines))
+    spec._fit_order = tuple(crossref.order(deps, where))
+    return spec
+
+
+# --- helpers ---------------------------------------------------------------------------
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+def _kind(v: Any) -> str:
+    return {list: "list", str: "string", int: "number", float: "number", bool: "boolean",
+            type(None): "null"}.get(type(v), type(v).__name__)
+
+
+def _to_path(key: str, lines: Mapping[KeyPath, int]) -> KeyPath:
+    """Dotted key -> key path; a numeric dotted part is a list index unless the file has
+    a mapping key of that name there."""
+    out: list[str | int] = []
+    for part in parse_dotted(key):
+        if isinstance(part, str) and part.isdigit() and (*out, part) not in lines:
+            out.append(int(part))
+        else:
+            out.append(part)
+    return tuple(out)
+
+
+def _nearest(lines: Mapping[KeyPath, int], path: KeyPath) -> int | None:
+    for n in range(len(path), -1, -1):
+        if path[:n] in lines:
+            return lines[path[:n]]
+    return None
+
+
+def _real_path(loc: tuple[Any, ...], data: Any, missing: bool) -> tuple[KeyPath, bool]:
+    """Drop pydantic's union labels from ``loc``; returns (key path in the YAML, is a
+    dict-key error)."""
+    node = data
+    out: list[str | int] = []
+    key_error = False
+    for i, el in enumerate(loc):
+        if el == "[key]":
+            key_error = True
+            continue
+        in_dict = isinstance(node, dict) and isinstance(el, str) and el in node
+        in_list = isinstance(node, list) and isinstance(el, int) and 0 <= el < len(node)
+        if in_dict or in_list:
+            out.append(el)
+            node = node[el]
+        elif i == len(loc) - 1 and missing and not isinstance(el, int):
+            out.append(el)
+        # else: a union member label such as 'float', 'str' or '<file dataset>'
+    return tuple(out), key_error
+
+
+def _unwrap(tp: Any) -> list[Any]:
+    """Annotated/Optional/Union -> the non-None member types."""
+    while typing.get_origin(tp) is typing.Annotated:
+        tp = typing.get_args(tp)[0]
+    if typing.get_origin(tp) in (typing.Union, types.UnionType):
+        out: list[Any] = []
+        for a in typing.get_args(tp):
+            if a is not type(None):
+                out += _unwrap(a)
+        return out
+    return [tp]
+
+
+def _allowed_keys(loc: tuple[Any, ...]) -> list[str]:
+    """Keys the model at ``loc`` accepts (walks the schema along pydantic's loc)."""
+    cands: list[Any] = [SpecDocument]
+    for el in loc:
+        nxt: list[Any] = []
+        for tp in cands:
+            for t in _unwrap(tp):
+                if isinstance(el, str) and el in UNION_TAGS:
+                    if UNION_TAGS[el] is not None and t is UNION_TAGS[el]:
+                        nxt.append(t)
+                    continue
+                if isinstance(t, type) and issubclass(t, BaseModel):
+                    if t.__name__ == el:
+                        nxt.append(t)
+                    elif el in t.model_fields:
+                        nxt.append(t.model_fields[el].annotation)
+                    continue
+                origin = typing.get_origin(t)
+                if origin is dict:
+                    nxt.append(typing.get_args(t)[1])
+                elif origin is list and isinstance(el, int):
+                    nxt.append(typing.get_args(t)[0])
+        cands = nxt or cands  # an unknown label (e.g. 'str') keeps the candidates
+    keys: list[str] = []
+    for tp in cands:
+        for t in _unwrap(tp):
+            if isinstance(t, type) and issubclass(t, BaseModel):
+                keys += [k for k in t.model_fields if k not in keys]
+    return keys
+
+
+def _clean(msg: str) -> str:
+    msg = re.sub(r"^(Value error|Assertion failed), ", "", msg)
+    return msg.replace("Input should be", "must be").replace("Input", "value")
+
+
+def _short(v: Any) -> str:
+    r = repr(v)
+    return r if len(r) <= 60 else r[:57] + "..."
+
+
+def _describe(err: Mapping[str, Any], path: KeyPath, data: Any,
+              key_error: bool) -> tuple[str, str | None]:
+    typ = err["type"]
+    last = path[-1] if path else ""
+    if typ == "missing":
+        return f"required key {last!r} is missing", None
+    if typ == "extra_forbidden":
+        allowed = _allowed_keys(tuple(err["loc"][:-1]))
+        return f"unknown key {last!r}", crossref.did_you_mean(str(last), allowed)
+    if key_error:
+        return (f"invalid id {err['input']!r}: an id starts with a letter or '_' and uses only "
+                "letters, digits, '_' and '-'"), None
+    if typ == "dataset_kind":
+        v = err["input"]
+        present = [k for k in ("file", "model", "simulate") if isinstance(v, dict) and k in v]
+        if not isinstance(v, dict):
+            return f"a dataset must be a mapping, got {_short(v)}", None
+        if present:
+            return (f"a dataset needs exactly one of file, model, simulate; it has "
+                    f"{' and '.join(present)}"), None
+        return ("a dataset needs exactly one of file (measured), model (analytic) or simulate",
+                crossref.did_you_mean(next(iter(v), ""), ("file", "model", "simulate"))
+                if v else None)
+    if typ == "model_kind":
+        return ("a model is either a transfer function {num, den, delay} or a state space "
+                "{A, B, C, D, delay, input, output}, not both or neither"), None
+    msg = _clean(err["msg"])
+    hint = None
+    if typ == "literal_error":
+        options = re.findall(r"'([^']*)'|(\d+)", err["msg"])
+        values = [a or b for a, b in options]
+        got = err.get("input")
+        if isinstance(got, str):
+            hint = crossref.did_you_mean(got, values)
+            if hint and hint.startswith("known:"):
+                hint = None
+    if typ in ("value_error", "assertion_error"):
+        return msg, None
+    return f"{msg}, got {_short(err.get('input'))}", hint
+
+
+def _first(groups: Mapping[tuple[KeyPath, bool], list[Mapping[str, Any]]],
+           lines: Mapping[KeyPath, int]) -> tuple[tuple[KeyPath, bool], list[Mapping[str, Any]]]:
+    """The error to report: an unknown key beside a missing one (a misspelling) first,
+    else the first in file order."""
+    items = list(groups.items())
+    missing_parents = {k[0][:-1] for k, errs in items if errs[0]["type"] == "missing"}
+    for k, errs in items:
+        if errs[0]["type"] == "extra_forbidden" and k[0][:-1] in missing_parents:
+            return k, errs
+    return min(items, key=lambda kv: _nearest(lines, kv[0][0]) or 0)
+
+
+def _from_validation_error(exc: ValidationError, data: Any, lines: Mapping[KeyPath, int],
+                           fname: str) -> SpecError:
+    groups: dict[tuple[KeyPath, bool], list[Mapping[str, Any]]] = {}
+    e: Mapping[str, Any]
+    for e in exc.errors(include_url=False):
+        path, key_error = _real_path(tuple(e["loc"]), data, e["type"] == "missing")
+        groups.setdefault((path, key_error), []).append(e)
+    (path, key_error), errs = _first(groups, lines)
+    descs = []
+    for e in errs:
+        d = _describe(e, path, data, key_error)
+        if d not in descs:
+            descs.append(d)
+    if len(descs) == 1:
+        message, hint = descs[0]
+    else:  # a union: say what each alternative wanted
+        kinds = [d[0].split(", got")[0] for d in descs]
+        message = " or ".join(dict.fromkeys(kinds)) + f", got {_short(errs[0].get('input'))}"
+        hint = next((d[1] for d in descs if d[1]), None)
+    more = len(groups) - 1
+    if more:
+        message += f" (and {more} more error{'s' if more > 1 else ''})"
+    if key_error:  # the bad id is in the message; the key is the section holding it
+        path = path[:-1]
+    return SpecError(_one_line(message), file=fname, line=_nearest(lines, path),
+                     key=dotted(path) or None, hint=_one_line(hint) if hint else None)
+
+
+__all__ = ["Spec", "json_schema", "load_spec"]
