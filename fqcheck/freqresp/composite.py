@@ -1,0 +1,187 @@
+"""Multi-window composite frequency response (the idea of CIFER's COMPOSITE).
+
+Tischler & Remple, *Aircraft and Rotorcraft System Identification*, 2nd ed. (2012),
+Ch. 8: responses from several window lengths are combined at each frequency so that
+long windows carry the low frequencies (resolution) and short ones the high
+frequencies (many averages, low random error). fqcheck's rule, exactly:
+
+1. Each window T_i gives the spectra G_uu,i, G_yy,i, G_uy,i (same density scaling,
+   so they are directly comparable), its coherence gamma_i^2, its effective number
+   of averages n_i and its random error eps_i (Bendat & Piersol).
+2. A window contributes at omega only where it holds at least ``min_periods``
+   (default 2) periods: omega >= 2 pi min_periods / T_i. Below the limit of every
+   window the longest window is used alone (and ``method["omega_supported_min"]``
+   says where the support starts).
+3. Weights are the inverse variances w_i = 1 / eps_i^2 = 2 n_i gamma_i^2 / (1 - gamma_i^2),
+   with gamma_i^2 first corrected for its small-sample bias,
+   gamma_u^2 = max(0, (gamma_i^2 - 1/n_i) / (1 - 1/n_i)) (exact for gamma = 0 and 1;
+   the bias of the coherence estimate is about (1 - gamma^2)^2 / n_d, Carter, Knapp &
+   Nuttall 1973), so windows with few averages are not preferred for a coherence
+   that is high only by chance.
+4. The composite spectra are the weighted means G^c = sum w_i G_i / sum w_i; then
+   H^c = G_uy^c / G_uu^c and gamma_c^2 = |G_uy^c|^2 / (G_uu^c G_yy^c) (consistent with
+   H^c by construction), n_c = sum w_i n_i / sum w_i and
+   eps_c = sqrt(1 - gamma_c^2) / (|gamma_c| sqrt(2 n_c)).
+   Because every window uses the same data, the estimates are strongly correlated and
+   n_c is not the sum of the n_i: eps_c is about the error of the best window there.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from fqcheck.errors import DataError
+from fqcheck.freqresp.estimate import random_error
+from fqcheck.freqresp.response import FrequencyResponse
+from fqcheck.freqresp.spectra import Spectra, spectra
+
+_G2_CAP = 1.0 - 1e-12
+
+
+def default_windows(record_s: float, omega_min: float, omega_max: float) -> tuple[float, ...]:
+    """Default window lengths (s) for a ``record_s`` s record and the band [omega_min, omega_max].
+
+    Longest: T_max = min(record_s / 2, 2 * (2 pi / omega_min) * 2) -- half the record
+    (Tischler & Remple, Ch. 8: T_win <= T_rec / 2, so that there is still averaging),
+    and no longer than 4 periods of omega_min. Then halving down to
+    T_min = max(T_max / 16, 20 * 2 pi / omega_max, 2 s) (at least 20 periods of the
+    highest frequency in the shortest window); at most 5 windows.
+    """
+    if record_s <= 0 or omega_min <= 0 or omega_max <= omega_min:
+        raise DataError(
+            f"need record_s > 0 and 0 < omega_min < omega_max, got {record_s}, "
+            f"{omega_min}, {omega_max}",
+            key="windows",
+        )
+    t_max = min(record_s / 2.0, 4.0 * 2.0 * np.pi / omega_min)
+    t_min = max(t_max / 16.0, 20.0 * 2.0 * np.pi / omega_max, 2.0)
+    out = [t_max]
+    while len(out) < 5 and out[-1] / 2.0 >= t_min * 0.999:
+        out.append(out[-1] / 2.0)
+    return tuple(float(f"{t:.3g}") for t in sorted(out))
+
+
+def combine(
+    per_window: Sequence[Spectra],
+    i_in: int = 0,
+    i_out: int = 1,
+    min_periods: float = 2.0,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Composite (G, n_c, weights, valid, H) from the spectra of several windows (module rule).
+
+    Returns the composite spectral matrix G (m, m, n_omega), n_c, the normalised
+    weights (n_windows, n_omega), the validity mask and H^c.
+    """
+    omega = per_window[0].omega
+    t = np.array([sp.window_s for sp in per_window])
+    valid = omega[None, :] >= (2.0 * np.pi * min_periods / t)[:, None]
+    longest = int(np.argmax(t))
+    none = ~valid.any(axis=0)
+    valid[longest, none] = True
+    weights = np.zeros((len(per_window), len(omega)))
+    for i, sp in enumerate(per_window):
+        guu = sp.G[i_in, i_in].real
+        gyy = sp.G[i_out, i_out].real
+        with np.errstate(divide="ignore", invalid="ignore"):
+            g2 = np.nan_to_num(np.abs(sp.G[i_in, i_out]) ** 2 / (guu * gyy), nan=0.0)
+        n = sp.n_d
+        g2u = np.clip((g2 - 1.0 / n) / (1.0 - 1.0 / np.maximum(n, 1.0 + 1e-9)), 0.0, _G2_CAP)
+        g2u = np.where(n <= 1.0, np.clip(g2, 0.0, _G2_CAP), g2u)
+        weights[i] = np.where(valid[i], 2.0 * n * g2u / (1.0 - g2u), 0.0)
+    # Where no valid window has any coherence, weight the valid ones by n_d alone.
+    zero = weights.sum(axis=0) <= 0.0
+    for i, sp in enumerate(per_window):
+        weights[i, zero] = np.where(valid[i, zero], sp.n_d[zero], 0.0)
+    weights /= weights.sum(axis=0, keepdims=True)
+    G = sum(weights[i][None, None, :] * sp.G for i, sp in enumerate(per_window))
+    G = np.asarray(G)
+    n_c = np.sum(weights * np.array([sp.n_d for sp in per_window]), axis=0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        H = G[i_in, i_out] / G[i_in, i_in].real
+    return G, n_c, weights, valid, H
+
+
+def composite(
+    u: np.ndarray,
+    y: np.ndarray,
+    sample_rate_hz: float,
+    omega: np.ndarray,
+    windows_s: Sequence[float] | None = None,
+    overlap: float = 0.8,
+    *,
+    taper: str = "hann",
+    detrend: str = "constant",
+    segments: Sequence[tuple[int, int]] | None = None,
+    min_periods: float = 2.0,
+    band_average: bool = True,
+    name: str = "",
+    input: str = "u",
+    output: str = "y",
+) -> FrequencyResponse:
+    """Composite H of ``y`` to ``u`` from the windows ``windows_s`` (s) on ``omega`` (rad/s).
+
+    ``windows_s`` defaults to :func:`default_windows` of the longest segment (or half
+    the record) and the grid's band. Windows longer than the longest segment are
+    dropped (a window never straddles a join). See the module docstring for the rule.
+    """
+    omega = np.asarray(omega, dtype=float)
+    n = len(np.asarray(u).ravel())
+    segs = [(0, n)] if segments is None else [(int(a), int(b)) for a, b in segments]
+    longest_s = max(b - a for a, b in segs) / sample_rate_hz
+    total_s = sum(b - a for a, b in segs) / sample_rate_hz
+    if windows_s is None:
+        record = min(2.0 * longest_s, total_s)
+        windows_s = default_windows(record, max(omega[0], 1e-3), omega[-1])
+    wins = sorted(
+        float(w) for w in windows_s if w * sample_rate_hz <= longest_s * sample_rate_hz + 0.5
+    )
+    if not wins:
+        raise DataError(
+            f"every window in {list(windows_s)} s is longer than the longest segment "
+            f"({longest_s:.1f} s)",
+            key="windows_s",
+        )
+    per = [
+        spectra(
+            [u, y],
+            sample_rate_hz,
+            omega,
+            w,
+            overlap,
+            taper=taper,
+            detrend=detrend,
+            segments=segs,
+            band_average=band_average,
+        )
+        for w in wins
+    ]
+    G, n_c, weights, _valid, H = combine(per, 0, 1, min_periods)
+    guu, gyy = G[0, 0].real, G[1, 1].real
+    with np.errstate(divide="ignore", invalid="ignore"):
+        g2 = np.nan_to_num(np.clip(np.abs(G[0, 1]) ** 2 / (guu * gyy), 0.0, 1.0), nan=0.0)
+    eps = random_error(g2, n_c)
+    t_longest = max(sp.window_s for sp in per)
+    return FrequencyResponse(
+        name=name,
+        input=input,
+        output=output,
+        omega=omega,
+        H=H,
+        coherence=g2,
+        random_error=eps,
+        method={
+            "estimator": "H1 composite",
+            "windows_s": [sp.window_s for sp in per],
+            "overlap": overlap,
+            "taper": taper,
+            "detrend": detrend,
+            "band_average": band_average,
+            "min_periods": min_periods,
+            "n_windows": [sp.n_windows for sp in per],
+            "n_d": n_c.tolist(),
+            "weights": weights.tolist(),
+            "omega_supported_min": 2.0 * np.pi * min_periods / t_longest,
+        },
+    )

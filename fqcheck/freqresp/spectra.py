@@ -1,0 +1,281 @@
+"""Auto and cross spectra on an arbitrary frequency grid.
+
+The Fourier transform of each tapered window is evaluated exactly at the requested
+frequencies (rad/s), never interpolated from FFT bins::
+
+    X_w(omega) = sum_n w[n] (x[n] - trend) exp(-j omega n dt)
+
+by the chirp-z transform (``scipy.signal.czt``) when the frequencies are uniformly
+spaced and by a direct DFT (a matrix product) otherwise. One-sided spectral
+densities per rad/s (so that the integral over omega from 0 to infinity is the
+variance), averaged over the K windows::
+
+    G_xy(omega) = 2 dt / (2 pi S2 K) * sum_k conj(X_k(omega)) Y_k(omega),   S2 = sum_n w[n]^2
+
+This is Welch's "density" scaling (Welch 1967; ``scipy.signal.welch``) divided by
+2 pi to turn per-Hz into per-rad/s; it cancels in H1 and in the coherence.
+
+Band averaging (Daniell smoothing, Bendat & Piersol, Random Data, 4th ed., Sec. 11.5):
+when the grid is coarser than the window's resolution d_omega = 2 pi / T_win, each
+grid point omega_k averages the transform at M = floor(cell_k / d_omega) frequencies
+spaced d_omega apart and placed symmetrically about omega_k (cell_k: the distance
+between the geometric midpoints to the neighbouring grid points). Their centroid is
+omega_k itself, so a linear phase (a delay) is not biased.
+
+Windows never straddle a join of concatenated sweeps: they are laid inside each
+segment ``[start, stop)``; a segment shorter than the window gives no window.
+Within a segment of L samples the K = ceil((L - N) / step) + 1 windows of N samples
+are spread evenly from the first to the last sample, so the whole segment is used
+and the actual overlap is at least the nominal one.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import signal
+
+from fqcheck.errors import DataError
+
+Segments = Sequence[tuple[int, int]]
+
+
+@dataclass(frozen=True)
+class Spectra:
+    """Averaged spectral densities of the channels ``x[0..m-1]`` on ``omega``.
+
+    ``G[i, j, k]`` = G_{x_i x_j}(omega_k) = E[conj(X_i) X_j] (units_i units_j per rad/s);
+    ``n_d[k]`` is the effective number of independent averages (time overlap and band
+    averaging, see :func:`effective_averages`); ``n_windows`` the number of windows.
+    """
+
+    omega: np.ndarray
+    G: np.ndarray
+    n_d: np.ndarray
+    n_windows: int
+    window_s: float
+    overlap: float
+    taper: str
+
+
+def taper_window(n: int, taper: str = "hann") -> np.ndarray:
+    """Symmetric taper of ``n`` samples (``scipy.signal.get_window``, fftbins=False).
+
+    ``"hann"`` (default), ``"hamming"``, ``"boxcar"`` (rectangular) or any scipy window name.
+    """
+    try:
+        return np.asarray(signal.get_window(taper, n, fftbins=False), dtype=float)
+    except (ValueError, TypeError) as exc:
+        raise DataError(f"unknown taper {taper!r}", key="taper") from exc
+
+
+def window_starts(segments: Segments, n_win: int, overlap: float) -> list[int]:
+    """Start indices of the windows of ``n_win`` samples inside every segment."""
+    if not 0.0 <= overlap < 1.0:
+        raise DataError(f"overlap must be in [0, 1), got {overlap}", key="overlap")
+    step = max(1, round(n_win * (1.0 - overlap)))
+    starts: list[int] = []
+    for a, b in segments:
+        length = b - a
+        if length < n_win:
+            continue
+        k = int(np.ceil((length - n_win) / step)) + 1
+        if k == 1:
+            starts.append(a)
+        else:
+            starts.extend(round(a + i * (length - n_win) / (k - 1)) for i in range(k))
+    return starts
+
+
+def _overlap_correlation(w: np.ndarray, shift: int) -> float:
+    """rho(shift) = sum w[n] w[n + shift] / sum w^2 (Welch 1967, Eq. 12)."""
+    if shift >= len(w):
+        return 0.0
+    return float(np.dot(w[: len(w) - shift], w[shift:]) / np.dot(w, w))
+
+
+def effective_windows(w: np.ndarray, starts: Sequence[int]) -> float:
+    """Equivalent number of independent windows for overlapped, tapered windows.
+
+    For white data the variance of the averaged periodogram is that of
+    K_eff = K^2 / sum_{i,j} rho^2(|s_i - s_j|) independent ones (Welch 1967, Eq. 12
+    generalised to arbitrary starts s_i); rho is the taper's overlap correlation.
+    Windows in different segments (or far apart) do not overlap and count fully.
+    """
+    s = np.asarray(sorted(starts), dtype=int)
+    k = len(s)
+    if k == 0:
+        return 0.0
+    total = float(k)
+    n = len(w)
+    for i in range(k):
+        for j in range(i + 1, k):
+            d = s[j] - s[i]
+            if d >= n:
+                break
+            total += 2.0 * _overlap_correlation(w, d) ** 2
+    return k * k / total
+
+
+def band_correlation_factor(w: np.ndarray, m: int) -> float:
+    """Equivalent independent count of ``m`` adjacent DFT frequencies spaced 2 pi / T apart.
+
+    Adjacent frequencies of a tapered transform are correlated (white data):
+    rho_f(l) = |sum w^2 exp(-j 2 pi l n / N)| / sum w^2 (Hann: 2/3 for l = 1);
+    m_eff = m^2 / sum_{i,j} rho_f^2(|i - j|).
+    """
+    if m <= 1:
+        return float(max(m, 0))
+    n = len(w)
+    w2 = w * w
+    lags = np.arange(m)
+    phase = np.exp(-2j * np.pi * np.outer(lags, np.arange(n)) / n)
+    rho = np.abs(phase @ w2) / w2.sum()
+    total = m + 2.0 * float(np.sum((m - lags[1:]) * rho[1:] ** 2))
+    return m * m / total
+
+
+def _is_uniform(omega: np.ndarray) -> bool:
+    if len(omega) < 3:
+        return False
+    d = np.diff(omega)
+    return bool(np.allclose(d, d[0], rtol=1e-9, atol=0.0))
+
+
+def dft(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
+    """X(omega) = sum_n x[..., n] exp(-j omega n dt) along the last axis, omega in rad/s.
+
+    Chirp-z transform (``scipy.signal.czt``) on a uniform grid, direct DFT otherwise.
+    """
+    x = np.asarray(x)
+    omega = np.asarray(omega, dtype=float)
+    n = x.shape[-1]
+    if _is_uniform(omega):
+        dw = omega[1] - omega[0]
+        a = np.exp(1j * omega[0] * dt)
+        ww = np.exp(-1j * dw * dt)
+        return np.asarray(signal.czt(x, m=len(omega), w=ww, a=a, axis=-1))
+    t = np.arange(n) * dt
+    out = np.empty((*x.shape[:-1], len(omega)), dtype=complex)
+    chunk = max(1, 4_000_000 // max(n, 1))
+    for i in range(0, len(omega), chunk):
+        e = np.exp(-1j * np.outer(t, omega[i : i + chunk]))
+        out[..., i : i + chunk] = x @ e
+    return out
+
+
+def _cells(omega: np.ndarray) -> np.ndarray:
+    """Width of each grid point's cell: between geometric midpoints to its neighbours."""
+    if len(omega) == 1:
+        return np.zeros(1)
+    lo = np.empty_like(omega)
+    hi = np.empty_like(omega)
+    mid = np.sqrt(omega[:-1] * omega[1:]) if omega[0] > 0 else 0.5 * (omega[:-1] + omega[1:])
+    lo[1:] = mid
+    hi[:-1] = mid
+    lo[0] = omega[0] - (mid[0] - omega[0])
+    hi[-1] = omega[-1] + (omega[-1] - mid[-1])
+    return np.asarray(hi - lo)
+
+
+def _detrend(seg: np.ndarray, detrend: str) -> np.ndarray:
+    if detrend == "constant":
+        return seg - seg.mean(axis=-1, keepdims=True)
+    if detrend == "linear":
+        return np.asarray(signal.detrend(seg, axis=-1, type="linear"))
+    if detrend == "none":
+        return seg
+    raise DataError(
+        f"detrend must be 'constant', 'linear' or 'none', got {detrend!r}", key="detrend"
+    )
+
+
+def spectra(
+    channels: Sequence[np.ndarray],
+    sample_rate_hz: float,
+    omega: np.ndarray,
+    window_s: float,
+    overlap: float = 0.8,
+    *,
+    taper: str = "hann",
+    detrend: str = "constant",
+    segments: Segments | None = None,
+    band_average: bool = True,
+) -> Spectra:
+    """Averaged auto and cross spectral densities of ``channels`` on the grid ``omega``.
+
+    ``window_s`` is the window length T_win in s; ``overlap`` the fraction shared by
+    consecutive windows (default 0.8); ``detrend`` is removed from every window before
+    the taper (``"constant"`` mean, ``"linear"``, ``"none"``); ``segments`` the
+    ``[start, stop)`` sample ranges of concatenated sweeps (default: one record).
+    """
+    if sample_rate_hz <= 0 or not np.isfinite(sample_rate_hz):
+        raise DataError(
+            f"sample_rate_hz must be positive, got {sample_rate_hz}", key="sample_rate_hz"
+        )
+    data = np.vstack([np.asarray(c, dtype=float).ravel() for c in channels])
+    n_total = data.shape[1]
+    if not np.all(np.isfinite(data)):
+        raise DataError("channels contain NaN or infinite values", key="channels")
+    omega = np.asarray(omega, dtype=float).ravel()
+    if omega.size == 0 or np.any(omega < 0) or np.any(np.diff(omega) <= 0):
+        raise DataError("omega must be non-negative and strictly increasing", key="omega")
+    dt = 1.0 / sample_rate_hz
+    n_win = round(window_s * sample_rate_hz)
+    if n_win < 4:
+        raise DataError(f"window_s={window_s} s is shorter than 4 samples", key="window_s")
+    segs = [(0, n_total)] if segments is None else [(int(a), int(b)) for a, b in segments]
+    for a, b in segs:
+        if not 0 <= a < b <= n_total:
+            raise DataError(f"segment [{a}, {b}) is outside the {n_total} samples", key="segments")
+    starts = window_starts(segs, n_win, overlap)
+    if not starts:
+        longest = max(b - a for a, b in segs) * dt
+        raise DataError(
+            f"window_s={window_s} s is longer than the longest segment ({longest:.1f} s)",
+            key="window_s",
+        )
+    w = taper_window(n_win, taper)
+    s2 = float(np.dot(w, w))
+    idx = np.asarray(starts)[:, None] + np.arange(n_win)[None, :]
+    segs_data = _detrend(data[:, idx], detrend) * w  # (m, K, N)
+
+    d_omega = 2.0 * np.pi / (n_win * dt)
+    if band_average:
+        m_sub = np.maximum(1, np.floor(_cells(omega) / d_omega)).astype(int)
+    else:
+        m_sub = np.ones(len(omega), dtype=int)
+    offsets = np.concatenate([(np.arange(m) - (m - 1) / 2.0) * d_omega for m in m_sub])
+    owner = np.repeat(np.arange(len(omega)), m_sub)
+    sub = np.abs(omega[owner] + offsets)
+    X = dft(segs_data, dt, sub)  # (m, K, F)
+
+    n_ch = data.shape[0]
+    scale = 2.0 * dt / (2.0 * np.pi * s2 * len(starts))
+    G_sub = np.einsum("ikf,jkf->ijf", np.conj(X), X) * scale
+    G = np.zeros((n_ch, n_ch, len(omega)), dtype=complex)
+    for i in range(n_ch):
+        for j in range(n_ch):
+            G[i, j] = np.bincount(owner, weights=G_sub[i, j].real, minlength=len(omega)) + 1j * (
+                np.bincount(owner, weights=G_sub[i, j].imag, minlength=len(omega))
+            )
+    G /= m_sub
+    # DC and Nyquist terms are not doubled in a one-sided density.
+    nyq = np.pi * sample_rate_hz
+    edge = (omega == 0) | np.isclose(omega, nyq)
+    G[:, :, edge] /= 2.0
+
+    k_eff = effective_windows(w, starts)
+    factors = {m: band_correlation_factor(w, m) for m in set(m_sub.tolist())}
+    n_d = k_eff * np.array([factors[m] for m in m_sub])
+    return Spectra(
+        omega=omega,
+        G=G,
+        n_d=n_d,
+        n_windows=len(starts),
+        window_s=n_win * dt,
+        overlap=overlap,
+        taper=taper,
+    )
