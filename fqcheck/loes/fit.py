@@ -379,8 +379,8 @@ def _candidates(prob: _Problem, n_samples: int, seed: int) -> tuple[list[dict[st
     rows: list[dict[str, float]] = []
     data = _data_start(prob)
     user = {n: p.initial for n, p in prob.params.items() if p.initial is not None and p.vary}
-    rows.append({**data, **{n: v for n, v in user.items() if n in data or n in
-                            {q.name for q in sampled}}})
+    centre = {p.name: float(p.from_x(np.mean(p.sample_box(prob.fit_range)))) for p in sampled}
+    rows.append({**centre, **data, **{n: v for n, v in user.items() if n in centre}})
     if sampled:
         u = qmc.Sobol(len(sampled), scramble=True, seed=seed).random(n_samples)
         boxes = np.array([p.sample_box(prob.fit_range) for p in sampled])
