@@ -1,0 +1,46 @@
+"""Parquet through pyarrow: numeric columns by name; a null cell is an error."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from fqcheck.data.readers._common import missing, one_line
+from fqcheck.errors import DataError
+
+
+class ParquetTable:
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        try:
+            self._file = pq.ParquetFile(path)
+        except (pa.ArrowException, OSError) as exc:
+            raise DataError(f"not a readable Parquet file ({one_line(exc)})", file=path) from None
+        self._names = list(self._file.schema_arrow.names)
+
+    def names(self) -> list[str]:
+        return list(self._names)
+
+    def get(self, variable: str) -> np.ndarray:
+        if variable not in self._names:
+            raise missing(self.path, "column", variable, self._names)
+        try:
+            col = self._file.read(columns=[variable]).column(0)
+        except (pa.ArrowException, OSError) as exc:
+            raise DataError(f"cannot read column {variable!r} ({one_line(exc)})",
+                            file=self.path) from None
+        typ = col.type
+        if not (pa.types.is_integer(typ) or pa.types.is_floating(typ) or
+                pa.types.is_boolean(typ)):
+            raise DataError(f"column {variable!r} has type {typ}, not numbers", file=self.path)
+        if col.null_count:
+            first = int(np.flatnonzero(col.is_null().to_numpy(zero_copy_only=False))[0])
+            raise DataError(f"column {variable!r} has {col.null_count} empty (null) cell(s), "
+                            f"the first in data row {first + 1}", file=self.path)
+        return np.asarray(col.to_numpy(zero_copy_only=False), dtype=float)
+
+    def close(self) -> None:
+        pass

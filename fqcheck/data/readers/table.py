@@ -1,0 +1,70 @@
+"""read_table / open_table: one interface over CSV, MATLAB .mat, HDF5 and Parquet."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+
+from fqcheck.data.readers._common import Table, one_line
+from fqcheck.data.readers.csv_reader import CsvTable
+from fqcheck.data.readers.hdf5_reader import Hdf5Table
+from fqcheck.data.readers.mat_reader import MatTable
+from fqcheck.data.readers.parquet_reader import ParquetTable
+from fqcheck.errors import DataError
+
+FORMATS = ("csv", "mat", "hdf5", "parquet")
+EXTENSIONS = {".csv": "csv", ".mat": "mat", ".h5": "hdf5", ".hdf5": "hdf5", ".he5": "hdf5",
+              ".parquet": "parquet", ".pq": "parquet"}
+_TABLES: dict[str, Callable[[Path], Table]] = {
+    "csv": CsvTable, "mat": MatTable, "hdf5": Hdf5Table, "parquet": ParquetTable}
+
+
+def detect_format(path: str | Path, format: str | None = None) -> str:
+    """``format`` if given, else from the extension (.csv .mat .h5/.hdf5 .parquet)."""
+    p = Path(path)
+    if format is not None:
+        if format not in FORMATS:
+            raise DataError(f"unknown format {format!r}; one of {', '.join(FORMATS)}",
+                            file=p, key="format")
+        return format
+    fmt = EXTENSIONS.get(p.suffix.lower())
+    if fmt is None:
+        raise DataError(f"cannot tell the format from the extension {p.suffix!r}", file=p,
+                        key="format", hint="give format: csv|mat|hdf5|parquet")
+    return fmt
+
+
+@contextmanager
+def open_table(path: str | Path, format: str | None = None) -> Iterator[Table]:
+    """Open a data file for reading variables one by one (``table.get(name)``)."""
+    p = Path(path)
+    fmt = detect_format(p, format)
+    if not p.exists():
+        raise DataError("data file not found", file=p, key="file")
+    if p.is_dir():
+        raise DataError("is a directory, not a data file", file=p, key="file")
+    try:
+        table: Table = _TABLES[fmt](p)
+    except PermissionError:
+        raise DataError("permission denied reading the data file", file=p, key="file") from None
+    except OSError as exc:
+        raise DataError(f"cannot read the data file ({one_line(exc)})", file=p,
+                        key="file") from None
+    try:
+        yield table
+    finally:
+        table.close()
+
+
+def read_table(path: str | Path, format: str | None = None, *,
+               variables: Sequence[str]) -> Mapping[str, np.ndarray]:
+    """The named variables of a data file as 1-D float arrays, {name: values}.
+
+    Names are CSV/Parquet column names, MATLAB variable names (``fdata[:, 5]`` for a
+    column, 0-based; ``s.f`` for a struct field) or HDF5 dataset paths.
+    """
+    with open_table(path, format) as table:
+        return {v: table.get(v) for v in dict.fromkeys(variables)}
