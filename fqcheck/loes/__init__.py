@@ -5,7 +5,7 @@
 """
 
 from fqcheck.loes.cost import convention
-from fqcheck.loes.fit import fit
+from fqcheck.loes.fitting import fit
 from fqcheck.loes.forms import FORMS, Form, custom_form, get_form
 from fqcheck.loes.mismatch import mismatch
 from fqcheck.loes.phugoid import PhugoidResult, fit_phugoid

@@ -517,7 +517,8 @@ def _covariance(prob: _Problem, values: dict[str, float], cost: float
         notes.append("Jacobian nearly singular: some free parameters are not identifiable "
                      "from these data (standard errors infinite)")
     sinv = np.where(tiny, np.inf, 1.0 / np.where(tiny, 1.0, s))
-    A = Vt.T * sinv  # (J^T J)^-1 = A A^T ; A^T J^T = U^T
+    with np.errstate(invalid="ignore"):
+        A = Vt.T * sinv  # (J^T J)^-1 = A A^T;  (J^T J)^-1 J^T = A U^T
     sig_g = np.concatenate([mm.sigma_gain_db for mm in prob.measured])
     with_noise = bool(np.all(np.isfinite(sig_g)) and np.all(sig_g > 0))
     with np.errstate(invalid="ignore"):

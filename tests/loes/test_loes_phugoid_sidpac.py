@@ -1,0 +1,62 @@
+"""Phugoid from a simulated pull-and-release; end to end on SIDPAC fdoe_example.mat."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy import signal
+
+from fqcheck.errors import FitError
+from fqcheck.freqresp.response import FrequencyResponse
+from fqcheck.loes import fit, fit_phugoid, mismatch
+
+SIDPAC = Path("/work/shared/data/sidpac/fdoe_example.mat")
+
+
+@pytest.mark.parametrize(("omega", "zeta"), [(0.12, 0.05), (0.2, 0.1)])
+def test_phugoid_from_pull_and_release(omega, zeta):
+    dt = 0.1
+    t = np.arange(0, 420, dt)
+    t_rel = 20.0
+    pull = np.where((t >= 5) & (t < t_rel), 1.0, 0.0)  # column pull, then release
+    sys = signal.lti([0.5 * omega**2], [1, 2 * zeta * omega, omega**2])
+    _, theta, _ = signal.lsim(sys, pull, t)
+    rng = np.random.default_rng(3)
+    drift = 0.2 + 0.002 * t  # trim drift
+    y = theta + drift + 0.02 * np.abs(theta).max() * rng.standard_normal(len(t))
+    res = fit_phugoid(t, y, t_rel)
+    assert res.converged
+    assert res.omega_ph == pytest.approx(omega, rel=0.02)
+    assert abs(res.zeta_ph - zeta) < 0.02
+    assert 0 < res.omega_ph_stderr < 0.01 * omega and 0 < res.zeta_ph_stderr < 0.02
+    assert res.period_s == pytest.approx(2 * np.pi / (omega * np.sqrt(1 - zeta**2)), rel=0.02)
+    with pytest.raises(FitError, match="t_release"):
+        fit_phugoid(t, y, 419.5)
+
+
+@pytest.mark.skipif(not SIDPAC.exists(), reason="SIDPAC reference data not present")
+def test_sidpac_fdoe_time_history_to_pitch_rate_sp():
+    """True q/u = (0.4 s + 0.1) e^(-0.2 s)/(s^2 + 0.9 s + 2): omega_sp 1.414, zeta_sp 0.318,
+    1/T_theta2 0.25, tau 0.2.  H1 = Puz/Puu, 40 s Hann windows, 80 % overlap; fit range
+    0.3-5 rad/s (inside the 0.13-12.6 rad/s sweep, where the coherence is mostly > 0.9)."""
+    from scipy.io import loadmat
+
+    d = loadmat(SIDPAC)
+    u, z, fs = d["u"].ravel(), d["z"].ravel(), 32.0
+    kw = {"fs": fs, "window": "hann", "nperseg": 1280, "noverlap": 1024}
+    f, puz = signal.csd(u, z, **kw)
+    _, puu = signal.welch(u, **kw)
+    _, coh = signal.coherence(u, z, **kw)
+    keep = f > 0
+    fr = FrequencyResponse("q", "u", "q", 2 * np.pi * f[keep], (puz / puu)[keep], coh[keep],
+                           np.full(int(keep.sum()), np.nan), input_units="cm",
+                           output_units="deg/s")
+    res = fit([fr], "pitch_rate_sp", (0.3, 5.0))
+    assert res.converged and res.rating == "good"
+    assert res.value("omega_sp") == pytest.approx(1.414, rel=0.03)
+    assert abs(res.value("zeta_sp") - 0.318) < 0.03
+    assert abs(res.value("tau") - 0.2) < 0.015
+    w, dg, dp = mismatch(res, fr, 0)
+    assert w.min() >= 0.3 and w.max() <= 5.0 and len(w) == len(dg) == len(dp) > 20
