@@ -17,6 +17,8 @@ from typing import Any
 
 from pydantic import BaseModel, PrivateAttr, ValidationError
 
+from fqcheck.data.readers import load_time_history
+from fqcheck.data.timehistory import TimeHistory
 from fqcheck.errors import FqcheckError, SpecError
 from fqcheck.spec import crossref
 from fqcheck.spec.schema import (
@@ -104,6 +106,20 @@ class Spec(SpecDocument):
         if not isinstance(ds, FileDataset):
             raise KeyError(f"dataset {dataset!r} has no data file")
         return crossref.data_format(ds) or ""
+
+    def read_dataset(self, dataset: str) -> TimeHistory:
+        """``load_time_history`` of a file dataset with its spec keys; a DataError comes
+        back located in the spec (see ``locate``)."""
+        ds = self.datasets[dataset]
+        if not isinstance(ds, FileDataset):
+            raise KeyError(f"dataset {dataset!r} has no data file")
+        try:
+            return load_time_history(
+                self.data_path(dataset), name=dataset, time=ds.time, channels=ds.channels,
+                segments=ds.segments, sample_rate_hz=ds.sample_rate_hz,
+                format=self.data_format(dataset), condition=ds.condition)
+        except FqcheckError as err:
+            raise self.locate(err, dataset) from err
 
     def channels_of(self, dataset: str) -> tuple[str, ...]:
         return crossref.channel_names(self, dataset)
@@ -395,10 +411,11 @@ def _from_validation_error(exc: ValidationError, data: Any, lines: Mapping[KeyPa
     more = len(groups) - 1
     if more:
         message += f" (and {more} more error{'s' if more > 1 else ''})"
+    line = _nearest(lines, path)
     if key_error:  # the bad id is in the message; the key is the section holding it
         path = path[:-1]
-    return SpecError(_one_line(message), file=fname, line=_nearest(lines, path),
-                     key=dotted(path) or None, hint=_one_line(hint) if hint else None)
+    return SpecError(_one_line(message), file=fname, line=line, key=dotted(path) or None,
+                     hint=_one_line(hint) if hint else None)
 
 
 __all__ = ["Spec", "json_schema", "load_spec"]
