@@ -9,7 +9,8 @@ Checks, in this order (each failure one DataError naming the sample and time):
    (a larger step is a dropout/gap, reported with where and how many samples
    are missing); the rate is (n - 1) / (t_last - t_first);
 4. a declared ``sample_rate_hz`` agrees with that rate within ``RATE_TOLERANCE`` (1 %);
-5. segments lie inside the usable record and hold >= 2 samples each;
+5. segments lie inside the usable record and hold >= 2 samples each (a sample
+   belongs to [t0, t1] if its stamp is within 5 % of a step of it);
 6. every value a segment uses is finite (NaN/Inf names the channel and first time).
 
 Sensor delay: a channel with ``delay`` d is shifted earlier, y(t) = x(t + d), by
@@ -129,7 +130,7 @@ def load_time_history(
                             key=f"channels.{n}.scale")
     lo = t[0] + max(0.0, -min(delays))
     hi = t[-1] - max(0.0, max(delays))
-    tol = 0.5 * dt
+    tol = STEP_TOLERANCE * dt  # stamps may sit this far off the ideal grid
     usable = f"{_fmt(lo)} to {_fmt(hi)} s"
     if max(abs(d) for d in delays) > 0:
         usable += " after removing the channel delays"
