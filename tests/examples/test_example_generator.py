@@ -1,0 +1,204 @@
+"""The example-data generator: reproducible bytes, and data that match their documented truth."""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from scipy import signal
+
+from fqcheck.data.models import TransferFunctionModel
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+
+
+def _load_generator():
+    spec = importlib.util.spec_from_file_location("fqcheck_examples_generate",
+                                                  EXAMPLES / "generate.py")
+    assert spec and spec.loader
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+gen = _load_generator()
+
+
+@pytest.fixture(scope="module")
+def orig_cruise():
+    rec, built = gen.build_record("717_column", "orig_cruise")
+    return rec, built
+
+
+def _truth(campaign: str, record: str) -> dict:
+    with open(EXAMPLES / campaign / "truth.yaml", encoding="utf-8") as f:
+        return yaml.safe_load(f)["records"][record]
+
+
+def _tf(d: dict, extra_delay: float = 0.0) -> TransferFunctionModel:
+    return TransferFunctionModel(tuple(d["num"]), tuple(d["den"]), d["delay_s"] + extra_delay)
+
+
+def _h1(x: np.ndarray, y: np.ndarray, fs: float, nper: int):
+    """Welch H1 estimate and coherence, omega in rad/s (an independent, plain estimate)."""
+    x = x - x.mean()
+    y = y - y.mean()
+    f, pxy = signal.csd(x, y, fs=fs, nperseg=nper)
+    _, pxx = signal.welch(x, fs=fs, nperseg=nper)
+    _, pyy = signal.welch(y, fs=fs, nperseg=nper)
+    return 2 * np.pi * f, pxy / pxx, np.abs(pxy) ** 2 / (pxx * pyy)
+
+
+def test_regenerated_record_is_byte_identical(orig_cruise, tmp_path):
+    rec, built = orig_cruise
+    out = tmp_path / "orig_cruise.csv"
+    gen.write_csv(out, built.columns, gen.time_decimals(rec.sample_hz))
+    assert out.read_bytes() == (EXAMPLES / "717_column" / "orig_cruise.csv").read_bytes()
+
+
+def test_committed_truth_matches_regenerated_truth(orig_cruise):
+    _, built = orig_cruise
+    committed = _truth("717_column", "orig_cruise")
+    fresh = gen.rounded(built.truth, 10)
+    for key in ("airframe", "feel", "events", "sensors", "end_to_end_q_col_force_equivalent"):
+        assert committed[key] == fresh[key], key
+
+
+def test_noise_free_column_follows_the_feel_model(orig_cruise):
+    rec, built = orig_cruise
+    t = np.arange(len(built.clean["col_force"])) / gen.INTERNAL_HZ
+    # independent route: exact FOH discretisation of Eq. 6 via cont2discrete + dlsim
+    f = rec.feel
+    h = 1.0 / gen.INTERNAL_HZ
+    sysd = signal.cont2discrete(([f.eq6_K], [1.0, 2 * f.zeta * f.omega, f.omega**2]), h,
+                                method="foh")
+    n_delay = round(f.delay_s / h)
+    force = built.clean["col_force"]
+    u = np.concatenate([np.full(n_delay, force[0]), force[:-n_delay]])  # held before t = 0
+    _, y = signal.dlsim(sysd, u)
+    # the two discretisations start from different initial-state conventions: skip 1 s
+    err = np.max(np.abs(np.ravel(y) - built.clean["col_pos"])[gen.INTERNAL_HZ:])
+    assert err < 1e-6 * np.max(np.abs(built.clean["col_pos"]))
+    assert t[-1] > 200
+
+
+def test_measured_column_response_matches_truth_0p3_to_30(orig_cruise):
+    _, built = orig_cruise
+    truth = _truth("717_column", "orig_cruise")
+    c = built.columns
+    w, H, coh = _h1(c["col_force"], c["col_pos"], 50.0, 512)
+    Ht = _tf(truth["transfer_functions"]["col_pos/col_force"]).evaluate(w)
+    band = (w > 1.0) & (w < 30.0)
+    gain_err = 20 * np.log10(np.abs(H[band] / Ht[band]))
+    phase_err = np.degrees(np.angle(H[band] / Ht[band]))
+    assert np.max(np.abs(gain_err)) < 0.5
+    assert np.max(np.abs(phase_err)) < 3.0
+    assert np.min(coh[band]) > 0.95
+    # the original column is the seed's SIMONA column, and Eq. 6's K is K_s omega^2
+    feel = truth["feel"]
+    assert (feel["omega"], feel["zeta"]) == (20.4, 0.41)
+    assert pytest.approx(feel["static_gain_in_per_lb"] * 20.4**2, rel=1e-9) == feel["eq6_K"]
+
+
+def test_measured_pitch_rate_matches_truth_after_sensor_delay(orig_cruise):
+    _, built = orig_cruise
+    truth = _truth("717_column", "orig_cruise")
+    c = built.columns
+    w, H, coh = _h1(c["col_pos"], c["q"], 50.0, 2048)
+    d_q = truth["sensors"]["q"]["delay_s"]
+    assert d_q == pytest.approx(0.020)
+    Ht = _tf(truth["transfer_functions"]["q/col_pos"], d_q).evaluate(w)
+    band = (w > 0.8) & (w < 8.0) & (coh > 0.9)
+    assert band.sum() > 20
+    ratio = H[band] / Ht[band]
+    assert np.median(np.abs(20 * np.log10(np.abs(ratio)))) < 0.5
+    assert np.median(np.abs(np.degrees(np.angle(ratio)))) < 3.0
+
+
+def test_force_has_content_across_the_documented_band(orig_cruise):
+    _, built = orig_cruise
+    f, p = signal.welch(built.columns["col_force"], fs=50.0, nperseg=1024)
+    w = 2 * np.pi * f
+
+    def band_db(a: float, b: float) -> float:
+        m = (w >= a) & (w < b)
+        return 10 * math.log10(float(np.mean(p[m])))
+
+    mid = band_db(1.0, 3.0)
+    assert band_db(20.0, 30.0) > mid - 25.0
+    assert band_db(30.0, 40.0) > mid - 25.0
+    assert band_db(45.0, 70.0) < band_db(30.0, 40.0) - 6.0  # the pilot stops near 38 rad/s
+    sweeps = [e for e in built.events if e["event"].startswith("sweep")]
+    assert len(sweeps) == 2
+    for e in sweeps:
+        assert e["omega_min"] < 0.4 and e["omega_max"] == pytest.approx(38.0)
+        assert 100.0 < e["end_s"] - e["start_s"] < 130.0
+
+
+def test_small_inputs_at_low_frequency(orig_cruise):
+    _, built = orig_cruise
+    e = next(e for e in built.events if e["event"] == "sweep_1")
+    t = built.columns["time"]
+    f = built.columns["col_force"]
+    low = (t > e["start_s"]) & (t < e["start_s"] + 30.0)
+    mid = (t > e["start_s"] + 60.0) & (t < e["start_s"] + 90.0)
+    assert np.max(np.abs(f[low])) < 0.6 * np.max(np.abs(f[mid]))
+
+
+def test_airframe_modes_are_the_design_and_eq4_structure_holds():
+    a = gen.Airframe(V_tas_mps=120.0, omega_sp=1.7, zeta_sp=0.5, inv_T_theta2=0.8,
+                     omega_ph=0.11, zeta_ph=0.07, X_alpha=6.0, nz_per_unit=0.15,
+                     delay_s=0.05, lever_m=3.0)
+    ss = gen.airframe_ss(a)
+    poles = np.linalg.eigvals(ss.A)
+    wanted = np.concatenate([
+        np.roots([1, 2 * 0.07 * 0.11, 0.11**2]), np.roots([1, 2 * 0.5 * 1.7, 1.7**2])])
+    assert np.allclose(np.sort_complex(poles), np.sort_complex(wanted), atol=1e-10)
+    num, _ = gen.channel_tf(ss, 0)
+    zeros = np.roots(num)
+    assert np.min(np.abs(zeros)) < 1e-9  # q/delta has a zero at s = 0 (Eq. 4)
+    t = gen.eq4_truth(a)
+    assert t["inv_T_theta2"] == pytest.approx(0.8, rel=1e-10)
+    assert t["n_alpha_g_per_rad"] == pytest.approx(120.0 / 9.80665 * 0.8, rel=1e-10)
+    assert t["CAP"] == pytest.approx(1.7**2 / (120.0 / 9.80665 * 0.8), rel=1e-10)
+    # nz = (V/g)(q - alpha_dot) for the body alpha: check on the transfer functions (no gust)
+    w = np.array([0.3, 1.0, 3.0])
+    s = 1j * w
+    hq = np.polyval(num, s) / np.polyval(gen.channel_tf(ss, 0)[1], s) / gen.DEG
+    na, da = gen.channel_tf(ss, 2)
+    ha = np.polyval(na, s) / np.polyval(da, s) / gen.DEG
+    nn, dn = gen.channel_tf(ss, 3)
+    hn = np.polyval(nn, s) / np.polyval(dn, s)
+    assert np.allclose(hn, 120.0 / 9.80665 * (hq - s * ha), rtol=1e-8)
+
+
+def test_dryden_filter_has_the_stated_sigma():
+    dr = gen.dryden_w(1.5, 533.4, 100.0)
+    rng = np.random.default_rng(0)
+    n = 400_000
+    t = np.arange(n) / gen.INTERNAL_HZ
+    e = rng.standard_normal(n) * math.sqrt(gen.INTERNAL_HZ)
+    _, y, _ = signal.lsim(dr, e, t)
+    assert np.std(y[20_000:]) == pytest.approx(1.5, rel=0.1)
+
+
+def test_truth_file_tf_product_is_end_to_end():
+    truth = _truth("717_column", "new_approach")
+    tfs = truth["transfer_functions"]
+    w = np.logspace(-1, 1, 7)
+    prod = _tf(tfs["q/col_pos"]).evaluate(w) * _tf(tfs["col_pos/col_force"]).evaluate(w)
+    assert np.allclose(_tf(tfs["q/col_force"]).evaluate(w), prod, rtol=1e-7)
+    e = truth["end_to_end_q_col_force_equivalent"]
+    assert e["cost"] < 5.0
+    # the equivalent delay adds the column's lag (about 2 zeta/omega) to the airframe's
+    air = truth["airframe"]
+    feel = truth["feel"]
+    lag = 2 * feel["zeta"] / feel["omega"]
+    assert e["tau_s"] == pytest.approx(air["tau_s"] + feel["delay_s"] + lag, abs=0.02)
