@@ -13,7 +13,7 @@ import numpy as np
 
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.loes import fit, get_form
-from fqcheck.loes import fitting as F
+from fqcheck.loes import fitting as fitmod
 
 
 def model(form: str, v: dict[str, float], lo: float, hi: float, name: str) -> FrequencyResponse:
@@ -53,11 +53,11 @@ def main() -> None:
 
     # one local polish from the same start: least_squares (analytic Jacobian, as used)
     # against lmfit's leastsq with the same residual (lmfit differentiates numerically)
-    prob = F._build([col], [get_form("second_order")], ["col"], (0.3, 30),
-                    F.CostConvention(), 0.6, {}, {}, {})
+    prob = fitmod._build([col], [get_form("second_order")], ["col"], (0.3, 30),
+                    fitmod.CostConvention(), 0.6, {}, {}, {})
     prob.free = list(prob.params)
     start = {"K": 300.0, "zeta": 0.6, "omega": 15.0, "tau": 0.0}
-    t_ls = median_time(lambda: F._polish(prob, start, 1000), 30)
+    t_ls = median_time(lambda: fitmod._polish(prob, start, 1000), 30)
     try:
         import lmfit
     except ImportError:
@@ -77,7 +77,7 @@ def main() -> None:
         return float(np.sum(out.residual**2))
 
     t_lm = median_time(run_lmfit, 30)
-    c_ls = F._polish(prob, start, 1000).cost
+    c_ls = fitmod._polish(prob, start, 1000).cost
     print(f"one local polish, Eq. 6: least_squares {t_ls * 1e3:.2f} ms (cost {c_ls:.6g}), "
           f"lmfit leastsq {t_lm * 1e3:.2f} ms (cost {run_lmfit():.6g}); "
           f"lmfit/least_squares = {t_lm / t_ls:.1f}x")

@@ -379,7 +379,8 @@ def _candidates(prob: _Problem, n_samples: int, seed: int) -> tuple[list[dict[st
     rows: list[dict[str, float]] = []
     data = _data_start(prob)
     user = {n: p.initial for n, p in prob.params.items() if p.initial is not None and p.vary}
-    centre = {p.name: float(p.from_x(float(np.mean(p.sample_box(prob.fit_range))))) for p in sampled}
+    centre = {p.name: float(p.from_x(float(np.mean(p.sample_box(prob.fit_range)))))
+              for p in sampled}
     rows.append({**centre, **data, **{n: v for n, v in user.items() if n in centre}})
     if sampled:
         u = qmc.Sobol(len(sampled), scramble=True, seed=seed).random(n_samples)
