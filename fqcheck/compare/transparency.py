@@ -65,8 +65,10 @@ class Tolerances:
         kwargs: dict[str, object] = {"coherence_threshold": coherence_threshold}
         kwargs.update(values)
         if "band" in kwargs:
-            lo, hi = kwargs["band"]  # type: ignore[misc]
-            kwargs["band"] = (float(lo), float(hi))
+            band = kwargs["band"]
+            if not isinstance(band, list | tuple) or len(band) != 2:
+                raise ValueError("band must be [low, high] in rad/s")
+            kwargs["band"] = (float(band[0]), float(band[1]))
         return cls(**kwargs)  # type: ignore[arg-type]
 
 
@@ -182,7 +184,8 @@ def compare(
             ok = False
     elif np.isfinite(cost_ab):
         reasons.append(f"The difference has cost {cost_ab:.2f} over {band[0]:.2f}-"
-                       f"{band[1]:.2f} rad/s (no other flight conditions named for the spread test).")
+                       f"{band[1]:.2f} rad/s (no other flight conditions named for the "
+                       "spread test).")
 
     diffs: tuple[ParamDifference, ...] = ()
     if baseline.fit is not None and candidate.fit is not None:
@@ -195,13 +198,13 @@ def compare(
             reasons.append(
                 f"{d.name} moved from {d.baseline:.4g} to {d.candidate:.4g} ({100 * rel:+.1f} %), "
                 f"more than the data resolve (+/-{d.resolvable:.2g})"
-                + (f", beyond the {100 * tol.param_rel:g} % allowed." if too_big and tol.param_rel
-                   else ".")
+                + (f", beyond the {100 * (tol.param_rel or 0):g} % allowed." if too_big else ".")
             )
             if too_big:
                 ok = False
         if not any(d.significant for d in diffs):
-            reasons.append("No LOES parameter difference exceeds what the data can resolve (2 sigma).")
+            reasons.append("No LOES parameter difference exceeds what the data can resolve "
+                           "(2 sigma).")
     reasons.append(MUAD_NOTE)
     return Comparison(id, kind, baseline.id, candidate.id, "pass" if ok else "fail",
                       tuple(reasons), ratio.omega, ratio.gain_db, ratio.phase_deg, inside,

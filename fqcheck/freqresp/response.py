@@ -8,7 +8,7 @@ import numpy as np
 
 
 def _frozen(a: np.ndarray, dtype: type) -> np.ndarray:
-    arr = np.array(a, dtype=dtype)
+    arr: np.ndarray = np.array(a, dtype=dtype)
     arr.setflags(write=False)
     return arr
 

@@ -35,7 +35,8 @@ def _exchange(a: Path, b: Path) -> bool:
         renameat2 = libc.renameat2
     except (OSError, AttributeError):
         return False
-    renameat2.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p, ctypes.c_uint]
+    renameat2.argtypes = [ctypes.c_int, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p,
+                          ctypes.c_uint]
     rc = renameat2(_AT_FDCWD, os.fsencode(a), _AT_FDCWD, os.fsencode(b), _RENAME_EXCHANGE)
     return rc == 0
 
@@ -53,7 +54,8 @@ def _check_writable(out_dir: Path) -> Path:
             hint="choose another directory with --out",
         )
     if out_dir.exists() and not out_dir.is_dir():
-        raise ReportError(f"{out_dir} exists and is not a directory", file=str(out_dir), key="--out")
+        raise ReportError(f"{out_dir} exists and is not a directory", file=str(out_dir),
+                          key="--out")
     return parent
 
 

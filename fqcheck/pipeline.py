@@ -1,0 +1,406 @@
+"""The whole campaign, top to bottom: spec -> data -> freqresp -> loes -> criteria -> compare.
+
+``run(spec) -> Results`` is the only place that knows every stage; ``run_to`` adds
+the report, written atomically. Bad input found on the way (a missing column, a
+fit range with no coherent point) is a located ``FqcheckError`` raised before
+anything is written; a failed criterion or comparison is a result.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from fqcheck import __version__, compare, criteria, freqresp, loes
+from fqcheck.compare.transparency import Side, Tolerances
+from fqcheck.criteria.boundaries import DEFAULT_SETS, BoundarySet, load_boundaries
+from fqcheck.criteria.inputs import CriterionInputs, FrequencyData, Mismatch, Options
+from fqcheck.criteria.registry import CRITERION_IDS
+from fqcheck.criteria.registry import evaluate as evaluate_criterion
+from fqcheck.data import Channel, Finding, TimeHistory, TransferFunctionModel
+from fqcheck.errors import FqcheckError, SpecError
+from fqcheck.loes.phugoid import PhugoidResult
+from fqcheck.report import atomic
+from fqcheck.report.results import DatasetSummary, InputFile, Results
+from fqcheck.report.writer import write_report
+from fqcheck.spec import Spec, load_spec
+from fqcheck.spec.schema import CustomForm, FileDataset, ModelDataset, SimulateDataset
+
+PHUGOID_FIELDS = {"omega": "omega_ph", "omega_ph": "omega_ph", "zeta": "zeta_ph",
+                  "zeta_ph": "zeta_ph"}
+
+
+def load(spec_path: Path) -> Spec:
+    """Load and validate a spec against the LOES forms and criteria this build knows."""
+    known_forms = {name: form.param_names for name, form in loes.FORMS.items()}
+    return load_spec(spec_path, known_forms=known_forms, known_criteria=CRITERION_IDS)
+
+
+def run_to(spec_path: Path, out_dir: Path) -> Results:
+    """Run the campaign and replace ``out_dir`` with its report, atomically."""
+    atomic.check_output_dir(out_dir)
+    results = run(load(spec_path))
+    with atomic.atomic_directory(out_dir) as tmp:
+        write_report(results, tmp)
+    return results
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+@dataclass
+class _Campaign:
+    """Mutable working state while the stages run; frozen into Results at the end."""
+
+    spec: Spec
+    histories: dict[str, TimeHistory]
+    models: dict[str, TransferFunctionModel]
+    phugoids: dict[str, PhugoidResult]
+    responses: dict[str, freqresp.FrequencyResponse]
+    fits: dict[str, loes.FitResult]
+    findings: list[Finding]
+
+
+def run(spec: Spec) -> Results:
+    """Every stage of the campaign in order; returns the frozen Results."""
+    c = _Campaign(spec, {}, {}, {}, {}, {}, [])
+    inputs = _load_datasets(c)
+    _identify_phugoids(c)
+    _identify_responses(c)
+    _fit_all(c)
+    _quality_findings(c)
+    checks = tuple(_check(c, i) for i in range(len(spec.checks)))
+    comparisons = tuple(_compare(c, i) for i in range(len(spec.comparisons)))
+    seen: dict[tuple[str, str], criteria.BoundaryRef] = {}
+    for v in checks:
+        for b in v.boundaries:
+            seen.setdefault((b.set, b.name), b)
+    fit_datasets = {fid: spec.responses[f.response_ids[0]].dataset
+                    for fid, f in spec.fits.items()}
+    return Results(
+        title=spec.title, aircraft=spec.aircraft, purpose=spec.purpose,
+        data_date=spec.data_date, spec_path=_display_path(spec.path),
+        spec_sha256=spec.sha256, spec_text=spec.text, inputs=inputs,
+        datasets=_summaries(c), responses=c.responses, fits=c.fits, checks=checks,
+        comparisons=comparisons, findings=tuple(c.findings),
+        convention=_convention(spec, None), boundaries=tuple(seen.values()),
+        versions={"fqcheck": __version__},
+        fit_datasets=fit_datasets,
+    )
+
+
+def _display_path(path: Path) -> str:
+    try:
+        return os.path.relpath(path)
+    except ValueError:
+        return str(path)
+
+
+# --- data --------------------------------------------------------------------------------
+
+
+def _load_datasets(c: _Campaign) -> tuple[InputFile, ...]:
+    spec = c.spec
+    inputs: list[InputFile] = []
+    for ds_id, ds in spec.datasets.items():
+        if isinstance(ds, FileDataset):
+            c.histories[ds_id] = spec.read_dataset(ds_id)
+            inputs.append(InputFile(ds.file, _sha256(spec.data_path(ds_id))))
+        elif isinstance(ds, ModelDataset):
+            c.models[ds_id] = ds.model.transfer_function()
+    for ds_id, ds in spec.datasets.items():
+        if isinstance(ds, SimulateDataset):
+            c.histories[ds_id] = _simulate(c, ds_id, ds)
+    return tuple(inputs)
+
+
+def _simulate(c: _Campaign, ds_id: str, ds: SimulateDataset) -> TimeHistory:
+    """The model driven by a recorded input, segment by segment from rest (deviation
+    from the input's first sample of each segment), plus optional seeded noise."""
+    sim = ds.simulate
+    source = c.histories.get(sim.input.dataset)
+    if source is None:
+        raise c.spec.error(f"dataset {sim.input.dataset!r} has no time histories to drive "
+                           "the model", f"datasets.{ds_id}.simulate.input.dataset")
+    model = sim.model.transfer_function()
+    u = source[sim.input.channel]
+    y = np.empty_like(u)
+    for a, b in source.segments:
+        seg_u = u[a:b] - u[a]
+        y[a:b] = model.simulate(source.time_s[a:b], seg_u)
+    if sim.noise_std:
+        y = y + np.random.default_rng(sim.seed).normal(0.0, sim.noise_std, y.shape)
+    channels = {
+        sim.input.channel: source.channels[sim.input.channel],
+        sim.output: Channel(sim.output, y, units=""),
+    }
+    return TimeHistory(name=ds_id, time_s=source.time_s, sample_rate_hz=source.sample_rate_hz,
+                       channels=channels, segments=source.segments,
+                       source=f"simulation driven by {sim.input.dataset}.{sim.input.channel}",
+                       condition=dict(ds.condition or source.condition))
+
+
+def _summaries(c: _Campaign) -> dict[str, DatasetSummary]:
+    out: dict[str, DatasetSummary] = {}
+    for ds_id, ds in c.spec.datasets.items():
+        if isinstance(ds, ModelDataset):
+            m = c.models[ds_id]
+            out[ds_id] = DatasetSummary(ds_id, "model", f"num {list(m.num)}, den {list(m.den)}, "
+                                        f"delay {m.delay_s:g} s", dict(ds.condition))
+            continue
+        h = c.histories[ds_id]
+        kind = "measured" if isinstance(ds, FileDataset) else "simulated"
+        source = ds.file if isinstance(ds, FileDataset) else h.source
+        out[ds_id] = DatasetSummary(ds_id, kind, source, dict(h.condition), h.duration_s,
+                                    h.sample_rate_hz)
+    return out
+
+
+def _identify_phugoids(c: _Campaign) -> None:
+    for pid, p in c.spec.phugoid.items():
+        key = f"phugoid.{pid}"
+        h = c.histories.get(p.dataset)
+        if h is None:
+            raise c.spec.error(f"dataset {p.dataset!r} has no time histories", f"{key}.dataset")
+        try:
+            c.phugoids[pid] = loes.fit_phugoid(h.time_s, h[p.channel], p.release, p.end)
+        except FqcheckError as err:
+            raise c.spec.error(err.message, f"{key}.{err.key or 'release'}", err.hint,
+                               type(err)) from err
+
+
+# --- frequency responses -----------------------------------------------------------------
+
+
+def _cost_points(spec: Spec, rid: str) -> np.ndarray:
+    """The cost frequencies of every fit of response ``rid``: putting them on the
+    response's grid makes the fit see the estimate itself, not an interpolation."""
+    pts = [np.logspace(np.log10(f.range[0]), np.log10(f.range[1]),
+                       _convention(spec, fid).n_points)
+           for fid, f in spec.fits.items() if rid in f.response_ids]
+    return np.concatenate(pts) if pts else np.zeros(0)
+
+
+def _grid(c: _Campaign, rid: str, band: tuple[float, float] | None) -> np.ndarray:
+    g = c.spec.omega_for(rid)
+    lo, hi = g.min, g.max
+    if band is not None:
+        lo, hi = max(lo, band[0]), min(hi, band[1])
+    if not lo < hi:
+        raise c.spec.error(f"the frequency grid {g.min:g}-{g.max:g} rad/s lies outside what the "
+                           f"data support ({band[0]:.3g}-{band[1]:.3g} rad/s)" if band else
+                           "empty frequency grid", f"responses.{rid}.omega")
+    n = int(np.ceil(g.points_per_decade * np.log10(hi / lo))) + 1
+    grid = freqresp.log_grid(lo, hi, max(n, 2))
+    extra = _cost_points(c.spec, rid)
+    extra = extra[(extra >= lo) & (extra <= hi)]
+    if extra.size == 0:
+        return grid
+    # a grid point within 0.1 % of a cost point gives way to it
+    dist = np.min(np.abs(np.log(grid[:, None] / extra[None, :])), axis=1)
+    return np.unique(np.concatenate([grid[dist > 1e-3], extra]))
+
+
+def _identify_responses(c: _Campaign) -> None:
+    spec = c.spec
+    for rid, r in spec.responses.items():
+        key = f"responses.{rid}"
+        if r.dataset in c.models:
+            c.responses[rid] = freqresp.model_response(
+                c.models[r.dataset], _grid(c, rid, None), name=rid,
+                input=r.input or "input", output=r.output or "output")
+            continue
+        h = c.histories[r.dataset]
+        if r.input is None or r.output is None:
+            raise spec.error("a response of time histories names its input and output channels",
+                             f"{key}.{'input' if r.input is None else 'output'}")
+        longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
+        try:
+            band = freqresp.default_band(h.sample_rate_hz, h.duration_s, longest)
+            c.responses[rid] = freqresp.identify(
+                h, r.input, r.output, omega=_grid(c, rid, band), windows_s=r.windows,
+                overlap=r.overlap, name=rid)
+        except FqcheckError as err:
+            if err.file is not None and err.line is not None:
+                raise
+            raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
+                             type(err)) from err
+
+
+def _quality_findings(c: _Campaign) -> None:
+    ranges: dict[str, tuple[float, float]] = {}
+    for fid, f in c.spec.fits.items():
+        for rid in f.response_ids:
+            lo, hi = f.range
+            old = ranges.get(rid)
+            ranges[rid] = (min(lo, old[0]), max(hi, old[1])) if old else (lo, hi)
+        del fid
+    for rid, r in c.spec.responses.items():
+        h = c.histories.get(r.dataset)
+        if h is None:
+            continue
+        c.findings.extend(freqresp.findings(
+            h, c.responses[rid], fit_range=ranges.get(rid),
+            coherence_threshold=c.spec.coherence_threshold_for(rid)))
+
+
+# --- LOES fits ---------------------------------------------------------------------------
+
+
+def _convention(spec: Spec, fit_id: str | None) -> loes.CostConvention:
+    cost = spec.cost_for(fit_id) if fit_id is not None else spec.settings.cost
+    overrides = {k: v for k, v in cost.model_dump().items() if k != "convention" and v is not None}
+    return loes.convention(cost.convention, **overrides)
+
+
+def _resolve_fixed(c: _Campaign, fid: str) -> dict[str, float]:
+    out: dict[str, float] = {}
+    for name, v in c.spec.fits[fid].fixed.items():
+        if not isinstance(v, str):
+            out[name] = float(v)
+            continue
+        section, ref_id, field_name = v.split(".", 2)
+        key = f"fits.{fid}.fixed.{name}"
+        if section == "phugoid":
+            attr = PHUGOID_FIELDS.get(field_name)
+            if attr is None:
+                raise c.spec.error(f"a phugoid result has no {field_name!r}", key,
+                                   "use phugoid.<id>.omega or phugoid.<id>.zeta")
+            ph = c.phugoids[ref_id]
+            if not ph.converged:
+                raise c.spec.error(f"phugoid {ref_id!r} did not converge ({ph.message}); its "
+                                   f"{field_name} cannot be fixed", key)
+            out[name] = float(getattr(ph, attr))
+        else:
+            ref = c.fits[ref_id]
+            if not ref.converged:
+                raise c.spec.error(f"fit {ref_id!r} did not converge; its {field_name} cannot "
+                                   "be fixed", key)
+            out[name] = ref.params[field_name].value
+    return out
+
+
+def _form_of(form: str | list[str] | CustomForm, fid: str) -> str | loes.Form | list[str]:
+    if isinstance(form, CustomForm):
+        return loes.custom_form(fid, form.model_dump())
+    return form
+
+
+def _fit_all(c: _Campaign) -> None:
+    spec = c.spec
+    for fid in spec.fit_order:
+        f = spec.fits[fid]
+        key = f"fits.{fid}"
+        try:
+            c.fits[fid] = loes.fit(
+                [c.responses[rid] for rid in f.response_ids], _form_of(f.form, fid),
+                (f.range[0], f.range[1]), fixed=_resolve_fixed(c, fid), bounds=dict(f.bounds),
+                initial=dict(f.initial), convention=_convention(spec, fid),
+                coherence_threshold=max(spec.coherence_threshold_for(r) for r in f.response_ids),
+                name=fid, labels=list(f.response_ids))
+        except FqcheckError as err:
+            if err.file is not None and err.line is not None:
+                raise
+            raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
+                             type(err)) from err
+
+
+# --- criteria ----------------------------------------------------------------------------
+
+
+def _boundaries(spec: Spec, chosen: str | Mapping[str, object] | None, key: str) -> BoundarySet:
+    chosen = spec.settings.boundaries if chosen is None else chosen
+    try:
+        if isinstance(chosen, str):
+            names = list(DEFAULT_SETS) + ([chosen] if chosen not in DEFAULT_SETS else [])
+            return load_boundaries(names)
+        return load_boundaries(DEFAULT_SETS, overrides=chosen)
+    except FqcheckError as err:
+        raise spec.error(err.message, key, err.hint, type(err)) from err
+
+
+def _condition_number(cond: Mapping[str, object], name: str) -> float | None:
+    v = cond.get(name)
+    return float(v) if isinstance(v, int | float) and not isinstance(v, bool) else None
+
+
+def _check(c: _Campaign, index: int) -> criteria.Verdict:
+    spec = c.spec
+    chk = spec.checks[index]
+    key = f"checks[{index}]"
+    try:
+        opts = Options.from_mapping({
+            "category": chk.category or spec.settings.category,
+            "aircraft_class": chk.aircraft_class or spec.settings.aircraft_class,
+            "required_level": chk.required_level or spec.settings.required_level,
+            "coherence_threshold": spec.settings.coherence_threshold,
+            **chk.options,
+        })
+    except FqcheckError as err:
+        raise spec.error(err.message, f"{key}.options.{err.key}" if err.key else key,
+                         err.hint) from err
+    bset = _boundaries(spec, chk.boundaries, f"{key}.boundaries")
+    fit = c.fits.get(chk.fit) if chk.fit else None
+    rid = fit.responses[0] if fit is not None else str(chk.response)
+    fr = c.responses[rid]
+    dataset = spec.responses[rid].dataset
+    cond = spec.datasets[dataset].condition
+    params = ({n: (p.value, p.stderr) for n, p in fit.params.items()} if fit is not None else {})
+    mismatch = None
+    if fit is not None and chk.criterion == "muad" and fit.converged:
+        w, dg, dp = loes.mismatch(fit, fr, 0)
+        mismatch = Mismatch(w, dg, dp)
+    output = "theta" if (spec.responses[rid].output or "").lower().startswith("theta") else "q"
+    n_alpha = _condition_number(cond, "n_alpha")
+    inputs = CriterionInputs(
+        params=params,
+        response=FrequencyData(fr.omega, fr.H, fr.coherence, output=output),
+        V_tas_mps=_condition_number(cond, "V_tas_mps"),
+        n_alpha=n_alpha,
+        mismatch=mismatch,
+        subject=chk.subject,
+        subject_kind="fit" if chk.fit else "response",
+        label=str(cond.get("config", dataset)),
+    )
+    if fit is not None and not fit.converged:
+        return criteria.Verdict(chk.id, chk.criterion, chk.subject, "fit", {}, passed=False,
+                                evaluated=False,
+                                reason=f"fit {fit.name!r} did not converge: {fit.message}")
+    return evaluate_criterion(chk.criterion, inputs, opts, bset, chk.id)
+
+
+# --- comparisons -------------------------------------------------------------------------
+
+
+def _side(c: _Campaign, ref: str) -> Side:
+    if ref in c.fits:
+        fit = c.fits[ref]
+        return Side(ref, c.responses[fit.responses[0]], fit)
+    return Side(ref, c.responses[ref])
+
+
+def _compare(c: _Campaign, index: int) -> compare.Comparison:
+    spec = c.spec
+    cmp = spec.comparisons[index]
+    key = f"comparisons[{index}]"
+    try:
+        tol = Tolerances.from_mapping(cmp.tolerances, spec.settings.coherence_threshold)
+    except (TypeError, ValueError) as exc:
+        known = ", ".join(Tolerances.__dataclass_fields__)
+        raise SpecError(f"bad tolerances ({exc})", file=spec.path,
+                        line=spec.nearest_line(f"{key}.tolerances"), key=f"{key}.tolerances",
+                        hint=f"known tolerances: {known}") from None
+    return compare.compare(
+        id=cmp.id, kind=cmp.kind, baseline=_side(c, cmp.baseline),
+        candidate=_side(c, cmp.candidate), spread=[_side(c, s) for s in cmp.spread or ()],
+        tolerances=tol)
