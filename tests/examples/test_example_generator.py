@@ -202,3 +202,22 @@ def test_truth_file_tf_product_is_end_to_end():
     feel = truth["feel"]
     lag = 2 * feel["zeta"] / feel["omega"]
     assert e["tau_s"] == pytest.approx(air["tau_s"] + feel["delay_s"] + lag, abs=0.02)
+
+
+def test_certification_truth_is_consistent_and_levels_differ():
+    with open(EXAMPLES / "717_certification" / "truth.yaml", encoding="utf-8") as f:
+        recs = yaml.safe_load(f)["records"]
+    assert set(recs) == {"climb", "cruise", "approach", "landing"}
+    levels = {}
+    for name, r in recs.items():
+        a = r["airframe"]
+        V = r["condition"]["V_tas_mps"]
+        n_alpha = V / 9.80665 * a["inv_T_theta2"]
+        assert a["n_alpha_g_per_rad"] == pytest.approx(n_alpha, rel=1e-8)
+        assert a["CAP"] == pytest.approx(a["omega_sp"] ** 2 / n_alpha, rel=1e-8)
+        assert "V_tas" in r["columns"]
+        levels[name] = r["expected_levels"]
+    assert levels["cruise"]["zeta_sp"] == 2 and recs["cruise"]["airframe"]["zeta_sp"] < 0.30
+    assert levels["landing"]["equivalent_delay"] == 2
+    assert recs["landing"]["airframe"]["tau_s"] > 0.10
+    assert levels["climb"] == {"category": "B", "CAP": 1, "zeta_sp": 1, "equivalent_delay": 1}
