@@ -21,6 +21,7 @@ entries carry ``set = "spec"``.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -177,6 +178,7 @@ def available_sets() -> tuple[str, ...]:
     return tuple(sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml")))
 
 
+@functools.lru_cache(maxsize=32)
 def _load_one(name: str) -> BoundarySet:
     if name not in available_sets():
         raise SpecError(
