@@ -6,7 +6,8 @@ Codes (``Finding.code``) and rules:
   (seed Eq. 1, after Tischler: T_rec >= 5 periods of the lowest frequency); a warning
   when the fit range (or the grid) starts below it.
 * ``input_content``: bands where the input autospectrum is more than ``content_db``
-  (default 20 dB) below its peak within the band of interest.
+  (default 20 dB) below its peak within the band of interest (at least two adjacent
+  grid points: a single point is the sweep's spectral ripple).
 * ``coherence``: bands where the coherence is below ``coherence_threshold`` (0.6).
 * ``sample_rate``: the highest frequency of interest against omega_N / 5
   (omega_N = pi * sample rate); fqcheck's rule of thumb, i.e. sampling at least ten
@@ -14,8 +15,9 @@ Codes (``Finding.code``) and rules:
   effects on the phase stay small (cf. Tischler & Remple, 2nd ed., Ch. 5).
 * ``clipping``: flat runs at a channel's extreme value (at least 0.2 s in total of runs
   of >= max(3 samples, 0.1 s) within 1e-6 of the range of the extreme).
-* ``trim_drift``: per segment, the mean of the last 5 s (or 10 %) minus the mean of the
-  first 5 s, against the sweep amplitude sqrt(2) * std; a warning above 20 %.
+* ``trim_drift``: per segment, the mean of the last 1 s (the trim after the sweep) minus
+  the mean of the first 1 s (the trim before it), at most 10 % of the segment each,
+  against the sweep amplitude sqrt(2) * std; a warning above 20 %.
 """
 
 from __future__ import annotations
@@ -139,6 +141,8 @@ def findings(
         with np.errstate(divide="ignore"):
             level = 10.0 * np.log10(guu / guu.max())
         weak = level < -content_db
+        # an isolated grid point is spectral ripple of the sweep, not a missing band
+        weak = weak & (np.roll(weak, 1) | np.roll(weak, -1))
         if weak.any():
             out.append(
                 Finding(
@@ -182,7 +186,7 @@ def findings(
         unit_text = f" {history.units(ch)}" if history.units(ch) else ""
         for k, (a, b) in enumerate(history.segments, start=1):
             seg = x[a:b]
-            n_edge = max(2, min(int(5.0 * fs), (b - a) // 10))
+            n_edge = max(2, min(int(1.0 * fs), (b - a) // 10))
             amp = np.sqrt(2.0) * float(np.std(seg))
             if amp == 0.0:
                 continue

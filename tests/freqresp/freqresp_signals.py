@@ -15,7 +15,7 @@ def random_input(n: int, fs: float, corner_hz: float, seed: int) -> np.ndarray:
 
 def sweep(duration_s: float, fs: float, omega_lo: float, omega_hi: float) -> np.ndarray:
     """Exponential sine sweep from omega_lo to omega_hi rad/s (Tischler-style, no jitter)."""
-    t = np.arange(int(round(duration_s * fs))) / fs
+    t = np.arange(round(duration_s * fs)) / fs
     k = np.log(omega_hi / omega_lo) / duration_s
     phase = omega_lo * (np.exp(k * t) - 1.0) / k
     return np.asarray(np.sin(phase))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from freqresp_signals import random_input
 from scipy import signal
 
 from fqcheck.errors import DataError
@@ -15,8 +16,6 @@ from fqcheck.freqresp.spectra import (
     taper_window,
     window_starts,
 )
-
-from freqresp_signals import random_input
 
 
 def test_direct_dft_and_czt_on_fft_bins_equal_numpy_fft() -> None:
@@ -61,7 +60,7 @@ def test_windows_stay_inside_segments_and_cover_them() -> None:
     for s in starts:
         assert any(a <= s and s + 250 <= b for a, b in segs)
     assert min(starts) == 0 and 1000 - 250 in starts and 1700 - 250 in starts
-    assert not any(1700 <= s for s in starts)  # the 50-sample segment gives no window
+    assert not any(s >= 1700 for s in starts)  # the 50-sample segment gives no window
 
 
 def test_join_of_segments_is_not_straddled() -> None:
@@ -90,9 +89,7 @@ def test_band_correlation_of_hann_neighbours() -> None:
     # adjacent Hann frequencies: |rho| = 2/3, next 1/6 -> m^2 / (m + 2(m-1) 4/9 + 2(m-2)/36)
     w = taper_window(2000, "hann")
     assert band_correlation_factor(w, 1) == 1.0
-    assert band_correlation_factor(w, 3) == pytest.approx(
-        9 / (3 + 4 * 4 / 9 + 2 / 36), rel=1e-3
-    )
+    assert band_correlation_factor(w, 3) == pytest.approx(9 / (3 + 4 * 4 / 9 + 2 / 36), rel=1e-3)
 
 
 def test_bad_arguments_raise_data_errors_naming_the_key() -> None:
