@@ -985,6 +985,394 @@ equivalent delay, and theta/col_force for bandwidth and phase delay.
 """
 
 
+# --------------------------------------------------------------------------- SIMONA and TIFS
+
+
+@dataclass(frozen=True)
+class ColumnRecord:
+    """Piloted sweeps of a control column alone (simulator cockpit, no aircraft response)."""
+
+    name: str
+    seed: int
+    feel: FeelSystem
+    timeline: tuple[Event, ...]
+    sensors: dict[str, Sensor]
+    sample_hz: int = 50
+    remnant_lb: float = 0.25
+    remnant_omega: float = 12.0
+
+
+def build_column(rec: ColumnRecord) -> Built:
+    rng = np.random.default_rng(rec.seed)
+    time_s, force, events = render_timeline(rec.timeline, rng)
+    force = force + lowpass_noise(rng, len(time_s), rec.remnant_lb, rec.remnant_omega)
+    clean = {"col_force": force, "col_pos": simulate_tf(rec.feel.model(), time_s, force)}
+    step = INTERNAL_HZ // rec.sample_hz
+    cols = {"time": time_s[::step]}
+    cols.update({n: measure(clean[n], s, rng, step) for n, s in rec.sensors.items()})
+    fm = rec.feel.model()
+    truth = {"seed": rec.seed, "sample_hz": rec.sample_hz,
+             "feel": {"static_gain_in_per_lb": rec.feel.static_gain_in_per_lb,
+                      "eq6_K": rec.feel.eq6_K, "omega": rec.feel.omega, "zeta": rec.feel.zeta,
+                      "delay_s": rec.feel.delay_s},
+             "pilot_remnant": {"sd_lb": rec.remnant_lb, "omega": rec.remnant_omega},
+             "sensors": _sensor_truth(rec.sensors), "events": events,
+             "transfer_functions": {"col_pos/col_force": tf_dict(fm.num, fm.den, fm.delay_s)}}
+    return Built(cols, events, truth, clean)
+
+
+def _sensor_truth(sensors: dict[str, Sensor]) -> dict[str, object]:
+    return {n: {"noise_sd": s.noise_sd, "lsb": s.lsb, "delay_s": s.delay_s, "offset": s.offset}
+            for n, s in sensors.items()}
+
+
+@dataclass(frozen=True)
+class MotionRecord:
+    """Computer-generated sweeps of a motion platform: q_platform/q_command.
+
+    q_command: an exponential sine sweep omega0 -> omega1 over ``sweep_s``
+    (repeated ``repeats`` times, ``gap_s`` apart), amplitude A min(1, omega/0.5)
+    deg/s (bounded attitude), 2 s cosine tapers. Platform: pure delay times a
+    well-damped second order far above the band (its lag is a small part of the
+    equivalent delay).
+    """
+
+    name: str
+    seed: int
+    omega0: float
+    omega1: float
+    sweep_s: float
+    repeats: int
+    gap_s: float
+    amplitude_deg_s: float
+    delay_s: float
+    omega_platform: float
+    zeta_platform: float
+    sensors: dict[str, Sensor]
+    sample_hz: int = 50
+
+    def platform(self) -> TransferFunctionModel:
+        w = self.omega_platform
+        return TransferFunctionModel((w * w,), (1.0, 2 * self.zeta_platform * w, w * w),
+                                     self.delay_s)
+
+
+def computer_sweep(r: MotionRecord, time_s: np.ndarray, t0: float) -> np.ndarray:
+    """Exponential sweep: omega(t) = omega0 (omega1/omega0)^(t/T), exactly repeatable."""
+    T = r.sweep_s
+    tau = time_s - t0
+    inside = (tau >= 0) & (tau <= T)
+    k = math.log(r.omega1 / r.omega0)
+    phase = r.omega0 * T / k * (np.exp(k * tau / T) - 1.0)
+    omega = r.omega0 * np.exp(k * tau / T)
+    taper = np.clip(np.minimum(tau, T - tau) / 2.0, 0.0, 1.0)
+    taper = 0.5 - 0.5 * np.cos(math.pi * taper)
+    y = r.amplitude_deg_s * np.minimum(1.0, omega / 0.5) * taper * np.sin(phase)
+    return np.where(inside, y, 0.0)
+
+
+def build_motion(r: MotionRecord) -> Built:
+    rng = np.random.default_rng(r.seed)
+    total = 5.0 + r.repeats * r.sweep_s + (r.repeats - 1) * r.gap_s + 5.0
+    time_s = np.arange(round(total * INTERNAL_HZ) + 1) / INTERNAL_HZ
+    cmd = np.zeros_like(time_s)
+    events = []
+    for i in range(r.repeats):
+        t0 = 5.0 + i * (r.sweep_s + r.gap_s)
+        cmd += computer_sweep(r, time_s, t0)
+        events.append({"event": f"sweep_{i + 1}", "start_s": t0, "end_s": t0 + r.sweep_s,
+                       "omega_min": r.omega0, "omega_max": r.omega1})
+    pm = r.platform()
+    clean = {"q_command": cmd, "q_platform": simulate_tf(pm, time_s, cmd)}
+    step = INTERNAL_HZ // r.sample_hz
+    cols = {"time": time_s[::step]}
+    cols.update({n: measure(clean[n], s, rng, step) for n, s in r.sensors.items()})
+    eq = equivalent_fit(pm.evaluate, lambda w, x: np.exp(-x[0] * 1j * w), [0.01], (0.3, 10.0),
+                        ["tau_s"])
+    truth = {"seed": r.seed, "sample_hz": r.sample_hz,
+             "command": {"kind": "exponential sine sweep (computer generated)",
+                         "omega0": r.omega0, "omega1": r.omega1, "sweep_s": r.sweep_s,
+                         "amplitude_deg_s": r.amplitude_deg_s,
+                         "amplitude_law": "A min(1, omega/0.5), 2 s cosine tapers"},
+             "platform": {"delay_s": r.delay_s, "omega": r.omega_platform,
+                          "zeta": r.zeta_platform},
+             "equivalent_delay": {**eq, "convention": "first over first with pole and zero "
+                                  "fixed at 100 rad/s (= 1), gain 1, only the delay free; seed "
+                                  "Eq. 3 cost, 20 log points, 0.3-10 rad/s"},
+             "sensors": _sensor_truth(r.sensors), "events": events,
+             "transfer_functions": {"q_platform/q_command": tf_dict(pm.num, pm.den,
+                                                                    pm.delay_s)}}
+    return Built(cols, events, truth, clean)
+
+
+def records_simona() -> list[object]:
+    col_plan = SweepPlan(omega_end=38.0, top_cycles=8, amp_low=2.0, amp_mid=6.0, amp_high=10.0)
+    return [
+        ColumnRecord("column_sweeps", 5100,
+                     FeelSystem(static_gain_in_per_lb=0.080, omega=20.4, zeta=0.41),
+                     (Trim(4.0), Sweep(col_plan, "sweep_1"), Trim(10.0), Sweep(col_plan, "sweep_2"),
+                      Trim(4.0)),
+                     {"col_force": Sensor(0.05, 0.01), "col_pos": Sensor(0.002, 0.001)}),
+        MotionRecord("motion_pitch", 5101, omega0=0.1, omega1=12.0, sweep_s=240.0, repeats=2,
+                     gap_s=10.0, amplitude_deg_s=2.0, delay_s=0.008, omega_platform=350.0,
+                     zeta_platform=0.7,
+                     sensors={"q_command": Sensor(0.0, 0.0001),
+                              "q_platform": Sensor(0.02, 0.001)}),
+    ]
+
+
+def simona_tables(recs: list[object], built: list[Built]) -> str:
+    col, mot = recs
+    bc, bm = built
+    assert isinstance(col, ColumnRecord) and isinstance(mot, MotionRecord)
+    eq = bm.truth["equivalent_delay"]
+    assert isinstance(eq, dict)
+    parts = ["## Files and columns\n",
+             md_table(("file", "columns (units)", "sample Hz", "length s", "seed"),
+                      [["`column_sweeps.csv`", "time (s), col_force (lb), col_pos (in)", 50,
+                        f"{bc.columns['time'][-1]:.2f}", col.seed],
+                       ["`motion_pitch.csv`", "time (s), q_command (deg/s), q_platform (deg/s)",
+                        50, f"{bm.columns['time'][-1]:.2f}", mot.seed]]), "",
+             "## Segments (seconds)\n",
+             md_table(("file", "event", "start s", "end s", "content"),
+                      segments_rows(col.name, bc) + segments_rows(mot.name, bm)), "",
+             "## Truth: control column (piloted sweeps)\n",
+             "col_pos/col_force = K_s w^2 e^(-T s)/(s^2 + 2 zeta w s + w^2), exactly seed Eq. 6 "
+             "(K = K_s w^2): a correct fit over 0.3-30 rad/s returns these values; its cost comes "
+             "only from estimation error (the seed reports 0.6 on real data).\n",
+             md_table(("K_s in/lb", "Eq. 6 K", "omega rad/s", "zeta", "T s"),
+                      [[col.feel.static_gain_in_per_lb, col.feel.eq6_K, col.feel.omega,
+                        col.feel.zeta, col.feel.delay_s]]), "",
+             "## Truth: motion system (computer-generated sweeps)\n",
+             "q_platform/q_command = e^(-T s) w^2/(s^2 + 2 zeta w s + w^2): negligible dynamics "
+             "below 10 rad/s (gain within 0.01 dB); the second order adds about 2 zeta/w = "
+             f"{2 * mot.zeta_platform / mot.omega_platform:.4f} s of lag. Equivalent delay "
+             "(seed form: first over first, pole and zero fixed at 100 rad/s, only the delay "
+             "free, 0.3-10 rad/s):\n",
+             md_table(("T s", "omega rad/s", "zeta", "equivalent delay s", "cost"),
+                      [[mot.delay_s, mot.omega_platform, mot.zeta_platform, eq["tau_s"],
+                        eq["cost"]]]), "",
+             "## Sensors (noise sd / quantisation step / delay s)\n",
+             md_table(("file", "channel", "noise", "lsb", "delay s"),
+                      [[f"`{r.name}.csv`", n, s.noise_sd, s.lsb, s.delay_s]
+                       for r in (col, mot) for n, s in r.sensors.items()]), ""]
+    return "\n".join(parts)
+
+
+INTRO_SIMONA = """
+TU Delft SIMONA Research Simulator (seed: "Identification of Feel System
+Dynamics" and "Identification of Motion System Time Delays").
+
+- `column_sweeps.csv`: two piloted sweeps of the control column (the pilot of
+  the other campaigns, sweeping 0.37 to 38 rad/s nominal with extra cycles at
+  the top). Truth: the seed's identified column, omega 20.4 rad/s, zeta 0.41,
+  as an exact Eq. 6 (seed cost 0.6).
+- `motion_pitch.csv`: computer-generated pitch-rate commands (this one IS a
+  signal generator, as in the seed: clean and repeatable), two identical
+  exponential sweeps 0.1 to 12 rad/s of 240 s each, and the platform's measured
+  pitch rate. Truth: an equivalent delay of about 0.012 s (seed: 0.012 s, cost
+  0.5) from a pure 8 ms delay plus a 350 rad/s platform lag.
+"""
+
+
+def records_tifs() -> list[object]:
+    return [TifsRecord("glt_sweeps", 3100)]
+
+
+@dataclass(frozen=True)
+class TifsRecord:
+    """GLT model computer and TIFS response, piloted sweeps of the evaluation column.
+
+    q_model = GLT_impl(s) col_pos, recorded ``async_s`` late (data asynchronisation);
+    q_tifs = M(s) q_model_true + residual turbulence + noise, with the model-following
+    dynamics M(s) = (1 + T_lead s)/(1 + T_lag s) w_a^2/(s^2 + 2 z_a w_a s + w_a^2).
+    """
+
+    name: str
+    seed: int
+    design: tuple[float, float, float] = (1.225, 0.70, 0.125)  # omega_sp, zeta_sp, tau
+    implemented: tuple[float, float, float] = (1.220, 0.71, 0.125)
+    K_q: float = 3.75  # (deg/s)/in
+    omega_ph: float = 0.10
+    zeta_ph: float = 0.08
+    inv_T_theta1: float = 0.04
+    inv_T_theta2: float = 0.60
+    async_s: float = 0.025
+    T_lead: float = 0.265
+    T_lag: float = 0.0587
+    omega_a: float = 11.35
+    zeta_a: float = 1.074
+    V_tas_mps: float = 80.0
+    sigma_w_mps: float = 0.5
+    feel: FeelSystem = FeelSystem(static_gain_in_per_lb=0.12, omega=16.0, zeta=0.6)
+    sample_hz: int = 50
+
+    def glt(self, which: str) -> TransferFunctionModel:
+        w, z, tau = self.design if which == "design" else self.implemented
+        num = self.K_q * np.polymul([1.0, 0.0], np.polymul([1.0, self.inv_T_theta1],
+                                                             [1.0, self.inv_T_theta2]))
+        den = np.polymul([1.0, 2 * self.zeta_ph * self.omega_ph, self.omega_ph**2],
+                         [1.0, 2 * z * w, w * w])
+        return TransferFunctionModel(tuple(num), tuple(den), tau)
+
+    def following(self) -> TransferFunctionModel:
+        wa = self.omega_a
+        num = np.polymul([self.T_lead, 1.0], [wa * wa])
+        den = np.polymul([self.T_lag, 1.0], [1.0, 2 * self.zeta_a * wa, wa * wa])
+        return TransferFunctionModel(tuple(num), tuple(den), 0.0)
+
+
+def _compose(a: TransferFunctionModel, b: TransferFunctionModel) -> TransferFunctionModel:
+    return TransferFunctionModel(tuple(np.polymul(a.num, b.num)), tuple(np.polymul(a.den, b.den)),
+                                 a.delay_s + b.delay_s)
+
+
+def muad_upper_gain_db(w: np.ndarray) -> np.ndarray:
+    """MUAD upper gain envelope (MIL-STD-1797A), dB."""
+    s = 1j * w
+    return 20 * np.log10(np.abs((3.16 * s**2 + 31.61 * s + 22.79) / (s**2 + 27.14 * s + 1.84)))
+
+
+def build_tifs(r: TifsRecord) -> Built:
+    rng = np.random.default_rng(r.seed)
+    plan = SweepPlan(omega_end=12.0, top_cycles=4, amp_low=2.0, amp_mid=6.0, amp_high=8.0)
+    timeline = (Trim(4.0), Sweep(plan, "sweep_1"), Trim(12.0), Sweep(plan, "sweep_2"), Trim(6.0))
+    time_s, force, events = render_timeline(timeline, rng)
+    force = force + lowpass_noise(rng, len(time_s), 0.2, 12.0)
+    col = simulate_tf(r.feel.model(), time_s, force)
+    q_model = simulate_tf(r.glt("implemented"), time_s, col)
+    q_follow = simulate_tf(r.following(), time_s, q_model)
+    # residual turbulence: Dryden w_g/V through q/alpha_g = M_a s/(s^2 + 2 0.7 1.3 s + 1.3^2)
+    dr = dryden_w(r.sigma_w_mps, 533.4, r.V_tas_mps)
+    white = rng.standard_normal(len(time_s)) * math.sqrt(INTERNAL_HZ)
+    _, wg, _ = signal.lsim(dr, white, time_s)
+    gust_tf = TransferFunctionModel((-1.5 * DEG, 0.0), (1.0, 2 * 0.7 * 1.3, 1.3**2))
+    q_gust = simulate_tf(gust_tf, time_s, np.asarray(wg) / r.V_tas_mps)
+    clean = {"col_force": force, "col_pos": col, "q_model": q_model, "q_tifs": q_follow + q_gust}
+    sensors = {"col_force": Sensor(0.15, 0.05), "col_pos": Sensor(0.004, 0.002),
+               "q_model": Sensor(0.0, 0.001, delay_s=r.async_s), "q_tifs": Sensor(0.06, 0.01)}
+    step = INTERNAL_HZ // r.sample_hz
+    cols = {"time": time_s[::step]}
+    cols.update({n: measure(clean[n], s, rng, step) for n, s in sensors.items()})
+
+    fixed = (r.omega_ph, r.zeta_ph, r.inv_T_theta1, r.inv_T_theta2)
+
+    def free(w: np.ndarray, x: np.ndarray) -> np.ndarray:
+        return eq4_response(w, x[0], fixed[0], fixed[1], x[1], x[2], fixed[2], fixed[3], x[3])
+
+    names = ["K_q", "omega_sp", "zeta_sp", "tau_s"]
+    model_rec = TransferFunctionModel(r.glt("implemented").num, r.glt("implemented").den,
+                                      r.implemented[2] + r.async_s)
+    tifs_tf = _compose(r.glt("implemented"), r.following())
+    eq_model = equivalent_fit(model_rec.evaluate, free, [r.K_q, 1.2, 0.7, 0.15], (0.1, 10.0),
+                              names)
+    eq_tifs = equivalent_fit(tifs_tf.evaluate, free, [r.K_q, 1.3, 0.8, 0.2], (0.1, 10.0), names)
+    w = np.linspace(0.1, 10.0, 2000)
+    m_db = 20 * np.log10(np.abs(r.following().evaluate(w)))
+    over = w[m_db > muad_upper_gain_db(w)]
+    d, im = r.glt("design"), r.glt("implemented")
+    truth = {
+        "seed": r.seed, "sample_hz": r.sample_hz,
+        "condition": {"config": "GLT, approach", "V_tas_mps": r.V_tas_mps},
+        "feel": {"static_gain_in_per_lb": r.feel.static_gain_in_per_lb, "eq6_K": r.feel.eq6_K,
+                 "omega": r.feel.omega, "zeta": r.feel.zeta, "delay_s": r.feel.delay_s},
+        "design": {"K_q": r.K_q, "omega_ph": r.omega_ph, "zeta_ph": r.zeta_ph,
+                   "inv_T_theta1": r.inv_T_theta1, "inv_T_theta2": r.inv_T_theta2,
+                   "omega_sp": r.design[0], "zeta_sp": r.design[1], "tau_s": r.design[2]},
+        "model_computer": {"omega_sp": r.implemented[0], "zeta_sp": r.implemented[1],
+                           "tau_s": r.implemented[2], "recording_async_s": r.async_s,
+                           "note": "implemented short period differs slightly from the design; "
+                                   "the q_model channel is recorded 0.025 s late"},
+        "q_model_equivalent": {**eq_model, "expected_seed": [1.220, 0.71, 0.150, 2]},
+        "q_tifs_equivalent": {**eq_tifs, "expected_seed": [1.360, 0.81, 0.200, 14]},
+        "fit_convention": "Eq. 4, phugoid and both zeros fixed at the design, K, omega_sp, "
+                          "zeta_sp, tau free; seed Eq. 3 cost on the exact response, 0.1-10 rad/s",
+        "model_following": {"T_lead_s": r.T_lead, "T_lag_s": r.T_lag, "omega_a": r.omega_a,
+                            "zeta_a": r.zeta_a,
+                            "gain_db_at": {str(x): float(20 * np.log10(abs(
+                                r.following().evaluate(np.array([x]))[0])))
+                                for x in (1.0, 2.5, 3.5, 5.0, 6.0, 10.0)},
+                            "above_muad_upper_gain_rad_s": [float(over.min()), float(over.max())]},
+        "turbulence": {"sigma_w_mps": r.sigma_w_mps, "L_w_m": 533.4,
+                       "q_per_alpha_g": "M_a s/(s^2 + 1.82 s + 1.69), M_a = -1.5 1/s^2"},
+        "sensors": _sensor_truth(sensors), "events": events,
+        "transfer_functions": {
+            "col_pos/col_force": tf_dict(r.feel.model().num, r.feel.model().den, 0.0),
+            "q_design/col_pos": tf_dict(d.num, d.den, d.delay_s),
+            "q_model/col_pos (as recorded)": tf_dict(model_rec.num, model_rec.den,
+                                                     model_rec.delay_s),
+            "q_model/col_pos (model computer)": tf_dict(im.num, im.den, im.delay_s),
+            "q_tifs/q_model (model computer)": tf_dict(r.following().num, r.following().den, 0.0),
+            "q_tifs/col_pos": tf_dict(tifs_tf.num, tifs_tf.den, tifs_tf.delay_s)},
+    }
+    return Built(cols, events, truth, clean)
+
+
+def tifs_tables(recs: list[object], built: list[Built]) -> str:
+    r, b = recs[0], built[0]
+    assert isinstance(r, TifsRecord)
+    t = b.truth
+    em, et, mf = t["q_model_equivalent"], t["q_tifs_equivalent"], t["model_following"]
+    assert isinstance(em, dict) and isinstance(et, dict) and isinstance(mf, dict)
+    parts = ["## File and columns\n", columns_table(b), "",
+             f"`glt_sweeps.csv`: 50 Hz, {b.columns['time'][-1]:.2f} s, seed {r.seed}.\n",
+             "## Segments (seconds)\n",
+             md_table(("file", "event", "start s", "end s", "content"),
+                      segments_rows(r.name, b)), "",
+             "## Truth\n",
+             "Eq. 4 with the design constants: K_q = "
+             f"{r.K_q} (deg/s)/in, omega_ph = {r.omega_ph}, zeta_ph = {r.zeta_ph}, 1/T_theta1 = "
+             f"{r.inv_T_theta1}, 1/T_theta2 = {r.inv_T_theta2} rad/s. Equivalent values: "
+             "phugoid and zeros fixed at the design, K, omega_sp, zeta_sp, tau free, seed Eq. 3 "
+             "on the exact responses, 0.1-10 rad/s.\n",
+             md_table(("dynamics", "omega_sp", "zeta_sp", "tau s", "cost", "seed Table 1"),
+                      [["design", r.design[0], r.design[1], r.design[2], "-",
+                        "1.225 / 0.7 / 0.125"],
+                       ["model computer", r.implemented[0], r.implemented[1], r.implemented[2],
+                        "-", "-"],
+                       ["q_model as recorded (+0.025 s async)", em["omega_sp"], em["zeta_sp"],
+                        em["tau_s"], em["cost"], "1.220 / 0.71 / 0.150, cost 2"],
+                       ["q_tifs", et["omega_sp"], et["zeta_sp"], et["tau_s"], et["cost"],
+                        "1.360 / 0.81 / 0.200, cost 14"]]), "",
+             "Model following q_tifs/q_model = (1 + T_lead s)/(1 + T_lag s) w_a^2/(s^2 + "
+             f"2 z_a w_a s + w_a^2) with T_lead = {r.T_lead} s, T_lag = {r.T_lag} s, "
+             f"w_a = {r.omega_a} rad/s, z_a = {r.zeta_a}: the TIFS lead. Its gain "
+             f"exceeds the MUAD upper gain envelope from {mf['above_muad_upper_gain_rad_s'][0]:.2f}"
+             f" to {mf['above_muad_upper_gain_rad_s'][1]:.2f} rad/s; gain (dB) at 1, 2.5, 3.5, "
+             "5, 6, 10 rad/s: "
+             + ", ".join(f"{v:.2f}" for v in mf["gain_db_at"].values()) + ". Compare the "
+             "error q_tifs/q_model computed from the data only after removing the 0.025 s "
+             "asynchronisation of q_model (else it adds 0.025 s of lead).\n",
+             "## Noise\n",
+             f"q_model: computed signal, quantised to 0.001 deg/s, no noise. q_tifs: residual "
+             f"turbulence (Dryden sigma_w {r.sigma_w_mps} m/s at {r.V_tas_mps} m/s through "
+             "M_a s/(s^2 + 1.82 s + 1.69), M_a = -1.5) and 0.06 deg/s sensor noise. Column: feel "
+             f"system omega {r.feel.omega}, zeta {r.feel.zeta}, {r.feel.static_gain_in_per_lb} "
+             "in/lb; force noise 0.15 lb, position noise 0.004 in.\n"]
+    return "\n".join(parts)
+
+
+INTRO_TIFS = """
+GLT experiment on the USAF/Calspan Total In-Flight Simulator (seed: "TIFS
+Experiments", Table 1, Figs. 2-4). The evaluation pilot sweeps the column;
+the model computer computes the Generic Large Transport's pitch rate, the
+TIFS follows it. Analyse q_model/col_pos and q_tifs/col_pos with Eq. 4,
+phugoid and zeros fixed at the design, omega_sp, zeta_sp and tau free; and
+the model-following error q_tifs/q_model against the MUAD envelopes.
+
+- Design: omega_sp 1.225 rad/s, zeta_sp 0.70, tau 0.125 s (seed Table 1);
+  phugoid and zeros are this example's design constants.
+- The model computer implements omega_sp 1.220, zeta_sp 0.71 (a small
+  implementation discrepancy) and its channel is recorded 0.025 s late (data
+  asynchronisation), so a correct analysis of q_model finds about
+  1.220 / 0.71 / 0.150 s, as the seed did.
+- The TIFS response includes model-following lead/lag and real air: its
+  equivalent system is about 1.36 / 0.81 / 0.200 s; the following error is
+  small to 2.5 rad/s and exceeds the MUAD upper gain limit from about 3 to 7
+  rad/s (seed: 3.5 to 6; exact band in the table below).
+"""
+
+
 # --------------------------------------------------------------------------- campaigns
 
 
@@ -1245,6 +1633,12 @@ def campaigns() -> dict[str, Campaign]:
         Campaign("717_certification", "Boeing 717 original certification sweeps (example data)",
                  INTRO_717_CERT, records_717_certification,
                  build_piloted, certification_tables),  # type: ignore[arg-type]
+        Campaign("simona", "TU Delft SIMONA: control column and motion system (example data)",
+                 INTRO_SIMONA, records_simona,
+                 lambda r: build_column(r) if isinstance(r, ColumnRecord)  # type: ignore[arg-type]
+                 else build_motion(r), simona_tables),  # type: ignore[arg-type]
+        Campaign("tifs_glt", "TIFS GLT model following (example data)", INTRO_TIFS, records_tifs,
+                 build_tifs, tifs_tables),  # type: ignore[arg-type]
     )}
 
 

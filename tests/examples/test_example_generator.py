@@ -221,3 +221,54 @@ def test_certification_truth_is_consistent_and_levels_differ():
     assert levels["landing"]["equivalent_delay"] == 2
     assert recs["landing"]["airframe"]["tau_s"] > 0.10
     assert levels["climb"] == {"category": "B", "CAP": 1, "zeta_sp": 1, "equivalent_delay": 1}
+
+
+def _records(campaign: str) -> dict:
+    with open(EXAMPLES / campaign / "truth.yaml", encoding="utf-8") as f:
+        return yaml.safe_load(f)["records"]
+
+
+def test_tifs_truth_reproduces_the_seed_table_1():
+    r = _records("tifs_glt")["glt_sweeps"]
+    m, t = r["q_model_equivalent"], r["q_tifs_equivalent"]
+    assert (m["omega_sp"], m["zeta_sp"], m["tau_s"]) == pytest.approx((1.220, 0.71, 0.150),
+                                                                       abs=1e-6)
+    assert t["omega_sp"] == pytest.approx(1.36, abs=0.015)
+    assert t["zeta_sp"] == pytest.approx(0.81, abs=0.015)
+    assert t["tau_s"] == pytest.approx(0.200, abs=0.003)
+    lo, hi = r["model_following"]["above_muad_upper_gain_rad_s"]
+    assert 2.5 < lo < 3.6 and 5.9 < hi < 8.0
+    # the following error is small below 2.5 rad/s: evaluate the exact M(s)
+    mf = _tf(r["transfer_functions"]["q_tifs/q_model (model computer)"])
+    w = np.linspace(0.1, 2.5, 25)
+    assert np.max(np.abs(20 * np.log10(np.abs(mf.evaluate(w))))) < 1.0
+    assert np.max(np.abs(np.degrees(np.angle(mf.evaluate(w))))) < 3.0
+
+
+def test_tifs_model_channel_is_recorded_late_by_the_documented_async():
+    d = np.genfromtxt(EXAMPLES / "tifs_glt" / "glt_sweeps.csv", delimiter=",", names=True)
+    r = _records("tifs_glt")["glt_sweeps"]
+    # the record starts and ends at trim: the whole-record DFT ratio needs no window
+    x = np.fft.rfft(d["col_pos"] - d["col_pos"][0])
+    y = np.fft.rfft(d["q_model"] - d["q_model"][0])
+    w = 2 * np.pi * np.fft.rfftfreq(len(d["time"]), 1 / 50.0)
+    im = _tf(r["transfer_functions"]["q_model/col_pos (model computer)"])
+    band = (w > 1.0) & (w < 8.0) & (np.abs(x) > 0.2 * np.median(np.abs(x[(w > 1) & (w < 8)])))
+    extra_phase = np.unwrap(np.angle(y[band] / x[band] / im.evaluate(w[band])))
+    slope = np.polyfit(w[band], extra_phase, 1)[0]
+    assert -slope == pytest.approx(0.025, abs=0.001)
+
+
+def test_simona_motion_delay_truth_and_data():
+    r = _records("simona")["motion_pitch"]
+    assert r["equivalent_delay"]["tau_s"] == pytest.approx(0.012, abs=3e-4)
+    pm = _tf(r["transfer_functions"]["q_platform/q_command"])
+    w = np.logspace(-1, 1, 30)
+    assert np.max(np.abs(20 * np.log10(np.abs(pm.evaluate(w))))) < 0.05  # negligible dynamics
+    d = np.genfromtxt(EXAMPLES / "simona" / "motion_pitch.csv", delimiter=",", names=True)
+    w, H, _ = _h1(d["q_command"], d["q_platform"], 50.0, 8192)
+    band = (w > 0.3) & (w < 10.0)
+    slope = np.polyfit(w[band], np.unwrap(np.angle(H[band])), 1)[0]
+    assert -slope == pytest.approx(r["equivalent_delay"]["tau_s"], abs=5e-4)
+    col = _records("simona")["column_sweeps"]["feel"]
+    assert (col["omega"], col["zeta"]) == (20.4, 0.41)
