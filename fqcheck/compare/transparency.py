@@ -27,6 +27,7 @@ from fqcheck.criteria.muad import muad_envelopes
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.loes.result import FitResult
 
+MUAD_BAND = (0.1, 10.0)  # rad/s, where the MUAD envelopes are defined (MIL-STD-1797A)
 MUAD_NOTE = (
     "The MUAD envelopes bound unnoticeable LOES mismatch; their use for differences "
     "between two data sets is not validated (seed)."
@@ -46,7 +47,9 @@ class Side:
 class Tolerances:
     """What the claim "no perceptible difference" allows; a spec may set each.
 
-    band: frequencies (rad/s) over which the MUAD and cost tests apply.
+    band: frequencies (rad/s) over which the MUAD and cost tests apply; None means
+        the MUAD band 0.1-10 rad/s narrowed to the fit ranges of the two sides (where
+        the analyst has said the data are good), or to 0.1-10 rad/s for bare responses.
     spread_fraction: the A-vs-B cost may be at most this fraction of the smallest
         cost between two flight conditions of the baseline (cost is a sum of
         squares, so 0.25 means half the RMS difference).
@@ -54,7 +57,7 @@ class Tolerances:
         baseline value fails the claim (None: parameter differences inform only).
     """
 
-    band: tuple[float, float] = (0.1, 10.0)
+    band: tuple[float, float] | None = None
     coherence_threshold: float = 0.6
     spread_fraction: float = 0.25
     param_rel: float | None = None
@@ -118,6 +121,14 @@ def _band_of(ratio_omega: np.ndarray, band: tuple[float, float]) -> tuple[float,
     return (lo, hi) if hi > lo * 1.5 else None
 
 
+def _default_band(baseline: Side, candidate: Side) -> tuple[float, float]:
+    lo, hi = MUAD_BAND
+    for side in (baseline, candidate):
+        if side.fit is not None:
+            lo, hi = max(lo, side.fit.range[0]), min(hi, side.fit.range[1])
+    return (lo, hi) if hi > lo else MUAD_BAND
+
+
 def compare(
     *,
     id: str,
@@ -134,17 +145,18 @@ def compare(
     the tests are the same, the wording of the reasons follows ``kind``.
     """
     tol = tolerances or Tolerances()
+    wanted = tol.band if tol.band is not None else _default_band(baseline, candidate)
     ratio = response_ratio(baseline.response, candidate.response,
-                           coherence_threshold=tol.coherence_threshold, band=tol.band)
+                           coherence_threshold=tol.coherence_threshold, band=wanted)
     reasons: list[str] = []
     ok = True
-    details: dict[str, object] = {"band": list(tol.band), "muad_note": MUAD_NOTE}
-    band = _band_of(ratio.omega, tol.band)
+    details: dict[str, object] = {"band": list(wanted), "muad_note": MUAD_NOTE}
+    band = _band_of(ratio.omega, wanted)
     if band is None:
         reasons.append(
             f"no common coherent band: {baseline.id} and {candidate.id} are not both coherent "
             f"(gamma^2 >= {tol.coherence_threshold:g}) over any useful part of "
-            f"{tol.band[0]:g}-{tol.band[1]:g} rad/s, so nothing can be claimed"
+            f"{wanted[0]:g}-{wanted[1]:g} rad/s, so nothing can be claimed"
         )
         return Comparison(id, kind, baseline.id, candidate.id, "fail", tuple(reasons),
                           ratio.omega, ratio.gain_db, ratio.phase_deg, None, (), details)
