@@ -272,3 +272,38 @@ def test_simona_motion_delay_truth_and_data():
     assert -slope == pytest.approx(r["equivalent_delay"]["tau_s"], abs=5e-4)
     col = _records("simona")["column_sweeps"]["feel"]
     assert (col["omega"], col["zeta"]) == (20.4, 0.41)
+
+
+def test_md11_pull_and_release_shows_the_true_phugoid():
+    from scipy import optimize
+
+    r = _records("md11_bare_airframe")["sweeps_and_phugoid"]
+    assert r["sample_hz"] == 10 and r["airframe"]["tau_s"] == 0.0
+    assert "col_pos" not in r["columns"] and "elevator" in r["columns"]
+    ev = next(e for e in r["events"] if e["event"] == "pull_release")
+    d = np.genfromtxt(EXAMPLES / "md11_bare_airframe" / "sweeps_and_phugoid.csv", delimiter=",",
+                      names=True)
+    m = (d["time"] > ev["release_s"] + 10.0) & (d["time"] < ev["end_s"])
+    t = d["time"][m] - d["time"][m][0]
+    v = d["V_tas"][m]
+
+    def resid(x):
+        a, wn, z, ph, c = x
+        return a * np.exp(-z * wn * t) * np.cos(wn * math.sqrt(1 - z * z) * t + ph) + c - v
+
+    x0 = [np.ptp(v) / 2, 0.08, 0.05, 0.0, v.mean()]
+    lo, hi = [0.0, 0.02, 0.0, -4.0, -np.inf], [np.inf, 0.5, 0.5, 4.0, np.inf]
+    best = min((optimize.least_squares(resid, [x0[0], x0[1], x0[2], p, x0[4]], bounds=(lo, hi))
+                for p in np.linspace(-3, 3, 7)), key=lambda s: s.cost)
+    assert best.x[1] == pytest.approx(r["airframe"]["omega_ph"], rel=0.05)
+    assert best.x[2] == pytest.approx(r["airframe"]["zeta_ph"], abs=0.03)
+
+
+def test_md11_and_md10_are_almost_identical_but_not_equal():
+    recs = _records("md11_md10_str")
+    a, b = recs["md11_lase"]["airframe"], recs["md10"]["airframe"]
+    assert a["omega_sp"] != b["omega_sp"]
+    assert abs(a["omega_sp"] / b["omega_sp"] - 1) < 0.03
+    assert abs(a["zeta_sp"] - b["zeta_sp"]) < 0.03
+    assert abs(a["tau_s"] - b["tau_s"]) <= 0.005 + 1e-12
+    assert recs["md11_lase"]["derivatives"]["M_q_bare"] > recs["md11_lase"]["derivatives"]["M_q"]
