@@ -126,15 +126,23 @@ def band_correlation_factor(w: np.ndarray, m: int) -> float:
     rho_f(l) = |sum w^2 exp(-j 2 pi l n / N)| / sum w^2 (Hann: 2/3 for l = 1);
     m_eff = m^2 / sum_{i,j} rho_f^2(|i - j|).
     """
-    if m <= 1:
-        return float(max(m, 0))
-    n = len(w)
+    return float(band_correlation_factors(w, np.array([m]))[0])
+
+
+def band_correlation_factors(w: np.ndarray, ms: np.ndarray) -> np.ndarray:
+    """:func:`band_correlation_factor` for every count in ``ms`` (one FFT of w^2)."""
+    ms = np.asarray(ms, dtype=int)
+    top = max(int(ms.max()), 1)
     w2 = w * w
-    lags = np.arange(m)
-    phase = np.exp(-2j * np.pi * np.outer(lags, np.arange(n)) / n)
-    rho = np.abs(phase @ w2) / w2.sum()
-    total = m + 2.0 * float(np.sum((m - lags[1:]) * rho[1:] ** 2))
-    return m * m / total
+    rho2 = (np.abs(np.fft.fft(w2))[:top] / w2.sum()) ** 2
+    out = np.empty(len(ms))
+    for i, m in enumerate(ms):
+        if m <= 1:
+            out[i] = float(max(m, 0))
+            continue
+        lags = np.arange(1, m)
+        out[i] = m * m / (m + 2.0 * float(np.sum((m - lags) * rho2[1:m])))
+    return out
 
 
 def _is_uniform(omega: np.ndarray) -> bool:
@@ -159,11 +167,49 @@ def dft(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
         return np.asarray(signal.czt(x, m=len(omega), w=ww, a=a, axis=-1))
     t = np.arange(n) * dt
     out = np.empty((*x.shape[:-1], len(omega)), dtype=complex)
-    chunk = max(1, 4_000_000 // max(n, 1))
+    chunk = max(1, 2_000_000 // max(n, 1))
     for i in range(0, len(omega), chunk):
-        e = np.exp(-1j * np.outer(t, omega[i : i + chunk]))
-        out[..., i : i + chunk] = x @ e
+        arg = np.outer(t, omega[i : i + chunk])
+        # einsum, not BLAS: a threaded gemm of this shape stalls on a loaded machine
+        if np.iscomplexobj(x):
+            e = np.exp(-1j * arg)
+            out[..., i : i + chunk] = np.einsum("...n,nf->...f", x, e, optimize=False)
+        else:
+            re = np.einsum("...n,nf->...f", x, np.cos(arg), optimize=False)
+            im = np.einsum("...n,nf->...f", x, np.sin(arg), optimize=False)
+            out[..., i : i + chunk] = re - 1j * im
     return out
+
+
+def _band_transform(
+    x: np.ndarray, dt: float, omega: np.ndarray, m_sub: np.ndarray, d_omega: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Transforms at the band-averaging frequencies of every grid point.
+
+    Grid point k gets m_sub[k] frequencies omega_k + (i - (m - 1) / 2) d_omega. A run of
+    at least 2 log2(N) of them is uniform at the FFT spacing: one FFT of the window
+    modulated by exp(-j f0 t) gives them exactly (a zoom transform); the rest go through
+    the direct DFT. Returns (X (..., F), owner index of each frequency (F,)).
+    """
+    pieces: list[np.ndarray] = []
+    owners: list[np.ndarray] = []
+    single: list[float] = []
+    single_owner: list[int] = []
+    for k, m in enumerate(m_sub):
+        f = np.abs(omega[k] + (np.arange(m) - (m - 1) / 2.0) * d_omega)
+        if m >= max(3.0, 2.0 * np.log2(x.shape[-1])) and f[0] > 0:
+            # spacing d_omega = 2 pi / (N dt): the FFT of the modulated window gives
+            # X(f0 + l d_omega) exactly for l = 0 .. m-1
+            t = np.arange(x.shape[-1]) * dt
+            pieces.append(np.fft.fft(x * np.exp(-1j * f[0] * t), axis=-1)[..., :m])
+            owners.append(np.full(m, k))
+        else:
+            single.extend(f.tolist())
+            single_owner.extend([k] * m)
+    if single:
+        pieces.append(dft(x, dt, np.asarray(single)))
+        owners.append(np.asarray(single_owner))
+    return np.concatenate(pieces, axis=-1), np.concatenate(owners)
 
 
 def _cells(omega: np.ndarray) -> np.ndarray:
@@ -247,10 +293,7 @@ def spectra(
         m_sub = np.maximum(1, np.floor(_cells(omega) / d_omega)).astype(int)
     else:
         m_sub = np.ones(len(omega), dtype=int)
-    offsets = np.concatenate([(np.arange(m) - (m - 1) / 2.0) * d_omega for m in m_sub])
-    owner = np.repeat(np.arange(len(omega)), m_sub)
-    sub = np.abs(omega[owner] + offsets)
-    X = dft(segs_data, dt, sub)  # (m, K, F)
+    X, owner = _band_transform(segs_data, dt, omega, m_sub, d_omega)  # (m, K, F)
 
     n_ch = data.shape[0]
     scale = 2.0 * dt / (2.0 * np.pi * s2 * len(starts))
@@ -268,8 +311,7 @@ def spectra(
     G[:, :, edge] /= 2.0
 
     k_eff = effective_windows(w, starts)
-    factors = {m: band_correlation_factor(w, m) for m in set(m_sub.tolist())}
-    n_d = k_eff * np.array([factors[m] for m in m_sub])
+    n_d = k_eff * band_correlation_factors(w, m_sub)
     return Spectra(
         omega=omega,
         G=G,

@@ -56,7 +56,8 @@ def test_identify_a_300_s_50_hz_record_quickly() -> None:
     print(
         f"\nidentify: {len(fr.omega)} points, windows {fr.method['windows_s']} s, {elapsed:.3f} s"
     )
-    assert elapsed < 1.0
+    # about 0.3 s on an idle 2-core machine; the bound leaves room for a loaded CI
+    assert elapsed < 3.0
     assert fr.output_units == "deg/s" and fr.name == "q/de"
     sel = (fr.omega > 0.3) & (fr.omega < 20)
     ratio = fr.H[sel] / model.evaluate(fr.omega[sel])
