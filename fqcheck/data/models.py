@@ -39,14 +39,14 @@ class TransferFunctionModel:
         """
         from scipy import signal
 
+        num = np.trim_zeros(np.asarray(self.num), "f")
+        den = np.trim_zeros(np.asarray(self.den), "f")
+        if len(num) > len(den):
+            raise ValueError("an improper transfer function cannot be simulated")
         t = np.asarray(time_s, dtype=float)
         u = np.asarray(u, dtype=float)
         if self.delay_s:
             u = np.interp(t - self.delay_s, t, u, left=0.0)
         sys = signal.lti(list(self.num), list(self.den))
-        if len(self.num) > len(self.den) or (
-            len(np.trim_zeros(np.asarray(self.num), "f")) > len(np.trim_zeros(np.asarray(self.den), "f"))
-        ):
-            raise ValueError("improper transfer function cannot be simulated")
         _, y, _ = signal.lsim(sys, u, t - t[0], interp=True)
         return np.asarray(y, dtype=float)
