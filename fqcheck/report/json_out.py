@@ -1,0 +1,258 @@
+"""results.json: the machine-readable record of a run (contract: docs/results.md).
+
+Deterministic by construction: keys in the order of ``Results`` (sorted where
+``Results`` has none), floats rounded to ``SIGNIFICANT_DIGITS`` significant
+digits so that last-bit platform noise does not change the bytes, NaN and
+infinities written as ``null`` (strict JSON), UTF-8, one trailing newline.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import fields, is_dataclass
+from typing import Any
+
+import numpy as np
+
+from fqcheck import __version__
+from fqcheck.compare.comparison import Comparison
+from fqcheck.criteria.verdict import BoundaryRef, Verdict
+from fqcheck.freqresp.response import FrequencyResponse
+from fqcheck.loes.result import CostConvention, FitResult
+from fqcheck.report.results import RESULTS_SCHEMA_VERSION, Results
+from fqcheck.report.versions import software_versions
+
+SIGNIFICANT_DIGITS = 10
+
+
+def round_sig(x: float, digits: int = SIGNIFICANT_DIGITS) -> float | None:
+    """``x`` rounded to ``digits`` significant digits; None for NaN or +-inf."""
+    x = float(x)
+    if not math.isfinite(x):
+        return None
+    if x == 0.0:
+        return 0.0  # also folds -0.0
+    return float(f"{x:.{digits - 1}e}")
+
+
+def jsonable(value: Any) -> Any:
+    """Plain JSON types for numbers, arrays, mappings, sequences and dataclasses."""
+    if value is None or isinstance(value, bool | str):
+        return value
+    if isinstance(value, np.bool_):
+        return bool(value)
+    if isinstance(value, int | np.integer):
+        return int(value)
+    if isinstance(value, float | np.floating):
+        return round_sig(float(value))
+    if isinstance(value, complex | np.complexfloating):
+        z = complex(value)
+        return {"re": round_sig(z.real), "im": round_sig(z.imag)}
+    if isinstance(value, np.ndarray):
+        return [jsonable(v) for v in value.tolist()]
+    if isinstance(value, Mapping):
+        return {str(k): jsonable(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [jsonable(v) for v in value]
+    if is_dataclass(value) and not isinstance(value, type):
+        return {f.name: jsonable(getattr(value, f.name)) for f in fields(value)}
+    raise TypeError(f"cannot write {type(value).__name__} to results.json")
+
+
+def _boundary(b: BoundaryRef) -> dict[str, Any]:
+    return {
+        "set": b.set,
+        "name": b.name,
+        "value": jsonable(b.value),
+        "source": b.source,
+        "confidence": b.confidence,
+    }
+
+
+def _response(fr: FrequencyResponse) -> dict[str, Any]:
+    out: dict[str, Any] = {
+        "input": fr.input,
+        "output": fr.output,
+        "input_units": fr.input_units,
+        "output_units": fr.output_units,
+        "source": fr.source,
+        "omega": jsonable(fr.omega),
+        "gain_db": jsonable(fr.gain_db),
+        "phase_deg": jsonable(fr.phase_deg),
+        "coherence": jsonable(fr.coherence),
+    }
+    if np.any(np.isfinite(fr.random_error)):
+        out["random_error"] = jsonable(fr.random_error)
+    out["method"] = jsonable(dict(sorted(fr.method.items())))
+    return out
+
+
+def muad_inside(results: Results, fit_id: str) -> bool | None:
+    """Verdict of the ``muad`` check on ``fit_id``; None when absent or not evaluated."""
+    for v in results.checks:
+        if v.criterion == "muad" and v.subject_kind == "fit" and v.subject == fit_id:
+            return bool(v.passed) if v.evaluated else None
+    return None
+
+
+def _fit(fit: FitResult, results: Results) -> dict[str, Any]:
+    params = {
+        name: {
+            "value": round_sig(p.value),
+            "fixed": bool(p.fixed),
+            "stderr": round_sig(p.stderr),
+            "at_bound": bool(p.at_bound),
+            "min": round_sig(p.min),
+            "max": round_sig(p.max),
+            "units": p.units,
+        }
+        for name, p in fit.params.items()
+    }
+    per_response = [
+        {
+            "response": r.response,
+            "omega": jsonable(r.omega),
+            "measured_gain_db": jsonable(r.measured_gain_db),
+            "measured_phase_deg": jsonable(r.measured_phase_deg),
+            "loes_gain_db": jsonable(r.loes_gain_db),
+            "loes_phase_deg": jsonable(r.loes_phase_deg),
+            "cost": round_sig(r.cost),
+        }
+        for r in fit.per_response
+    ]
+    return {
+        "form": fit.form,
+        "dataset": results.fit_datasets.get(fit.name),
+        "responses": list(fit.responses),
+        "range": [round_sig(fit.range[0]), round_sig(fit.range[1])],
+        "cost": round_sig(fit.cost),
+        "rating": fit.rating,
+        "converged": bool(fit.converged),
+        "message": fit.message,
+        "params": params,
+        "per_response": per_response,
+        "muad": {"inside": muad_inside(results, fit.name)},
+        "warnings": list(fit.warnings),
+        "n_starts": int(fit.n_starts),
+        "n_best_basin": int(fit.n_best_basin),
+        "ill_posed": bool(fit.ill_posed),
+        "correlation": {
+            "names": list(fit.correlation_names),
+            "matrix": jsonable(np.asarray(fit.correlation, dtype=float)),
+        },
+    }
+
+
+def _check(v: Verdict) -> dict[str, Any]:
+    return {
+        "id": v.id,
+        "criterion": v.criterion,
+        ("fit" if v.subject_kind == "fit" else "response"): v.subject,
+        "values": {k: round_sig(x) for k, x in v.values.items()},
+        "level": v.level,
+        "required_level": v.required_level,
+        "level_uncertain": v.level_uncertain,
+        "pass": bool(v.passed),
+        "evaluated": bool(v.evaluated),
+        "reason": v.reason,
+        "margin": None if v.margin is None else round_sig(v.margin),
+        "margin_units": v.margin_units,
+        "boundaries": [_boundary(b) for b in v.boundaries],
+    }
+
+
+def _comparison(c: Comparison) -> dict[str, Any]:
+    return {
+        "id": c.id,
+        "kind": c.kind,
+        "baseline": c.baseline,
+        "candidate": c.candidate,
+        "verdict": c.verdict,
+        "reasons": list(c.reasons),
+        "inside_muad": c.inside_muad,
+        "param_differences": [
+            {
+                "name": d.name,
+                "baseline": round_sig(d.baseline),
+                "candidate": round_sig(d.candidate),
+                "difference": round_sig(d.difference),
+                "resolvable": round_sig(d.resolvable),
+                "significant": bool(d.significant),
+            }
+            for d in c.param_differences
+        ],
+        "ratio": {
+            "omega": jsonable(c.omega),
+            "gain_db": jsonable(c.ratio_gain_db),
+            "phase_deg": jsonable(c.ratio_phase_deg),
+        },
+    }
+
+
+def _convention(c: CostConvention) -> dict[str, Any]:
+    return {
+        "name": c.name,
+        "K": round_sig(c.K),
+        "n_points": int(c.n_points),
+        "normalise_20_over_n": bool(c.normalise_20_over_n),
+        "coherence_weighting": bool(c.coherence_weighting),
+        "good_max": round_sig(c.good_max),
+        "acceptable_max": round_sig(c.acceptable_max),
+        "description": c.describe(),
+    }
+
+
+def all_boundaries(results: Results) -> list[BoundaryRef]:
+    """Every boundary of the run: ``results.boundaries`` then those of the checks, once each."""
+    seen: set[tuple[str, str, str]] = set()
+    out: list[BoundaryRef] = []
+    for b in (*results.boundaries, *(b for v in results.checks for b in v.boundaries)):
+        key = (b.set, b.name, repr(jsonable(b.value)))
+        if key not in seen:
+            seen.add(key)
+            out.append(b)
+    return out
+
+
+def results_to_json(results: Results) -> dict[str, Any]:
+    """The results.json document as a dict (schema ``RESULTS_SCHEMA_VERSION``)."""
+    return {
+        "schema_version": RESULTS_SCHEMA_VERSION,
+        "fqcheck_version": __version__,
+        "title": results.title,
+        "aircraft": results.aircraft,
+        "purpose": results.purpose,
+        "data_date": results.data_date,
+        "spec": {"path": results.spec_path, "sha256": results.spec_sha256},
+        "inputs": [{"path": f.path, "sha256": f.sha256} for f in results.inputs],
+        "datasets": {
+            k: {
+                "kind": d.kind,
+                "source": d.source,
+                "condition": jsonable(dict(d.condition)),
+                "duration_s": None if d.duration_s is None else round_sig(d.duration_s),
+                "sample_rate_hz": None if d.sample_rate_hz is None else round_sig(d.sample_rate_hz),
+            }
+            for k, d in results.datasets.items()
+        },
+        "responses": {k: _response(fr) for k, fr in results.responses.items()},
+        "fits": {k: _fit(f, results) for k, f in results.fits.items()},
+        "checks": [_check(v) for v in results.checks],
+        "comparisons": [_comparison(c) for c in results.comparisons],
+        "findings": [
+            {"subject": f.subject, "code": f.code, "severity": f.severity, "message": f.message}
+            for f in results.findings
+        ],
+        "convention": _convention(results.convention),
+        "boundaries": [_boundary(b) for b in all_boundaries(results)],
+        "versions": software_versions(results),
+        "verdict": results.verdict,
+    }
+
+
+def dumps_results(results: Results) -> str:
+    """results.json text: strict JSON, 1-space indent, UTF-8 characters kept, trailing newline."""
+    doc = results_to_json(results)
+    return json.dumps(doc, indent=1, ensure_ascii=False, allow_nan=False) + "\n"

@@ -1,0 +1,445 @@
+"""Report figures: Bode of a fit, HOS/LOES mismatch inside MUAD, A-vs-B overlays.
+
+Every figure function returns a ``matplotlib.figure.Figure`` built without
+pyplot (no global figure manager, nothing to close, no display needed); ``to_svg``
+turns it into a self-contained SVG fragment for inline use in HTML/PDF.
+The SVG is reproducible to the byte: fixed ``svg.hashsalt``, no date, ids
+prefixed with the figure id so several figures can share one HTML page.
+
+Figures read in black and white: measured data solid with markers, LOES
+dashed, envelopes dash-dot, low-coherence points as hollow crosses, the fit
+range as a light grey band.
+"""
+
+from __future__ import annotations
+
+import base64
+import functools
+import io
+import re
+import xml.etree.ElementTree as ET
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
+
+import matplotlib
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_svg import FigureCanvasSVG
+from matplotlib.figure import Figure
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+from fqcheck.compare.comparison import Comparison
+from fqcheck.freqresp.response import FrequencyResponse
+from fqcheck.loes.result import FitResult
+
+#: MUAD envelopes are defined over 0.1-10 rad/s (MIL-STD-1797A).
+MUAD_RANGE = (0.1, 10.0)
+
+TEXT_WIDTH_IN = 6.7  # A4 with 20 mm margins
+MEASURED = {"color": "black", "linestyle": "-", "linewidth": 1.0}
+LOES = {"color": "#c0392b", "linestyle": "--", "linewidth": 1.6}
+ENVELOPE = {"color": "#1f4e9c", "linestyle": "-.", "linewidth": 1.2}
+CANDIDATE = {"color": "#1f4e9c", "linestyle": "--", "linewidth": 1.2}
+LOW_COHERENCE = {
+    "marker": "x",
+    "linestyle": "none",
+    "color": "#888888",
+    "markersize": 4,
+    "markeredgewidth": 0.8,
+}
+BAND = {"color": "#e6e6e6", "zorder": 0}
+
+#: omega (rad/s) -> envelope arrays; see ``envelope_arrays`` for accepted shapes.
+Envelopes = Callable[[np.ndarray], Any]
+
+_RC: Any = {  # typed Any: matplotlib's stubs want literal keys
+
+    "font.family": "DejaVu Sans",
+    "font.size": 8.0,
+    "axes.titlesize": 8.5,
+    "axes.labelsize": 8.0,
+    "legend.fontsize": 7.0,
+    "xtick.labelsize": 7.0,
+    "ytick.labelsize": 7.0,
+    "axes.grid": True,
+    "grid.color": "#cccccc",
+    "grid.linewidth": 0.4,
+    "axes.linewidth": 0.6,
+    "svg.fonttype": "none",  # text stays text: small, crisp
+    "text.parse_math": False,  # ids and titles are plain text, "$" included
+    "path.simplify": True,
+}
+
+
+def default_envelopes() -> Envelopes | None:
+    """``fqcheck.criteria.muad.muad_envelopes`` when the criteria stage provides it."""
+    try:
+        from fqcheck.criteria import muad  # type: ignore[attr-defined,unused-ignore]
+    except ImportError:
+        return None
+    fn = getattr(muad, "muad_envelopes", None)
+    return fn if callable(fn) else None
+
+
+def envelope_arrays(envelopes: Envelopes, omega: np.ndarray) -> dict[str, np.ndarray]:
+    """Upper/lower gain (dB) and phase (deg) envelopes at ``omega``.
+
+    Accepts a mapping with keys ``upper_gain_db, lower_gain_db, upper_phase_deg,
+    lower_phase_deg``, an object with those attributes, or a 4-sequence in that order.
+    """
+    keys = ("upper_gain_db", "lower_gain_db", "upper_phase_deg", "lower_phase_deg")
+    env = envelopes(omega)
+    if isinstance(env, Mapping):
+        vals = [env[k] for k in keys]
+    elif all(hasattr(env, k) for k in keys):
+        vals = [getattr(env, k) for k in keys]
+    else:
+        vals = list(env)
+    return {k: np.asarray(v, dtype=float) for k, v in zip(keys, vals, strict=True)}
+
+
+def _styled(fn: Callable[..., Figure]) -> Callable[..., Figure]:
+    """Run a figure function under the report's rcParams (read when artists are made)."""
+
+    @functools.wraps(fn)
+    def wrapper(*args: Any, **kwargs: Any) -> Figure:
+        with matplotlib.rc_context(_RC):
+            return fn(*args, **kwargs)
+
+    return wrapper
+
+
+def _new_figure(height_in: float, width_in: float = TEXT_WIDTH_IN) -> Figure:
+    fig = Figure(figsize=(width_in, height_in))
+    FigureCanvasSVG(fig)
+    return fig
+
+
+def _style_axes(ax: Axes) -> None:
+    ax.set_xscale("log")
+    # minor grid at 2 and 5 only: every extra tick costs matplotlib ~1 ms per axes
+    ax.xaxis.set_minor_locator(LogLocator(subs=(2.0, 5.0)))
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.xaxis.set_major_formatter(FuncFormatter(lambda x, _pos: f"{x:g}"))
+    ax.grid(True, which="major", color="#bbbbbb", linewidth=0.45)
+    ax.grid(True, which="minor", color="#e3e3e3", linewidth=0.3)
+    # the grid marks the ticks; tick marks would only add nodes to render
+    ax.tick_params(which="both", bottom=False, left=False)
+
+
+def _subplots(fig: Figure, nrows: int, ncols: int, ratios: Sequence[float]) -> np.ndarray:
+    axes = fig.subplots(
+        nrows, ncols, sharex="col", squeeze=False, gridspec_kw={"height_ratios": ratios}
+    )
+    for ax in axes.flat:
+        _style_axes(ax)
+    return np.asarray(axes)
+
+
+def _layout(fig: Figure, axes: np.ndarray) -> None:
+    """Fixed margins (tight_layout would draw the figure twice: too slow for a report)."""
+    h = fig.get_figheight()
+    ncols = axes.shape[1]
+    fig.subplots_adjust(
+        left=0.085 if ncols == 1 else 0.075, right=0.985, top=1.0 - 0.25 / h,
+        bottom=0.42 / h, hspace=0.12, wspace=0.22,
+    )
+    for ax in axes[:-1, :].flat:
+        ax.tick_params(labelbottom=False)
+    # fixed label and title positions: aligned, and no per-draw layout search
+    x_label = -0.075 if ncols == 1 else -0.16
+    for ax in axes.flat:
+        ax.yaxis.set_label_coords(x_label, 0.5)
+        title = ax.title
+        if title.get_text():
+            ax.set_title(title.get_text(), y=1.0, pad=3.0)
+
+
+def _align_branch(phase_deg: np.ndarray, reference_deg: np.ndarray) -> np.ndarray:
+    """``phase_deg`` shifted by the multiple of 360 deg that best matches ``reference_deg``."""
+    d = np.asarray(reference_deg) - np.asarray(phase_deg)
+    d = d[np.isfinite(d)]
+    if d.size == 0:
+        return np.asarray(phase_deg)
+    return np.asarray(phase_deg) + 360.0 * np.round(np.median(d) / 360.0)
+
+
+def _dense_grid(lo: float, hi: float, n: int = 300) -> np.ndarray:
+    return np.asarray(np.logspace(np.log10(lo), np.log10(hi), n))
+
+
+def _loes_on(fit: FitResult, i: int, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """LOES gain dB and unwrapped phase deg of response ``i`` on ``omega``."""
+    h = np.asarray(fit.evaluate(omega, i), dtype=complex)
+    with np.errstate(divide="ignore"):
+        gain = 20.0 * np.log10(np.abs(h))
+    phase = np.degrees(np.unwrap(np.angle(h)))
+    return np.asarray(gain), np.asarray(phase)
+
+
+def _units_label(fr: FrequencyResponse) -> str:
+    if fr.output_units and fr.input_units:
+        return f" [{fr.output_units}/{fr.input_units}]"
+    return ""
+
+
+@_styled
+def bode_figure(
+    fit: FitResult,
+    responses: Mapping[str, FrequencyResponse],
+    coherence_min: float | None = None,
+) -> Figure:
+    """Measured gain, phase and coherence of every response of ``fit`` with the LOES
+    overlaid (dashed) over the measured band, the fit range shaded and points below
+    the coherence threshold marked."""
+    n = max(1, len(fit.responses))
+    fig = _new_figure(4.6, TEXT_WIDTH_IN)
+    axes = _subplots(fig, 3, n, (3.0, 3.0, 1.4))
+    lo, hi = fit.range
+    for i, rid in enumerate(fit.responses):
+        ax_g, ax_p, ax_c = axes[:, i]
+        fr = responses.get(rid)
+        for ax in (ax_g, ax_p, ax_c):
+            ax.axvspan(lo, hi, **BAND, label="fit range" if ax is ax_g else None)
+        if fr is None:
+            ax_g.set_title(f"{rid}: frequency response not available")
+            continue
+        thr = fit.coherence_threshold if coherence_min is None else coherence_min
+        w, g, p, c = fr.omega, fr.gain_db, fr.phase_deg, fr.coherence
+        low = ~fr.coherent(thr)
+        ax_g.plot(w, g, **MEASURED, label="measured (HOS)")
+        ax_p.plot(w, p, **MEASURED)
+        if np.any(low):
+            ax_g.plot(w[low], g[low], **LOW_COHERENCE, label=f"coherence < {thr:g}")
+            ax_p.plot(w[low], p[low], **LOW_COHERENCE)
+            ax_c.plot(w[low], c[low], **LOW_COHERENCE)
+        ax_c.plot(w, c, **MEASURED)
+        ax_c.axhline(thr, color="#555555", linestyle=":", linewidth=0.9)
+        dense = _dense_grid(max(min(w[0], lo), 1e-3), max(w[-1], hi))
+        lg, lp = _loes_on(fit, i, dense)
+        in_range = (w >= lo) & (w <= hi)
+        ref = np.interp(dense, w, p)
+        sel = (dense >= lo) & (dense <= hi)
+        lp = _align_branch(lp, np.where(sel, ref, np.nan)) if np.any(in_range) else lp
+        ax_g.plot(dense, lg, **LOES, label="LOES")
+        ax_p.plot(dense, lp, **LOES)
+        ax_g.set_title(f"{fr.output}/{fr.input}  ({rid})")
+        ax_g.set_ylabel("gain, dB" + _units_label(fr))
+        ax_p.set_ylabel("phase, deg")
+        ax_c.set_ylabel("coherence γ²")
+        ax_c.set_ylim(0.0, 1.05)
+        ax_c.set_xlabel("frequency ω, rad/s")
+        if i == 0:
+            ax_g.legend(loc="best", framealpha=0.9)
+    _layout(fig, axes)
+    return fig
+
+
+@_styled
+def mismatch_figure(
+    fit: FitResult,
+    responses: Mapping[str, FrequencyResponse],
+    envelopes: Envelopes | None = None,
+    coherence_min: float | None = None,
+) -> Figure:
+    """HOS/LOES gain (dB) and phase (deg) mismatch at the cost points (markers) and on
+    the coherent measured grid (thin line) inside the MUAD envelopes (0.1-10 rad/s)."""
+    env_fn = envelopes if envelopes is not None else default_envelopes()
+    n = max(1, len(fit.per_response))
+    fig = _new_figure(3.9, TEXT_WIDTH_IN)
+    axes = _subplots(fig, 2, n, (1.0, 1.0))
+    lo, hi = fit.range
+    w_env = _dense_grid(*MUAD_RANGE, 200)
+    env = envelope_arrays(env_fn, w_env) if env_fn is not None else None
+    for i, rf in enumerate(fit.per_response):
+        ax_g, ax_p = axes[:, i]
+        for ax in (ax_g, ax_p):
+            ax.axvspan(lo, hi, **BAND)
+            ax.axhline(0.0, color="#555555", linewidth=0.6)
+        fr = responses.get(rf.response)
+        if fr is not None:
+            thr = fit.coherence_threshold if coherence_min is None else coherence_min
+            keep = fr.coherent(thr) & (fr.omega >= min(lo, MUAD_RANGE[0]))
+            if np.any(keep):
+                w = fr.omega[keep]
+                lg, lp = _loes_on(fit, i, w)
+                dg = fr.gain_db[keep] - lg
+                dp = fr.phase_deg[keep] - lp
+                ref = np.interp(rf.omega, w, dp)
+                dp = dp + 360.0 * np.round(np.median(rf.mismatch_phase_deg - ref) / 360.0)
+                ax_g.plot(w, dg, color="black", linewidth=0.7, label="coherent grid")
+                ax_p.plot(w, dp, color="black", linewidth=0.7)
+        ax_g.plot(
+            rf.omega, rf.mismatch_gain_db, "o", color="black", markersize=3.2,
+            markerfacecolor="white", label="cost points",
+        )
+        ax_p.plot(
+            rf.omega, rf.mismatch_phase_deg, "o", color="black", markersize=3.2,
+            markerfacecolor="white",
+        )
+        if env is not None:
+            ax_g.plot(w_env, env["upper_gain_db"], **ENVELOPE, label="MUAD envelope")
+            ax_g.plot(w_env, env["lower_gain_db"], **ENVELOPE)
+            ax_p.plot(w_env, env["upper_phase_deg"], **ENVELOPE)
+            ax_p.plot(w_env, env["lower_phase_deg"], **ENVELOPE)
+        title = rf.response if fr is None else f"{fr.output}/{fr.input}  ({rf.response})"
+        ax_g.set_title(f"mismatch HOS/LOES: {title}")
+        ax_g.set_ylabel("gain mismatch, dB")
+        ax_p.set_ylabel("phase mismatch, deg")
+        ax_p.set_xlabel("frequency ω, rad/s")
+        if i == 0:
+            ax_g.legend(loc="best", framealpha=0.9)
+    _layout(fig, axes)
+    return fig
+
+
+@_styled
+def comparison_bode_figure(
+    comparison: Comparison,
+    baseline: FrequencyResponse | None,
+    candidate: FrequencyResponse | None,
+    baseline_fit: FitResult | None = None,
+    candidate_fit: FitResult | None = None,
+) -> Figure:
+    """Baseline (solid, black) and candidate (dashed) gain, phase and coherence; the
+    LOES of each side, when it is a fit, as thin dotted lines."""
+    fig = _new_figure(5.0)
+    axes = _subplots(fig, 3, 1, (3.0, 3.0, 1.3))
+    ax_g, ax_p, ax_c = axes[:, 0]
+    sides = (
+        (comparison.baseline, baseline, baseline_fit, MEASURED, "o"),
+        (comparison.candidate, candidate, candidate_fit, CANDIDATE, "s"),
+    )
+    phase_ref: np.ndarray | None = None
+    w_ref: np.ndarray | None = None
+    for label, fr, fit, style, marker in sides:
+        if fr is None:
+            continue
+        every = max(1, len(fr.omega) // 15)
+        kw = {**style, "marker": marker, "markersize": 3, "markevery": every,
+              "markerfacecolor": "white"}
+        p = fr.phase_deg
+        if phase_ref is not None and w_ref is not None:
+            p = _align_branch(p, np.interp(fr.omega, w_ref, phase_ref))
+        else:
+            phase_ref, w_ref = p, fr.omega
+        ax_g.plot(fr.omega, fr.gain_db, **kw, label=label)
+        ax_p.plot(fr.omega, p, **kw)
+        ax_c.plot(fr.omega, fr.coherence, **kw)
+        if fit is not None:
+            dense = _dense_grid(fr.omega[0], fr.omega[-1], 200)
+            lg, lp = _loes_on(fit, 0, dense)
+            lp = _align_branch(lp, np.interp(dense, fr.omega, p))
+            thin = {"color": style["color"], "linestyle": ":", "linewidth": 1.0}
+            ax_g.plot(dense, lg, **thin, label=f"{label} LOES")
+            ax_p.plot(dense, lp, **thin)
+    ax_g.set_ylabel("gain, dB")
+    ax_p.set_ylabel("phase, deg")
+    ax_c.set_ylabel("coherence γ²")
+    ax_c.set_ylim(0.0, 1.05)
+    ax_c.set_xlabel("frequency ω, rad/s")
+    ax_g.set_title(f"{comparison.baseline} (baseline) and {comparison.candidate} (candidate)")
+    ax_g.legend(loc="best", framealpha=0.9)
+    _layout(fig, axes)
+    return fig
+
+
+@_styled
+def ratio_figure(comparison: Comparison, envelopes: Envelopes | None = None) -> Figure:
+    """Candidate/baseline gain (dB) and phase (deg) on the common coherent grid with the
+    MUAD envelopes (their use for A-vs-B differences is not validated [seed])."""
+    env_fn = envelopes if envelopes is not None else default_envelopes()
+    fig = _new_figure(3.6)
+    axes = _subplots(fig, 2, 1, (1.0, 1.0))
+    ax_g, ax_p = axes[:, 0]
+    w = comparison.omega
+    for ax, y in ((ax_g, comparison.ratio_gain_db), (ax_p, comparison.ratio_phase_deg)):
+        ax.axhline(0.0, color="#555555", linewidth=0.6)
+        ax.plot(w, y, **MEASURED, marker="o", markersize=2.6, markerfacecolor="white",
+                markevery=max(1, len(w) // 25), label="candidate / baseline")
+    if env_fn is not None:
+        w_env = _dense_grid(*MUAD_RANGE, 200)
+        env = envelope_arrays(env_fn, w_env)
+        ax_g.plot(w_env, env["upper_gain_db"], **ENVELOPE, label="MUAD envelope")
+        ax_g.plot(w_env, env["lower_gain_db"], **ENVELOPE)
+        ax_p.plot(w_env, env["upper_phase_deg"], **ENVELOPE)
+        ax_p.plot(w_env, env["lower_phase_deg"], **ENVELOPE)
+    ax_g.set_title(f"{comparison.candidate} / {comparison.baseline}")
+    ax_g.set_ylabel("gain ratio, dB")
+    ax_p.set_ylabel("phase difference, deg")
+    ax_p.set_xlabel("frequency ω, rad/s")
+    ax_g.legend(loc="best", framealpha=0.9)
+    _layout(fig, axes)
+    return fig
+
+
+_SVG = "http://www.w3.org/2000/svg"
+_XLINK = "http://www.w3.org/1999/xlink"
+_HREFS = ("href", f"{{{_XLINK}}}href")
+_URL = re.compile(r"url\(#([A-Za-z_][A-Za-z0-9_.-]*)\)")
+
+
+def _flatten(root: ET.Element) -> None:
+    """Splice attribute-less ``<g>`` wrappers into their parents and drop the metadata:
+    matplotlib nests every artist in its own group, and each node costs the PDF
+    renderer time without changing a pixel."""
+    kept: list[ET.Element] = []
+    for child in list(root):
+        _flatten(child)
+        if child.tag == f"{{{_SVG}}}metadata":
+            continue
+        if child.tag == f"{{{_SVG}}}g" and set(child.attrib) <= {"id"}:
+            kept.extend(child)
+        else:
+            kept.append(child)
+    root[:] = kept
+    style = root.get("style")
+    if style and root.tag != f"{{{_SVG}}}text":
+        # presentation attributes: equivalent, and cheaper to render than CSS declarations
+        del root.attrib["style"]
+        for decl in style.split(";"):
+            name, _, value = decl.partition(":")
+            if name.strip() and value.strip():
+                root.set(name.strip(), value.strip())
+
+
+def to_svg(fig: Figure, fig_id: str) -> str:
+    """``fig`` as a stand-alone SVG document, reproducible to the byte: no date, fixed
+    hash salt, no unreferenced ids, the others prefixed with ``fig_id`` (an XML name)."""
+    if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_-]*", fig_id):
+        raise ValueError(f"fig_id {fig_id!r} is not a valid XML id")
+    buf = io.StringIO()
+    rc: Any = {**_RC, "svg.hashsalt": fig_id, "svg.id": fig_id}
+    with matplotlib.rc_context(rc):
+        fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
+    ET.register_namespace("", _SVG)
+    ET.register_namespace("xlink", _XLINK)
+    root = ET.fromstring(buf.getvalue())
+    _flatten(root)
+    refs: set[str] = set()
+    for el in root.iter():
+        for key, value in el.attrib.items():
+            if key in _HREFS and value.startswith("#"):
+                refs.add(value[1:])
+            refs.update(_URL.findall(value))
+    for el in root.iter():
+        ident = el.get("id")
+        if ident is None or el is root:
+            continue
+        if ident in refs:
+            el.set("id", f"{fig_id}-{ident}")
+        else:
+            del el.attrib["id"]
+    for el in root.iter():
+        for key, value in el.attrib.items():
+            if key in _HREFS and value.startswith("#"):
+                el.set(key, f"#{fig_id}-{value[1:]}")
+            elif "url(#" in value:
+                el.set(key, _URL.sub(lambda m: f"url(#{fig_id}-{m.group(1)})", value))
+    return ET.tostring(root, encoding="unicode") + "\n"
+
+
+def to_data_uri(svg: str) -> str:
+    """A ``data:image/svg+xml;base64`` URI: the figure stays vector and inside the page,
+    and the renderer parses it as an image (fast) rather than as HTML elements."""
+    return "data:image/svg+xml;base64," + base64.b64encode(svg.encode("utf-8")).decode("ascii")
