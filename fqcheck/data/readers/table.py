@@ -48,6 +48,8 @@ def open_table(path: str | Path, format: str | None = None) -> Iterator[Table]:
         raise DataError("is a directory, not a data file", file=p, key="file")
     try:
         table: Table = _TABLES[fmt](p)
+    except DataError as err:  # the file opened but is not what its format says
+        raise err.located(file=p, key="file") from None
     except PermissionError:
         raise DataError("permission denied reading the data file", file=p, key="file") from None
     except OSError as exc:

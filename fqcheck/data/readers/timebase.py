@@ -185,7 +185,8 @@ def _check_time(p: Path, t: np.ndarray, key: str) -> float:
     bad = np.flatnonzero(~np.isfinite(t))
     if bad.size:
         i = int(bad[0])
-        raise DataError(f"time stamp at sample {i} is {t[i]!r} (not finite)", file=p, key=key)
+        raise DataError(f"time stamp at sample {i} is {float(t[i])!r} (not finite)", file=p,
+                        key=key)
     d = np.diff(t)
     bad = np.flatnonzero(d <= 0)
     if bad.size:
@@ -223,6 +224,6 @@ def _check_finite(p: Path, name: str, x: np.ndarray, t: np.ndarray,
     bad = np.flatnonzero(used & ~np.isfinite(x))
     if bad.size:
         i = int(bad[0])
-        raise DataError(f"channel {name!r} is {x[i]!r} (not finite) at sample {i}, "
+        raise DataError(f"channel {name!r} is {float(x[i])!r} (not finite) at sample {i}, "
                         f"t = {_fmt(t[i])} s", file=p, key=f"channels.{name}.column",
                         hint="choose segments that avoid it")
