@@ -46,6 +46,13 @@ def _check_writable(out_dir: Path) -> Path:
     probe = parent
     while not probe.exists():
         probe = probe.parent
+    if not probe.is_dir():
+        raise ReportError(
+            f"cannot write the report: {probe} is a file, not a directory",
+            file=str(out_dir),
+            key="--out",
+            hint="choose another directory with --out",
+        )
     if not os.access(probe, os.W_OK | os.X_OK):
         raise ReportError(
             f"cannot write the report: {probe} is not writable",
