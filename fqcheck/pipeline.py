@@ -326,12 +326,21 @@ def _boundaries(spec: Spec, chosen: str | Mapping[str, object] | None, key: str)
             return load_boundaries(names)
         return load_boundaries(DEFAULT_SETS, overrides=chosen)
     except FqcheckError as err:
-        raise spec.error(err.message, key, err.hint, type(err)) from err
+        where = f"{key}.{err.key}" if err.key and not isinstance(chosen, str) else key
+        raise spec.error(err.message, where, err.hint, type(err)) from err
 
 
 def _condition_number(cond: Mapping[str, object], name: str) -> float | None:
     v = cond.get(name)
     return float(v) if isinstance(v, int | float) and not isinstance(v, bool) else None
+
+
+def _option_ok(name: str, value: object) -> bool:
+    try:
+        Options.from_mapping({name: value})
+    except (FqcheckError, TypeError, ValueError):
+        return False
+    return True
 
 
 def _check(c: _Campaign, index: int) -> criteria.Verdict:
@@ -349,6 +358,12 @@ def _check(c: _Campaign, index: int) -> criteria.Verdict:
     except FqcheckError as err:
         raise spec.error(err.message, f"{key}.options.{err.key}" if err.key else key,
                          err.hint) from err
+    except (TypeError, ValueError) as exc:  # e.g. a word where an option wants a number
+        bad = next((k for k, v in chk.options.items() if not _option_ok(k, v)), None)
+        raise spec.error(f"bad value for criterion option {bad!r} ({exc})" if bad else
+                         f"bad criterion options ({exc})",
+                         f"{key}.options.{bad}" if bad else f"{key}.options",
+                         "docs/criteria.md lists the options and their types") from None
     bset = _boundaries(spec, chk.boundaries, f"{key}.boundaries")
     fit = c.fits.get(chk.fit) if chk.fit else None
     rid = fit.responses[0] if fit is not None else str(chk.response)
