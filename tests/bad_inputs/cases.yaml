@@ -1,0 +1,1070 @@
+# The bad-input corpus: every case is a campaign a user could write, and what fqcheck must
+# say about it.  run_corpus.py (test_bad_inputs.py) builds each case in a fresh directory
+#
+#     campaign/specs/case.yaml     the spec text below
+#     campaign/data/...            files: {path: {csv: recipe} | {text: ...} | {hex: ...}
+#                                         | {dir: true}} (recipe: tests/reliability/csvgen.py)
+#     campaign/out/                a previous report (sentinel files) that must survive
+#
+# runs `fqcheck run campaign/specs/case.yaml --out campaign/out` (or `args`) and requires:
+# exit 2, exactly one stderr line "fqcheck: error: <file>:<line>: <key>: <message>",
+# with expect.key (null: no key), expect.line (when given), expect.message and expect.hint
+# fragments; no traceback; the campaign directory byte-identical afterwards.
+#
+# The default CSV (data/good.csv, recipe {}) is 60 s at 50 Hz: a chirp force through
+# pos/force = 0.1*400/(s^2 + 16 s + 400).
+
+# --- YAML itself -------------------------------------------------------------------------
+
+- id: yaml_unclosed_bracket
+  spec: |
+    fqcheck: 1
+    title: Unclosed flow sequence
+    datasets:
+      m:
+        model: {num: [1], den: [1, 2, 1]
+    responses:
+      r: {dataset: m}
+  expect: {key: null, line: 6, message: "YAML syntax error"}
+
+- id: yaml_tab_indent
+  spec: "fqcheck: 1\ntitle: Tabs\ndatasets:\n\tm:\n\t\tmodel: {num: [1], den: [1, 1]}\n"
+  expect: {key: null, line: 4, message: "YAML syntax error", hint: "never tabs"}
+
+- id: yaml_duplicate_key
+  spec: |
+    fqcheck: 1
+    title: Duplicate fit id
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+      f: {response: r, form: second_order, range: [0.1, 10]}
+  expect: {key: fits.f, line: 9, message: "duplicate key 'f' (first given on line 8)"}
+
+- id: yaml_python_tag_never_executed
+  # the file a successful os.system would create is checked by the snapshot: none appears
+  spec: |
+    fqcheck: 1
+    title: !!python/object/apply:os.system ["touch PWNED"]
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+  expect: {key: title, line: 2, message: "YAML tag !!python/object/apply:os.system is not allowed"}
+
+- id: yaml_billion_laughs
+  spec: |
+    fqcheck: 1
+    a: &a [x, x, x, x, x, x, x, x, x, x]
+    b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]
+    c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]
+    d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]
+    e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]
+    f: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]
+    title: laughs
+  # the key is wherever the count ran out (f[0][6]...), so only the line is pinned
+  expect: {line: 2, message: "expands to more than 200000 nodes"}
+
+- id: spec_empty_file
+  spec: ""
+  expect: {key: null, line: 1, message: "the spec is empty", hint: "fqcheck: 1"}
+
+- id: spec_binary_garbage
+  spec_hex: "89504e470d0a1a0a0000000d4948445200000001"
+  expect: {key: null, line: 3, message: "NUL bytes"}
+
+- id: spec_not_utf8
+  spec_hex: "66716368 6563 6b3a2031 0a746974 6c653a20 e9e9e9 0a"
+  expect: {key: null, line: 2, message: "not UTF-8"}
+
+- id: spec_is_a_list
+  spec: |
+    - fqcheck: 1
+    - title: a list, not a mapping
+  expect: {key: null, line: 1, message: "must be a mapping of keys"}
+
+- id: spec_missing
+  args: [run, "{campaign}/specs/nothere.yaml", --out, "{out}"]
+  spec: "fqcheck: 1\n"
+  expect: {key: null, file: "nothere.yaml", message: "spec file not found"}
+
+- id: spec_is_a_directory
+  files: {specs/adir.yaml: {dir: true}}
+  args: [run, "{campaign}/specs/adir.yaml", --out, "{out}"]
+  spec: "fqcheck: 1\n"
+  expect: {key: null, file: "adir.yaml", message: "is a directory"}
+
+# --- types and values ----------------------------------------------------------------------
+
+- id: schema_version
+  spec: |
+    fqcheck: 2
+    title: From the future
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+  expect: {key: fqcheck, line: 1, message: "schema version 2 is not supported"}
+
+- id: title_not_a_string
+  spec: |
+    fqcheck: 1
+    title: 42
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+  expect: {key: title, line: 2, message: "must be a valid string"}
+
+- id: range_is_a_string
+  spec: |
+    fqcheck: 1
+    title: Range as text
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: "0.3-30"}
+  expect: {key: fits.f.range, line: 8, message: "0.3-30"}
+
+- id: range_reversed
+  spec: |
+    fqcheck: 1
+    title: Range reversed
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [30, 0.3]}
+  expect: {key: fits.f.range, line: 8, message: "needs lo < hi"}
+
+- id: sample_rate_is_a_word
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Rate as a word
+    datasets:
+      flt:
+        file: ../data/good.csv
+        sample_rate_hz: fifty
+        channels:
+          F: {column: force}
+          d: {column: pos}
+  expect: {key: datasets.flt.sample_rate_hz, line: 6, message: "'fifty'"}
+
+- id: coherence_threshold_out_of_range
+  spec: |
+    fqcheck: 1
+    title: Coherence 1.5
+    settings: {coherence_threshold: 1.5}
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+  expect: {key: settings.coherence_threshold, line: 3, message: "less than 1"}
+
+- id: bool_is_not_a_number
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: scale true
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force, scale: true}
+          d: {column: pos}
+  expect: {key: datasets.flt.channels.F.scale, line: 7, message: "must be a valid number"}
+
+- id: nan_literal_in_model
+  spec: |
+    fqcheck: 1
+    title: NaN coefficient
+    datasets:
+      m: {model: {num: [.nan], den: [1, 1]}}
+  expect: {key: "datasets.m.model.num[0]", line: 4, message: "finite number"}
+
+- id: model_den_all_zero
+  spec: |
+    fqcheck: 1
+    title: Zero denominator
+    datasets:
+      m: {model: {num: [1], den: [0, 0]}}
+  expect: {key: datasets.m.model.den, line: 4, message: "den must have a non-zero coefficient"}
+
+- id: state_space_shapes
+  spec: |
+    fqcheck: 1
+    title: Bad state space
+    datasets:
+      m:
+        model: {A: [[-1, 0], [0, -2]], B: [[1]], C: [[1, 0]], D: [[0]]}
+  expect: {key: datasets.m.model, line: 5, message: "B must be 2xm"}
+
+- id: required_level_bool
+  spec: |
+    fqcheck: 1
+    title: Level yes
+    settings: {required_level: yes}
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+  expect: {key: settings.required_level, line: 3, message: "1, 2 or 3"}
+
+# --- unknown, misspelt and missing keys ----------------------------------------------------
+
+- id: misspelt_channel_key
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: unit for units
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force, unit: lb}
+          d: {column: pos}
+  expect: {key: datasets.flt.channels.F.unit, line: 7, message: "unknown key 'unit'",
+           hint: "did you mean 'units'?"}
+
+- id: misspelt_top_level_section
+  spec: |
+    fqcheck: 1
+    title: chekcs
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    chekcs:
+      - {criterion: cap, response: r}
+  expect: {key: chekcs, line: 7, message: "unknown key 'chekcs'", hint: "did you mean 'checks'?"}
+
+- id: misspelt_required_key_reported_first
+  spec: |
+    fqcheck: 1
+    title: respnse
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {respnse: r, form: second_order, range: [0.3, 30]}
+  expect: {key: fits.f.respnse, line: 8, message: "unknown key 'respnse'",
+           hint: "did you mean 'response'?"}
+
+- id: missing_title
+  spec: |
+    fqcheck: 1
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+  expect: {key: title, message: "required key 'title' is missing"}
+
+- id: missing_datasets
+  spec: |
+    fqcheck: 1
+    title: No data
+  expect: {key: datasets, message: "required key 'datasets' is missing"}
+
+- id: missing_fit_range
+  spec: |
+    fqcheck: 1
+    title: No range
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order}
+  expect: {key: fits.f.range, line: 8, message: "required key 'range' is missing"}
+
+- id: missing_channel_column
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Channel without a column
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {units: lb}
+          d: {column: pos}
+  expect: {key: datasets.flt.channels.F.column, line: 7, message: "required key 'column'"}
+
+- id: dataset_two_kinds
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Both file and model
+    datasets:
+      flt:
+        file: ../data/good.csv
+        model: {num: [1], den: [1, 1]}
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt, line: 4, message: "exactly one of file, model, simulate"}
+
+- id: check_fit_and_response
+  spec: |
+    fqcheck: 1
+    title: Two subjects
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - {criterion: muad, fit: f, response: r}
+  expect: {key: "checks[0]", line: 10, message: "exactly one of 'fit' or 'response'"}
+
+# --- references ----------------------------------------------------------------------------
+
+- id: response_unknown_dataset
+  spec: |
+    fqcheck: 1
+    title: Wrong dataset id
+    datasets:
+      flight: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: flihgt}
+  expect: {key: responses.r.dataset, line: 6, message: "no dataset 'flihgt'",
+           hint: "did you mean 'flight'?"}
+
+- id: fit_unknown_response
+  spec: |
+    fqcheck: 1
+    title: Wrong response id
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      pitch: {dataset: m}
+    fits:
+      f: {response: ptich, form: second_order, range: [0.3, 30]}
+  expect: {key: fits.f.response, line: 8, message: "no response 'ptich'", hint: "'pitch'"}
+
+- id: check_unknown_fit
+  spec: |
+    fqcheck: 1
+    title: Wrong fit id
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      column: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - {criterion: muad, fit: colum}
+  expect: {key: "checks[0].fit", line: 10, message: "no fit 'colum'", hint: "'column'"}
+
+- id: comparison_unknown_candidate
+  spec: |
+    fqcheck: 1
+    title: Wrong candidate
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    comparisons:
+      - {kind: redesign_transparency, baseline: f, candidate: g}
+  expect: {key: "comparisons[0].candidate", line: 10, message: "no fit or response 'g'"}
+
+- id: fixed_from_missing_fit
+  spec: |
+    fqcheck: 1
+    title: Fixed from a fit that does not exist
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30], fixed: {zeta: fits.nofit.zeta}}
+  expect: {key: fits.f.fixed.zeta, line: 8, message: "no fit 'nofit'"}
+
+- id: fixed_from_missing_result_parameter
+  spec: |
+    fqcheck: 1
+    title: Fixed from a parameter the other fit does not have
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      a: {response: r, form: second_order, range: [0.3, 30]}
+      b: {response: r, form: second_order, range: [0.3, 30], fixed: {zeta: fits.a.zeta_sp}}
+  expect: {key: fits.b.fixed.zeta, line: 9, message: "has no parameter 'zeta_sp'",
+           hint: "did you mean 'zeta'?"}
+
+- id: fixed_from_missing_phugoid
+  spec: |
+    fqcheck: 1
+    title: Phugoid that does not exist
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: pitch_rate_4th, range: [0.1, 10], fixed: {omega_ph: phugoid.ph.omega}}
+  expect: {key: fits.f.fixed.omega_ph, line: 8, message: "no phugoid identification 'ph'"}
+
+- id: circular_fixed_references
+  spec: |
+    fqcheck: 1
+    title: a needs b needs a
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      a: {response: r, form: second_order, range: [0.3, 30], fixed: {zeta: fits.b.zeta}}
+      b: {response: r, form: second_order, range: [0.3, 30], fixed: {omega: fits.a.omega}}
+  expect: {key: fits.b.fixed.omega, line: 9, message: "circular reference between fits: a -> b -> a",
+           hint: "fix one of these values"}
+
+- id: self_reference
+  spec: |
+    fqcheck: 1
+    title: a needs a
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      a: {response: r, form: second_order, range: [0.3, 30], fixed: {zeta: fits.a.omega}}
+  expect: {key: fits.a.fixed.zeta, line: 8, message: "from its own result"}
+
+- id: response_unknown_channel
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Channel id typo
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    responses:
+      r: {dataset: flt, input: F, output: dd}
+  expect: {key: responses.r.output, line: 10, message: "has no channel 'dd'",
+           hint: "did you mean 'd'?"}
+
+- id: simulate_from_model_dataset
+  spec: |
+    fqcheck: 1
+    title: Simulation driven by a model
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+      s:
+        simulate: {model: {num: [1], den: [1, 1]}, input: {dataset: m, channel: F}, output: y}
+  expect: {key: datasets.s.simulate.input.dataset, line: 6, message: "is not measured time histories"}
+
+# --- files -----------------------------------------------------------------------------------
+
+- id: data_file_missing
+  spec: |
+    fqcheck: 1
+    title: Missing file
+    datasets:
+      flt:
+        file: ../data/flight_7.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "'../data/flight_7.csv' does not exist"}
+
+- id: data_file_is_a_directory
+  files: {data/adir.csv: {dir: true}}
+  spec: |
+    fqcheck: 1
+    title: Directory in place of a file
+    datasets:
+      flt:
+        file: ../data/adir.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "is a directory"}
+
+- id: data_file_unreadable
+  # chmod 000 means nothing to root (CI runs as root): the runner skips this case there
+  files: {data/locked.csv: {csv: {}, mode: 0}}
+  spec: |
+    fqcheck: 1
+    title: Unreadable file
+    datasets:
+      flt:
+        file: ../data/locked.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "permission denied"}
+
+- id: data_file_binary_garbage
+  files: {data/garbage.csv: {hex: "7f454c4602010100000000000000000003003e00"}}
+  spec: |
+    fqcheck: 1
+    title: Binary garbage
+    datasets:
+      flt:
+        file: ../data/garbage.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "binary content"}
+
+- id: data_file_not_utf8
+  files: {data/latin1.csv: {hex: "74696d652c666f7263650a302c e9 0a"}}
+  spec: |
+    fqcheck: 1
+    title: Latin-1 CSV
+    datasets:
+      flt:
+        file: ../data/latin1.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "not a UTF-8 CSV"}
+
+- id: data_file_empty
+  files: {data/empty.csv: {text: ""}}
+  spec: |
+    fqcheck: 1
+    title: Empty CSV
+    datasets:
+      flt:
+        file: ../data/empty.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "empty"}
+
+- id: data_file_header_only
+  files: {data/header.csv: {csv: {header_only: true}}}
+  spec: |
+    fqcheck: 1
+    title: Header, no rows
+    datasets:
+      flt:
+        file: ../data/header.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "no data rows"}
+
+- id: data_file_mat_garbage
+  files: {data/flight.mat: {text: "time,force\n0,1\n"}}
+  spec: |
+    fqcheck: 1
+    title: CSV text named .mat
+    datasets:
+      flt:
+        file: ../data/flight.mat
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "flight.mat"}
+
+- id: data_file_hdf5_garbage
+  files: {data/flight.h5: {hex: "00010203040506070809"}}
+  spec: |
+    fqcheck: 1
+    title: Garbage named .h5
+    datasets:
+      flt:
+        file: ../data/flight.h5
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "flight.h5"}
+
+- id: data_file_outside_campaign
+  spec: |
+    fqcheck: 1
+    title: Escaping the campaign
+    datasets:
+      flt:
+        file: ../../../etc/passwd.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "outside the campaign directory",
+           hint: "allow_outside_paths: true"}
+
+- id: data_file_absolute_outside
+  spec: |
+    fqcheck: 1
+    title: Absolute path elsewhere
+    datasets:
+      flt:
+        file: /etc/hostname.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "outside the campaign directory"}
+
+- id: data_file_unknown_extension
+  files: {data/flight.txt: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: .txt
+    datasets:
+      flt:
+        file: ../data/flight.txt
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "cannot tell the format", hint: "format:"}
+
+# --- data content ------------------------------------------------------------------------------
+
+- id: missing_column
+  files: {data/good.csv: {csv: {drop_column: pos}}}
+  spec: |
+    fqcheck: 1
+    title: No pos column
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+  expect: {key: datasets.flt.channels.d.column, line: 8, message: "no column 'pos'"}
+
+- id: misspelt_column
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Column typo
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: forse}
+  expect: {key: datasets.flt.channels.F.column, line: 7, message: "no column 'forse'",
+           hint: "did you mean 'force'?"}
+
+- id: missing_time_column
+  files: {data/good.csv: {csv: {rename_column: [time, t]}}}
+  spec: |
+    fqcheck: 1
+    title: No time column
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.time, line: 4, message: "no column 'time'"}
+
+- id: non_numeric_value
+  files: {data/good.csv: {csv: {set: [{column: force, t: 12.0, value: "12,5"}]}}}
+  spec: |
+    fqcheck: 1
+    title: Comma decimal (ragged)
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.file, line: 5, message: "ragged row"}
+
+- id: non_numeric_word
+  files: {data/good.csv: {csv: {set: [{column: pos, t: 12.0, value: "ERR"}]}}}
+  spec: |
+    fqcheck: 1
+    title: Word in a number column
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+  expect: {key: datasets.flt.channels.d.column, line: 8, message: "'ERR' is not a number"}
+
+- id: nan_in_channel
+  files: {data/good.csv: {csv: {set: [{column: force, t: 30.0, value: nan}]}}}
+  spec: |
+    fqcheck: 1
+    title: NaN
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+  expect: {key: datasets.flt.channels.F.column, line: 7, message: "not finite) at sample 1500",
+           hint: "segments"}
+
+- id: inf_in_channel
+  files: {data/good.csv: {csv: {set: [{column: pos, t: 2.0, value: inf}]}}}
+  spec: |
+    fqcheck: 1
+    title: Inf
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+  expect: {key: datasets.flt.channels.d.column, line: 8, message: "is inf (not finite)"}
+
+- id: nan_in_time
+  files: {data/good.csv: {csv: {set: [{column: time, t: 10.0, value: nan}]}}}
+  spec: |
+    fqcheck: 1
+    title: NaN time stamp
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.time, line: 4, message: "time stamp at sample 500 is nan"}
+
+- id: dropout_gap
+  files: {data/good.csv: {csv: {delete_rows: [20.0, 21.0]}}}
+  spec: |
+    fqcheck: 1
+    title: One second missing
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.time, line: 4, message: "about 50 sample(s) missing",
+           hint: "segments that avoid the dropout"}
+
+- id: time_goes_back
+  files: {data/good.csv: {csv: {swap_rows_at: 5.0}}}
+  spec: |
+    fqcheck: 1
+    title: Swapped rows
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.time, line: 4, message: "time goes back at sample 251"}
+
+- id: time_repeats
+  files: {data/good.csv: {csv: {repeat_row_at: 5.0}}}
+  spec: |
+    fqcheck: 1
+    title: Duplicated row
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.time, line: 4, message: "time repeats at sample 251"}
+
+- id: jittered_time
+  files: {data/good.csv: {csv: {jitter: 0.2}}}
+  spec: |
+    fqcheck: 1
+    title: Jittery clock
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.time, line: 4, message: "non-uniform sampling"}
+
+- id: declared_rate_mismatch
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: 100 Hz declared, 50 Hz recorded
+    datasets:
+      flt:
+        file: ../data/good.csv
+        sample_rate_hz: 100
+        channels: {F: {column: force}}
+  expect: {key: datasets.flt.sample_rate_hz, line: 6, message: "declared 100 Hz, but the time stamps give 50 Hz"}
+
+- id: segment_outside_record
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Segment past the end
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}}
+        segments: [[0, 20], [40, 75]]
+  expect: {key: "datasets.flt.segments[1]", line: 7, message: "is not inside the usable record"}
+
+- id: segment_empty
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Segment holding one sample
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}}
+        segments: [[10, 10.005]]
+  expect: {key: "datasets.flt.segments[0]", line: 7, message: "holds 1 sample(s)"}
+
+- id: segments_overlap
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Overlapping segments
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}}
+        segments: [[0, 30], [20, 50]]
+  expect: {key: datasets.flt.segments, line: 7, message: "overlap"}
+
+- id: delay_longer_than_record
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Sensor delay of 40 s
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force, delay: 40}}
+  expect: {key: datasets.flt.channels.F.delay, line: 6, message: "not a plausible sensor delay"}
+
+- id: record_too_short_for_any_band
+  files: {data/short.csv: {csv: {duration_s: 0.2}}}
+  spec: |
+    fqcheck: 1
+    title: 0.2 s of data
+    datasets:
+      flt:
+        file: ../data/short.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    responses:
+      r: {dataset: flt, input: F, output: d}
+  expect: {key: responses.r.omega, line: 10, message: "supports no band"}
+
+# --- fits ----------------------------------------------------------------------------------------
+
+- id: fit_range_outside_band
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Fit above what 50 Hz supports
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    responses:
+      r: {dataset: flt, input: F, output: d}
+    fits:
+      f: {response: r, form: second_order, range: [100, 300]}
+  expect: {key: fits.f.range, line: 12, message: "100"}
+
+- id: fit_range_no_coherent_point
+  files: {data/noise.csv: {csv: {replace_with_noise: pos}}}
+  spec: |
+    fqcheck: 1
+    title: Output unrelated to input
+    datasets:
+      flt:
+        file: ../data/noise.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    responses:
+      r: {dataset: flt, input: F, output: d}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+  expect: {key: fits.f.range, line: 12, message: "coheren"}
+
+- id: unknown_form
+  spec: |
+    fqcheck: 1
+    title: Form typo
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: secnd_order, range: [0.3, 30]}
+  expect: {key: fits.f.form, line: 8, message: "unknown LOES form 'secnd_order'",
+           hint: "did you mean 'second_order'?"}
+
+- id: unknown_fixed_parameter
+  spec: |
+    fqcheck: 1
+    title: Parameter typo
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30], fixed: {omgea: 20}}
+  expect: {key: fits.f.fixed.omgea, line: 8, message: "has no parameter 'omgea'",
+           hint: "did you mean 'omega'?"}
+
+- id: fixed_parameter_of_another_form
+  spec: |
+    fqcheck: 1
+    title: Phugoid parameter on a second-order form
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30], fixed: {omega_ph: 0.1}}
+  expect: {key: fits.f.fixed.omega_ph, line: 8, message: "has no parameter 'omega_ph'"}
+
+- id: bounds_of_unknown_parameter
+  spec: |
+    fqcheck: 1
+    title: Bounds on a parameter the form lacks
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: first_over_first, range: [0.3, 30], bounds: {zeta: [0, 1]}}
+  expect: {key: fits.f.bounds.zeta, line: 8, message: "has no parameter 'zeta'"}
+
+- id: fixed_value_is_text
+  spec: |
+    fqcheck: 1
+    title: Fixed value not a number
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30], fixed: {tau: zero}}
+  expect: {key: fits.f.fixed.tau, line: 8, message: "neither a number nor a reference"}
+
+# --- criteria, boundaries, options, comparisons --------------------------------------------------
+
+- id: unknown_criterion
+  spec: |
+    fqcheck: 1
+    title: Criterion typo
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    checks:
+      - {criterion: bandwith, response: r}
+  expect: {key: "checks[0].criterion", line: 8, message: "unknown criterion 'bandwith'",
+           hint: "did you mean 'bandwidth'?"}
+
+- id: unknown_boundary_set
+  spec: |
+    fqcheck: 1
+    title: Boundary set typo
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - {criterion: equivalent_time_delay, fit: f, boundaries: mil-std-1797b}
+  expect: {key: "checks[0].boundaries", line: 10, message: "no shipped boundary set 'mil-std-1797b'"}
+
+- id: inline_boundary_not_a_number
+  spec: |
+    fqcheck: 1
+    title: Inline boundary with a word
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - criterion: equivalent_time_delay
+        fit: f
+        boundaries:
+          equivalent_time_delay.level_1.tau: {value: [null, short], source: company}
+  expect: {key: "checks[0].boundaries.equivalent_time_delay.level_1.tau.value", line: 12,
+           message: "expected a number, got 'short'"}
+
+- id: inline_boundary_bad_confidence
+  spec: |
+    fqcheck: 1
+    title: Inline boundary with an unknown confidence tag
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - criterion: equivalent_time_delay
+        fit: f
+        boundaries:
+          equivalent_time_delay.level_1.tau: {value: [null, 0.12], confidence: sure}
+  expect: {key: "checks[0].boundaries.equivalent_time_delay.level_1.tau.confidence", line: 12,
+           message: "confidence must be one of"}
+
+- id: inline_boundary_malformed_polygon
+  spec: |
+    fqcheck: 1
+    title: Polygon vertex with three numbers
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - criterion: equivalent_time_delay
+        fit: f
+        boundaries:
+          equivalent_time_delay.level_1.tau: [[0, 1], [1, 2, 3], [2, 0]]
+  expect: {key: "checks[0].boundaries.equivalent_time_delay.level_1.tau.value", line: 12,
+           message: "polygon vertex 1 must be [x, y]"}
+
+- id: unknown_criterion_option
+  spec: |
+    fqcheck: 1
+    title: Option typo
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - {criterion: muad, fit: f, options: {muad_bnd: [0.1, 10]}}
+  expect: {key: "checks[0].options.muad_bnd", line: 10, message: "unknown criterion option"}
+
+- id: criterion_option_wrong_type
+  spec: |
+    fqcheck: 1
+    title: Option of the wrong type
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - {criterion: muad, fit: f, options: {muad_band: [low, high]}}
+  expect: {key: "checks[0].options.muad_band", line: 10, message: "muad_band"}
+
+- id: comparison_unknown_tolerance
+  spec: |
+    fqcheck: 1
+    title: Tolerance typo
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    comparisons:
+      - {kind: redesign_transparency, baseline: f, candidate: f, tolerances: {gian_db: 1}}
+  expect: {key: "comparisons[0].tolerances", line: 10, message: "gian_db"}
+
+- id: comparison_unknown_kind
+  spec: |
+    fqcheck: 1
+    title: Comparison kind typo
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    comparisons:
+      - {kind: redesign, baseline: r, candidate: r}
+  expect: {key: "comparisons[0].kind", line: 8, message: "redesign"}
+
+# --- output directory ----------------------------------------------------------------------------
+
+- id: out_under_a_regular_file
+  files: {blocker: {text: "a regular file where a directory is needed\n"}}
+  args: [run, "{spec}", --out, "{campaign}/blocker/report"]
+  spec: |
+    fqcheck: 1
+    title: Out under a file
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+  expect: {key: "--out", file: "blocker/report", message: "blocker is a file, not a directory"}
+
+- id: out_is_a_regular_file
+  files: {blocker: {text: "a regular file where a directory is needed\n"}}
+  args: [run, "{spec}", --out, "{campaign}/blocker"]
+  spec: |
+    fqcheck: 1
+    title: Out is a file
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+  expect: {key: "--out", file: "blocker", message: "exists and is not a directory"}
