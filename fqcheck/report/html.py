@@ -359,21 +359,46 @@ def _comparison_view(
     }
 
 
-def _criteria_chart_views(results: Results, figures: Counter) -> list[Numbered]:
-    """Charts of ``fqcheck.report.criteria_charts`` when that module provides them."""
+#: (criterion, function of ``fqcheck.report.criteria_charts``, caption)
+CRITERIA_CHARTS = (
+    ("cap", "cap_chart", "Control anticipation parameter against short-period damping, "
+     "with the Level boxes of the boundaries the verdicts used."),
+    ("cap", "omega_sp_n_alpha_chart", "Short-period frequency against n/α, with the "
+     "constant-CAP lines of the Level boundaries."),
+    ("bandwidth", "bandwidth_chart", "Bandwidth criterion: phase delay against bandwidth, "
+     "with the Level regions the verdicts used."),
+    ("dropback", "dropback_chart", "Gibson dropback: q_m/q_ss against DB/q_ss, with the "
+     "satisfactory region."),
+    ("neal_smith", "neal_smith_chart", "Neal-Smith: closed-loop resonance against pilot "
+     "compensation, with the Level regions."),
+    ("phase_rate", "phase_rate_chart", "Gibson phase rate at the −180° crossover, with the "
+     "PIO line."),
+)
+
+
+def _criteria_chart_views(results: Results, figures: Counter) -> tuple[list[Numbered], list[str]]:
+    """The charts ``fqcheck.report.criteria_charts`` draws for the evaluated checks, and a
+    sentence for each chart that could not be drawn (the report is still written)."""
     try:
-        from fqcheck.report import criteria_charts  # type: ignore[attr-defined,unused-ignore]
+        from fqcheck.report import criteria_charts
     except ImportError:
-        return []
-    make = getattr(criteria_charts, "criteria_figures", None)
-    if not callable(make):
-        return []
-    out = []
-    for caption, fig in make(results):
-        item = figures.next(str(caption))
+        return [], []
+    out: list[Numbered] = []
+    notes: list[str] = []
+    for criterion, fn_name, caption in CRITERIA_CHARTS:
+        verdicts = [v for v in results.checks if v.criterion == criterion and v.evaluated]
+        make = getattr(criteria_charts, fn_name, None)
+        if not verdicts or not callable(make):
+            continue
+        try:
+            fig = make(verdicts)
+        except (KeyError, ValueError, TypeError, IndexError) as exc:
+            notes.append(f"The {criterion} chart could not be drawn: {exc!r}.")
+            continue
+        item = figures.next(caption)
         item.src = plots.to_data_uri(plots.to_svg(fig, item.anchor))
         out.append(item)
-    return out
+    return out, notes
 
 
 def view_model(results: Results, envelopes: plots.Envelopes | None = None) -> dict[str, Any]:
@@ -423,7 +448,7 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None) -> di
 
     response_checks = [r for v, r in zip(results.checks, rows, strict=True)
                        if v.subject not in results.fits]
-    charts = _criteria_chart_views(results, figures)
+    charts, chart_notes = _criteria_chart_views(results, figures)
     comparisons = [_comparison_view(c, i, results, figures, tables, env_fn)
                    for i, c in enumerate(results.comparisons, 1)]
     boundaries_table = tables.next("Every boundary used, with its source and confidence")
@@ -460,6 +485,7 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None) -> di
         "loes_tables": loes_tables,
         "groups": groups,
         "charts": charts,
+        "chart_notes": chart_notes,
         "comparisons": comparisons,
         "findings": [{"severity": f.severity, "subject": f.subject, "code": f.code,
                       "message": f.message} for f in results.findings],

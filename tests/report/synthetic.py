@@ -131,8 +131,14 @@ TAU_BOUNDS = [
 ]
 MUAD_BOUND = BoundaryRef("mil-std-1797a", "muad.envelopes", "4 transfer functions, 0.1-10 rad/s",
                          "MIL-STD-1797A; Wood & Hodgkinson", "2src")
-CAP_BOUND = BoundaryRef("mil-std-1797a", "cap.cat_c.level_1", [0.16, 3.6],
-                        "MIL-STD-1797A via reference/criteria.md section 4", "2src")
+CAP_BOUNDS = tuple(
+    BoundaryRef("mil-std-1797a", f"cap.C.level_{lv}.{q}", rng,
+                "MIL-STD-1797A via reference/criteria.md section 4",
+                "unverified" if rng == (0.096, 10.0) else "2src",
+                units="1/(g s^2)" if q == "cap" else "-")
+    for lv, q, rng in ((1, "cap", (0.16, 3.6)), (1, "zeta_sp", (0.35, 1.30)),
+                       (2, "cap", (0.05, 10.0)), (2, "zeta_sp", (0.25, 2.00)))
+)
 
 
 def make_results(
@@ -200,10 +206,16 @@ def make_results(
             subject_kind="fit", values={"tau_e_s": 0.2}, passed=False, level=2, required_level=1,
             margin=-0.1, margin_units="s", boundaries=tuple(TAU_BOUNDS), level_uncertain=True,
         ))
+        n_alpha = (V_tas := 230.0 - 30 * (k % 4)) / 9.80665 / 1.4  # (V/g)(1/T_theta2)
         checks.append(Verdict(
             id=f"cap_{cfg}{hostile}", criterion="cap", subject=fid, subject_kind="fit",
-            values={"CAP": 0.41, "zeta_sp": 0.81, "n_alpha_g_per_rad": 4.5}, passed=True,
-            level=1, required_level=1, margin=0.25, boundaries=(CAP_BOUND,),
+            values={"cap": 1.36**2 / n_alpha, "zeta_sp": 0.81, "omega_sp": 1.36,
+                    "n_alpha": n_alpha},
+            # CAP = 1.36^2 / n_alpha ~ 0.11-0.13 < 0.16: Level 2 in Category C
+            passed=False, level=2, required_level=1, margin=-0.04, margin_units="1/(g s^2)",
+            boundaries=CAP_BOUNDS,
+            details={"category": "C", "label": f"{cfg}, V {V_tas:g} m/s",
+                     "value_stderrs": {"cap": 0.004, "zeta_sp": 0.03}},
         ))
         checks.append(Verdict(
             id=f"bandwidth_{cfg}{hostile}", criterion="bandwidth", subject=rid,
@@ -244,7 +256,7 @@ def make_results(
                                f"{i:02d}" + "ab" * 31) for i, d in enumerate(datasets.values())),
         datasets=datasets, responses=responses, fits=fits, checks=tuple(checks),
         comparisons=tuple(comparisons), findings=tuple(findings), convention=CONVENTION,
-        boundaries=(MUAD_BOUND, *TAU_BOUNDS, CAP_BOUND),
+        boundaries=(MUAD_BOUND, *TAU_BOUNDS, *CAP_BOUNDS),
         versions={"fqcheck": "0.1.0", "numpy": np.__version__},
         aircraft=aircraft, purpose="Redesign transparency of the control column feel system",
         data_date="2003-05-14", fit_datasets=fit_datasets,

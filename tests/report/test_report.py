@@ -69,8 +69,9 @@ def test_pdf_sections_verdicts_and_provenance(results: Results, pdf_bytes: bytes
     assert results.spec_sha256 in squashed
     for f in results.inputs:
         assert f.sha256 in squashed
-    # 10 checks in the fixture: 2 conditions x (2 MUAD pass, delay fail, CAP pass, bandwidth n/e)
-    assert "6 of 10 checks pass" in flat
+    n_pass = sum(v.passed for v in results.checks)
+    assert f"{n_pass} of {len(results.checks)} checks pass" in flat
+    assert n_pass == 4  # 2 conditions x (2 MUAD pass; delay, CAP fail; bandwidth n/e)
     assert "Level 2; Level 1 required" in flat
 
 
@@ -97,6 +98,44 @@ def test_document_date_from_source_date_epoch(results: Results,
         document_datetime(results)
     monkeypatch.delenv("SOURCE_DATE_EPOCH")
     assert document_datetime(results).year == 2003
+
+
+def test_criteria_charts_and_default_muad_envelopes(results: Results) -> None:
+    from fqcheck.criteria.muad import muad_envelopes as criteria_envelopes
+    from fqcheck.report import plots
+
+    assert plots.default_envelopes() is criteria_envelopes
+    html = render_html(results)  # envelopes from fqcheck.criteria.muad
+    assert "Control anticipation parameter against short-period damping" in html
+    assert "chart could not be drawn" not in html
+    fit = next(iter(results.fits.values()))
+    fig = plots.mismatch_figure(fit, results.responses)
+    upper = next(ln for ln in fig.axes[0].lines if ln.get_label() == "MUAD envelope")
+    w, g = (a.astype(float) for a in upper.get_data())
+    i = int(abs(w - 1.0).argmin())
+    # reference/criteria.md section 3: upper gain envelope +2.74 dB at 1 rad/s
+    assert abs(w[i] - 1.0) < 0.03 and abs(g[i] - 2.74) < 0.05
+
+
+def test_mismatch_and_bode_plot_the_fit(results: Results) -> None:
+    import numpy as np
+
+    from fqcheck.report import plots
+
+    fit = next(iter(results.fits.values()))
+    fig = plots.mismatch_figure(fit, results.responses, muad_envelopes)
+    pts = next(ln for ln in fig.axes[0].lines if ln.get_label() == "cost points")
+    rf = fit.per_response[0]
+    np.testing.assert_allclose(pts.get_ydata(), rf.measured_gain_db - rf.loes_gain_db)
+    fig = plots.bode_figure(fit, results.responses)
+    loes = next(ln for ln in fig.axes[0].lines if ln.get_label() == "LOES")
+    w, g = (np.asarray(a, float) for a in loes.get_data())
+    v = {k: p.value for k, p in fit.params.items()}  # seed Eq. 6 with the fitted values
+    s = 1j * w
+    h = v["K"] * np.exp(-v["tau"] * s) / (s**2 + 2 * v["zeta"] * v["omega"] * s + v["omega"] ** 2)
+    np.testing.assert_allclose(g, 20 * np.log10(np.abs(h)), rtol=1e-12)
+    a, b = plots.to_svg(fig, "figA"), plots.to_svg(plots.bode_figure(fit, results.responses), "figA")
+    assert a == b and "Date" not in a
 
 
 def test_parameter_table_marks_fixed_and_at_bound(html: str) -> None:
