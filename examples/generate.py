@@ -839,13 +839,13 @@ def _717_condition(name: str, variant: str) -> tuple[dict[str, object], Airframe
         # alt ft, V m/s, weight lb, config, F/g lb/g, w_sp, z_sp, 1/T_th2, w_ph, z_ph,
         # X_alpha m/s^2/rad, tau s, alpha trim deg, sigma_w m/s
         "climb": (15000, 150.0, 110000, "clean, climb power", 60.0, 1.90, 0.55, 0.95, 0.090, 0.060,
-                  7.0, 0.070, 3.2, 0.4),
+                  7.0, 0.030, 3.2, 0.4),
         "cruise": (31000, 230.0, 105000, "clean, cruise", 75.0, 2.00, 0.27, 0.72, 0.055, 0.040,
-                   8.0, 0.070, 2.4, 0.3),
+                   8.0, 0.030, 2.4, 0.3),
         "approach": (6000, 85.0, 100000, "flaps 18, gear up", 45.0, 1.45, 0.62, 0.85, 0.160, 0.080,
-                     5.0, 0.080, 5.5, 0.5),
+                     5.0, 0.035, 5.5, 0.5),
         "landing": (1500, 72.0, 98000, "flaps 40, gear down", 40.0, 1.20, 0.68, 0.78, 0.190, 0.100,
-                    4.0, 0.140, 6.5, 0.6),
+                    4.0, 0.100, 6.5, 0.6),
     }[name]
     alt, V, W, cfg, fg, wsp, zsp, it2, wph, zph, xa, tau, alpha0, sw = base
     cg = 22.0
@@ -940,9 +940,10 @@ def level_in(v: float, boxes: Sequence[tuple[float, float]]) -> int:
     return len(boxes) + 1
 
 
-def expected_levels(category: str, a: dict[str, float]) -> dict[str, int]:
-    """Levels of the exact airframe truth against the common military boundaries."""
-    tau = a["tau_s"]
+def expected_levels(category: str, a: dict[str, float], tau: float) -> dict[str, int]:
+    """Levels of the exact truth against the common military boundaries: CAP and zeta_sp
+    of the airframe, the equivalent delay ``tau`` of the end-to-end q/col_force (the
+    pilot's input: feel system and airframe delay together)."""
     return {"CAP": level_in(a["CAP"], CAP_LEVELS[category]),
             "zeta_sp": level_in(a["zeta_sp"], ZETA_LEVELS[category]),
             "equivalent_delay": next((i + 1 for i, b in enumerate(DELAY_LEVELS) if tau <= b), 4)}
@@ -955,17 +956,20 @@ def certification_tables(recs: list[object], built: list[Built]) -> str:
         a = b.truth["airframe"]
         assert isinstance(a, dict)
         cat = str(r.condition["category"])
-        lv = expected_levels(cat, a)
+        e2e = b.truth["end_to_end_q_col_force_equivalent"]
+        assert isinstance(e2e, dict)
+        lv = expected_levels(cat, a, float(e2e["tau_s"]))
         b.truth["expected_levels"] = {"category": cat, **lv}
         rows.append([f"`{r.name}.csv`", cat, a["CAP"], lv["CAP"], a["zeta_sp"], lv["zeta_sp"],
-                     a["tau_s"], lv["equivalent_delay"]])
+                     e2e["tau_s"], lv["equivalent_delay"]])
     extra = ["## Expected levels (truth against the usual boundaries)\n",
              "CAP and zeta_sp boxes for the flight-phase category (B: climb, cruise; C: approach, "
              "landing) and equivalent delay L1 <= 0.10 s, L2 <= 0.20 s, L3 <= 0.25 s "
              "(MIL-F-8785C / MIL-STD-1797A values as in the project's criteria reference). "
              "Chosen so that the checks differ: cruise damping is Level 2, the landing delay "
              "(tab-driven elevator at low dynamic pressure) is Level 2, everything else Level 1.\n",
-             md_table(("file", "category", "CAP", "level", "zeta_sp", "level", "tau s", "level"),
+             md_table(("file", "category", "CAP", "level", "zeta_sp", "level",
+                       "end-to-end tau s", "level"),
                       rows), ""]
     return piloted_tables(recs, built) + "\n" + "\n".join(extra)
 
@@ -977,8 +981,9 @@ dedicated, fully instrumented flight-test aircraft, all data synchronised
 conditions representative of climb, cruise, approach and landing. The
 717 has an aeroboosted tab-driven elevator without augmentation: its q/col_pos
 response is the airframe plus a transport delay. Use Eqs. 4 and 5 on
-q/col_pos and nz/col_pos (0.1-10 rad/s) for CAP, n/alpha, zeta_sp and the
-equivalent delay, and theta/col_force for bandwidth and phase delay.
+q/col_pos and nz/col_pos (0.1-10 rad/s) for CAP, n/alpha and zeta_sp, the
+end-to-end q/col_force for the equivalent delay the pilot sees (feel system
+included), and theta/col_force for bandwidth and phase delay.
 
 - Same airframe and original column as the `orig_*` records of
   `../717_column/` (other realisations: seeds, pilot, turbulence).

@@ -38,7 +38,7 @@ records:
       zeta_sp: 0.55
       inv_T_theta1: 0.02190140942
       inv_T_theta2: 0.95
-      tau_s: 0.07
+      tau_s: 0.03
       n_alpha_g_per_rad: 14.53095603
       CAP: 0.2484351333
       omega_sp_T_theta2: 2.0
@@ -66,21 +66,21 @@ records:
     end_to_end_q_col_force_equivalent:
       K_q: 0.2524766545
       omega_sp: 1.949578324
-      zeta_sp: 0.5694125938
-      tau_s: 0.1234485777
+      zeta_sp: 0.5694125936
+      tau_s: 0.08344857764
       cost: 1.141859539
       convention: seed Eq. 3 (K=0.02, 20 log points, 0.1-10 rad/s) on the exact q/col_force; phugoid and
         1/T_theta1,2 fixed at the airframe values
     bandwidth_theta_col_force:
-      omega_180: 3.60644033
-      omega_BW_phase: 2.017599372
-      omega_BW_gain: 2.572764295
-      tau_p_s: 0.09487386138
+      omega_180: 4.289935125
+      omega_BW_phase: 2.125322773
+      omega_BW_gain: 3.08318795
+      tau_p_s: 0.06401632722
     bandwidth_theta_col_pos:
-      omega_180: 4.432007493
-      omega_BW_phase: 2.13880016
-      omega_BW_gain: 3.207746206
-      tau_p_s: 0.05484872589
+      omega_180: 6.442469147
+      omega_BW_phase: 2.272702877
+      omega_BW_gain: 4.637671681
+      tau_p_s: 0.02302446639
     turbulence:
       model: Dryden vertical gust w_g entering as alpha_g = w_g/V
       sigma_w_mps: 0.4
@@ -167,7 +167,7 @@ records:
         - 3.640672
         - 0.055917
         - 0.029241
-        delay_s: 0.07
+        delay_s: 0.03
       theta/col_pos:
         num:
         - 2.37238077
@@ -179,7 +179,7 @@ records:
         - 3.640672
         - 0.055917
         - 0.029241
-        delay_s: 0.07
+        delay_s: 0.03
       alpha/col_pos:
         num:
         - 0.05535555131
@@ -192,7 +192,7 @@ records:
         - 3.640672
         - 0.055917
         - 0.029241
-        delay_s: 0.07
+        delay_s: 0.03
       nz/col_pos:
         num:
         - -0.01477777778
@@ -206,7 +206,7 @@ records:
         - 3.640672
         - 0.055917
         - 0.029241
-        delay_s: 0.07
+        delay_s: 0.03
       V_tas/col_pos:
         num:
         - 0.006762956407
@@ -218,7 +218,7 @@ records:
         - 3.640672
         - 0.055917
         - 0.029241
-        delay_s: 0.07
+        delay_s: 0.03
       q/col_force:
         num:
         - 98.72899814
@@ -233,7 +233,7 @@ records:
         - 1516.06668
         - 23.75956217
         - 12.16893456
-        delay_s: 0.074
+        delay_s: 0.034
       theta/col_force:
         num:
         - 98.72899814
@@ -247,7 +247,7 @@ records:
         - 1516.06668
         - 23.75956217
         - 12.16893456
-        delay_s: 0.074
+        delay_s: 0.034
       nz/col_force:
         num:
         - -0.614992
@@ -263,7 +263,7 @@ records:
         - 1516.06668
         - 23.75956217
         - 12.16893456
-        delay_s: 0.074
+        delay_s: 0.034
     notes: original certification, flying-qualities sweeps (0.37-12 rad/s nominal)
     expected_levels:
       category: B
@@ -306,7 +306,7 @@ records:
       zeta_sp: 0.27
       inv_T_theta1: 0.008686821639
       inv_T_theta2: 0.72
-      tau_s: 0.07
+      tau_s: 0.03
       n_alpha_g_per_rad: 16.88650049
       CAP: 0.2368756039
       omega_sp_T_theta2: 2.777777778
@@ -332,23 +332,23 @@ records:
       M_delta: 0.03158341385
       Z_delta: 0.1105419485
     end_to_end_q_col_force_equivalent:
-      K_q: 0.1888040969
+      K_q: 0.188804097
       omega_sp: 2.028394668
-      zeta_sp: 0.2772657569
-      tau_s: 0.1214790914
+      zeta_sp: 0.277265757
+      tau_s: 0.08147909139
       cost: 1.626022538
       convention: seed Eq. 3 (K=0.02, 20 log points, 0.1-10 rad/s) on the exact q/col_force; phugoid and
         1/T_theta1,2 fixed at the airframe values
     bandwidth_theta_col_force:
-      omega_180: 2.984893405
-      omega_BW_phase: 2.12030183
-      omega_BW_gain: 2.355049284
-      tau_p_s: 0.1035350307
+      omega_180: 3.349983384
+      omega_BW_phase: 2.17503012
+      omega_BW_gain: 2.630873703
+      tau_p_s: 0.06768434561
     bandwidth_theta_col_pos:
-      omega_180: 3.417125449
-      omega_BW_phase: 2.181706907
-      omega_BW_gain: 2.684726193
-      tau_p_s: 0.06040469066
+      omega_180: 4.454179886
+      omega_BW_phase: 2.24544667
+      omega_BW_gain: 3.394689054
+      tau_p_s: 0.02485090446
     turbulence:
       model: Dryden vertical gust w_g entering as alpha_g = w_g/V
       sigma_w_mps: 0.3
@@ -435,7 +435,7 @@ records:
         - 4.007777
         - 0.020867
         - 0.0121
-        delay_s: 0.07
+        delay_s: 0.03
       theta/col_pos:
         num:
         - 1.809596316
@@ -447,7 +447,7 @@ records:
         - 4.007777
         - 0.020867
         - 0.0121
-        delay_s: 0.07
+        delay_s: 0.03
       alpha/col_pos:
         num:
         - 0.02753733525
@@ -460,7 +460,7 @@ records:
         - 4.007777
         - 0.020867
         - 0.0121
-        delay_s: 0.07
+        delay_s: 0.03
       nz/col_pos:
         num:
         - -0.01127214171
@@ -474,7 +474,7 @@ records:
         - 4.007777
         - 0.020867
         - 0.0121
-        delay_s: 0.07
+        delay_s: 0.03
       V_tas/col_pos:
         num:
         - 0.003844937338
@@ -486,7 +486,7 @@ records:
         - 4.007777
         - 0.020867
         - 0.0121
-        delay_s: 0.07
+        delay_s: 0.03
       q/col_force:
         num:
         - 75.30816029
@@ -501,7 +501,7 @@ records:
         - 1668.237639
         - 8.88641952
         - 5.035536
-        delay_s: 0.074
+        delay_s: 0.034
       theta/col_force:
         num:
         - 75.30816029
@@ -515,7 +515,7 @@ records:
         - 1668.237639
         - 8.88641952
         - 5.035536
-        delay_s: 0.074
+        delay_s: 0.034
       nz/col_force:
         num:
         - -0.4691014493
@@ -531,7 +531,7 @@ records:
         - 1668.237639
         - 8.88641952
         - 5.035536
-        delay_s: 0.074
+        delay_s: 0.034
     notes: original certification, flying-qualities sweeps (0.37-12 rad/s nominal)
     expected_levels:
       category: B
@@ -574,7 +574,7 @@ records:
       zeta_sp: 0.62
       inv_T_theta1: 0.06546746002
       inv_T_theta2: 0.85
-      tau_s: 0.08
+      tau_s: 0.035
       n_alpha_g_per_rad: 7.367449639
       CAP: 0.2853769083
       omega_sp_T_theta2: 1.705882353
@@ -600,23 +600,23 @@ records:
       M_delta: 0.06341709073
       Z_delta: 0.2219598176
     end_to_end_q_col_force_equivalent:
-      K_q: 0.3850746164
+      K_q: 0.3850746163
       omega_sp: 1.484599502
-      zeta_sp: 0.6426041887
-      tau_s: 0.132874931
+      zeta_sp: 0.6426041888
+      tau_s: 0.08787493099
       cost: 1.249796056
       convention: seed Eq. 3 (K=0.02, 20 log points, 0.1-10 rad/s) on the exact q/col_force; phugoid and
         1/T_theta1,2 fixed at the airframe values
     bandwidth_theta_col_force:
-      omega_180: 2.998944243
-      omega_BW_phase: 1.502584766
-      omega_BW_gain: 2.12617986
-      tau_p_s: 0.1002003647
+      omega_180: 3.632410793
+      omega_BW_phase: 1.584462147
+      omega_BW_gain: 2.591194421
+      tau_p_s: 0.06548233512
     bandwidth_theta_col_pos:
-      omega_180: 3.636444029
-      omega_BW_phase: 1.583248815
-      omega_BW_gain: 2.606753708
-      tau_p_s: 0.06209930694
+      omega_180: 5.292353907
+      omega_BW_phase: 1.68095063
+      omega_BW_gain: 3.787040939
+      tau_p_s: 0.02672958855
     turbulence:
       model: Dryden vertical gust w_g entering as alpha_g = w_g/V
       sigma_w_mps: 0.5
@@ -703,7 +703,7 @@ records:
         - 2.1741288
         - 0.0998528
         - 0.053824
-        delay_s: 0.08
+        delay_s: 0.035
       theta/col_pos:
         num:
         - 3.633531648
@@ -715,7 +715,7 @@ records:
         - 2.1741288
         - 0.0998528
         - 0.053824
-        delay_s: 0.08
+        delay_s: 0.035
       alpha/col_pos:
         num:
         - 0.149616009
@@ -728,7 +728,7 @@ records:
         - 2.1741288
         - 0.0998528
         - 0.053824
-        delay_s: 0.08
+        delay_s: 0.035
       nz/col_pos:
         num:
         - -0.02263360246
@@ -742,7 +742,7 @@ records:
         - 2.1741288
         - 0.0998528
         - 0.053824
-        delay_s: 0.08
+        delay_s: 0.035
       V_tas/col_pos:
         num:
         - 0.01305645986
@@ -754,7 +754,7 @@ records:
         - 2.1741288
         - 0.0998528
         - 0.053824
-        delay_s: 0.08
+        delay_s: 0.035
       q/col_force:
         num:
         - 151.2130531
@@ -769,7 +769,7 @@ records:
         - 906.509603
         - 42.45510912
         - 22.39939584
-        delay_s: 0.084
+        delay_s: 0.039
       theta/col_force:
         num:
         - 151.2130531
@@ -783,7 +783,7 @@ records:
         - 906.509603
         - 42.45510912
         - 22.39939584
-        delay_s: 0.084
+        delay_s: 0.039
       nz/col_force:
         num:
         - -0.94192
@@ -799,7 +799,7 @@ records:
         - 906.509603
         - 42.45510912
         - 22.39939584
-        delay_s: 0.084
+        delay_s: 0.039
     notes: original certification, flying-qualities sweeps (0.37-12 rad/s nominal)
     expected_levels:
       category: C
@@ -842,7 +842,7 @@ records:
       zeta_sp: 0.68
       inv_T_theta1: 0.1050148592
       inv_T_theta2: 0.78
-      tau_s: 0.14
+      tau_s: 0.1
       n_alpha_g_per_rad: 5.726726252
       CAP: 0.2514525641
       omega_sp_T_theta2: 1.538461538
@@ -868,23 +868,23 @@ records:
       M_delta: 0.06286314103
       Z_delta: 0.2200209936
     end_to_end_q_col_force_equivalent:
-      K_q: 0.3807630273
+      K_q: 0.380763027
       omega_sp: 1.227042628
-      zeta_sp: 0.7048301242
-      tau_s: 0.1925398947
+      zeta_sp: 0.7048301233
+      tau_s: 0.1525398945
       cost: 1.314781113
       convention: seed Eq. 3 (K=0.02, 20 log points, 0.1-10 rad/s) on the exact q/col_force; phugoid and
         1/T_theta1,2 fixed at the airframe values
     bandwidth_theta_col_force:
-      omega_180: 2.281555416
-      omega_BW_phase: 1.133077638
-      omega_BW_gain: 1.588181014
-      tau_p_s: 0.1457136409
+      omega_180: 2.538031347
+      omega_BW_phase: 1.180043525
+      omega_BW_gain: 1.785665056
+      tau_p_s: 0.1141578008
     bandwidth_theta_col_pos:
-      omega_180: 2.575080984
-      omega_BW_phase: 1.185390006
-      omega_BW_gain: 1.818863048
-      tau_p_s: 0.1089234258
+      omega_180: 2.991247938
+      omega_BW_phase: 1.238404515
+      omega_BW_gain: 2.12764908
+      tau_p_s: 0.07724699035
     turbulence:
       model: Dryden vertical gust w_g entering as alpha_g = w_g/V
       sigma_w_mps: 0.6
@@ -971,7 +971,7 @@ records:
         - 1.538116
         - 0.1136352
         - 0.051984
-        delay_s: 0.14
+        delay_s: 0.1
       theta/col_pos:
         num:
         - 3.601792668
@@ -983,7 +983,7 @@ records:
         - 1.538116
         - 0.1136352
         - 0.051984
-        delay_s: 0.14
+        delay_s: 0.1
       alpha/col_pos:
         num:
         - 0.1750871436
@@ -996,7 +996,7 @@ records:
         - 1.538116
         - 0.1136352
         - 0.051984
-        delay_s: 0.14
+        delay_s: 0.1
       nz/col_pos:
         num:
         - -0.02243589744
@@ -1010,7 +1010,7 @@ records:
         - 1.538116
         - 0.1136352
         - 0.051984
-        delay_s: 0.14
+        delay_s: 0.1
       V_tas/col_pos:
         num:
         - 0.01222338853
@@ -1022,7 +1022,7 @@ records:
         - 1.538116
         - 0.1136352
         - 0.051984
-        delay_s: 0.14
+        delay_s: 0.1
       q/col_force:
         num:
         - 149.8922037
@@ -1037,7 +1037,7 @@ records:
         - 642.0552282
         - 48.16001318
         - 21.63366144
-        delay_s: 0.144
+        delay_s: 0.104
       theta/col_force:
         num:
         - 149.8922037
@@ -1051,7 +1051,7 @@ records:
         - 642.0552282
         - 48.16001318
         - 21.63366144
-        delay_s: 0.144
+        delay_s: 0.104
       nz/col_force:
         num:
         - -0.9336923077
@@ -1067,7 +1067,7 @@ records:
         - 642.0552282
         - 48.16001318
         - 21.63366144
-        delay_s: 0.144
+        delay_s: 0.104
     notes: original certification, flying-qualities sweeps (0.37-12 rad/s nominal)
     expected_levels:
       category: C

@@ -37,7 +37,7 @@ records:
       zeta_sp: 0.55
       inv_T_theta1: 0.02190140942
       inv_T_theta2: 0.95
-      tau_s: 0.07
+      tau_s: 0.03
       n_alpha_g_per_rad: 14.53095603
       CAP: 0.2484351333
       omega_sp_T_theta2: 2.0
@@ -65,21 +65,21 @@ records:
     end_to_end_q_col_force_equivalent:
       K_q: 0.2524766545
       omega_sp: 1.949578324
-      zeta_sp: 0.5694125938
-      tau_s: 0.1234485777
+      zeta_sp: 0.5694125936
+      tau_s: 0.08344857764
       cost: 1.141859539
       convention: seed Eq. 3 (K=0.02, 20 log points, 0.1-10 rad/s) on the exact q/col_force; phugoid and
         1/T_theta1,2 fixed at the airframe values
     bandwidth_theta_col_force:
-      omega_180: 3.60644033
-      omega_BW_phase: 2.017599372
-      omega_BW_gain: 2.572764295
-      tau_p_s: 0.09487386138
+      omega_180: 4.289935125
+      omega_BW_phase: 2.125322773
+      omega_BW_gain: 3.08318795
+      tau_p_s: 0.06401632722
     bandwidth_theta_col_pos:
-      omega_180: 4.432007493
-      omega_BW_phase: 2.13880016
-      omega_BW_gain: 3.207746206
-      tau_p_s: 0.05484872589
+      omega_180: 6.442469147
+      omega_BW_phase: 2.272702877
+      omega_BW_gain: 4.637671681
+      tau_p_s: 0.02302446639
     turbulence:
       model: Dryden vertical gust w_g entering as alpha_g = w_g/V
       sigma_w_mps: 0.4
@@ -161,7 +161,7 @@ records:
         - 3.640672
         - 0.055917
         - 0.029241
-        delay_s: 0.07
+        delay_s: 0.03
       theta/col_pos:
         num:
         - 2.37238077
@@ -173,7 +173,7 @@ records:
         - 3.640672
         - 0.055917
         - 0.029241
-        delay_s: 0.07
+        delay_s: 0.03
       alpha/col_pos:
         num:
         - 0.05535555131
@@ -186,7 +186,7 @@ records:
         - 3.640672
         - 0.055917
         - 0.029241
-        delay_s: 0.07
+        delay_s: 0.03
       nz/col_pos:
         num:
         - -0.01477777778
@@ -200,7 +200,7 @@ records:
         - 3.640672
         - 0.055917
         - 0.029241
-        delay_s: 0.07
+        delay_s: 0.03
       V_tas/col_pos:
         num:
         - 0.006762956407
@@ -212,7 +212,7 @@ records:
         - 3.640672
         - 0.055917
         - 0.029241
-        delay_s: 0.07
+        delay_s: 0.03
       q/col_force:
         num:
         - 98.72899814
@@ -227,7 +227,7 @@ records:
         - 1516.06668
         - 23.75956217
         - 12.16893456
-        delay_s: 0.074
+        delay_s: 0.034
       theta/col_force:
         num:
         - 98.72899814
@@ -241,7 +241,7 @@ records:
         - 1516.06668
         - 23.75956217
         - 12.16893456
-        delay_s: 0.074
+        delay_s: 0.034
       nz/col_force:
         num:
         - -0.614992
@@ -257,7 +257,7 @@ records:
         - 1516.06668
         - 23.75956217
         - 12.16893456
-        delay_s: 0.074
+        delay_s: 0.034
     notes: original column, original-certification aircraft
   new_climb:
     file: new_climb.csv
@@ -294,7 +294,7 @@ records:
       zeta_sp: 0.56
       inv_T_theta1: 0.02216602575
       inv_T_theta2: 0.93575
-      tau_s: 0.07
+      tau_s: 0.03
       n_alpha_g_per_rad: 14.50383158
       CAP: 0.2414887562
       omega_sp_T_theta2: 2.0
@@ -320,23 +320,23 @@ records:
       M_delta: 0.04106951637
       Z_delta: 0.1437433073
     end_to_end_q_col_force_equivalent:
-      K_q: 0.2429708533
-      omega_sp: 1.920877283
-      zeta_sp: 0.5799690833
-      tau_s: 0.1272629561
+      K_q: 0.2429708536
+      omega_sp: 1.920877284
+      zeta_sp: 0.5799690842
+      tau_s: 0.08726295626
       cost: 1.085254801
       convention: seed Eq. 3 (K=0.02, 20 log points, 0.1-10 rad/s) on the exact q/col_force; phugoid and
         1/T_theta1,2 fixed at the airframe values
     bandwidth_theta_col_force:
-      omega_180: 3.56303103
-      omega_BW_phase: 1.985725285
-      omega_BW_gain: 2.534544963
-      tau_p_s: 0.09753770836
+      omega_180: 4.218330011
+      omega_BW_phase: 2.091835769
+      omega_BW_gain: 3.024823232
+      tau_p_s: 0.06684946944
     bandwidth_theta_col_pos:
-      omega_180: 4.44046082
-      omega_BW_phase: 2.114825175
-      omega_BW_gain: 3.207746206
-      tau_p_s: 0.05469530483
+      omega_180: 6.475289524
+      omega_BW_phase: 2.248798318
+      omega_BW_gain: 4.654789007
+      tau_p_s: 0.02298586593
     turbulence:
       model: Dryden vertical gust w_g entering as alpha_g = w_g/V
       sigma_w_mps: 0.4
@@ -418,7 +418,7 @@ records:
         - 3.533249914
         - 0.0548053803
         - 0.02837034923
-        delay_s: 0.07
+        delay_s: 0.03
       theta/col_pos:
         num:
         - 2.353109955
@@ -430,7 +430,7 @@ records:
         - 3.533249914
         - 0.0548053803
         - 0.02837034923
-        delay_s: 0.07
+        delay_s: 0.03
       alpha/col_pos:
         num:
         - 0.0541834529
@@ -443,7 +443,7 @@ records:
         - 3.533249914
         - 0.0548053803
         - 0.02837034923
-        delay_s: 0.07
+        delay_s: 0.03
       nz/col_pos:
         num:
         - -0.0146577381
@@ -457,7 +457,7 @@ records:
         - 3.533249914
         - 0.0548053803
         - 0.02837034923
-        delay_s: 0.07
+        delay_s: 0.03
       V_tas/col_pos:
         num:
         - 0.006619757573
@@ -469,7 +469,7 @@ records:
         - 3.533249914
         - 0.0548053803
         - 0.02837034923
-        delay_s: 0.07
+        delay_s: 0.03
       q/col_force:
         num:
         - 89.48378298
@@ -484,7 +484,7 @@ records:
         - 1386.136893
         - 21.9689916
         - 11.12231171
-        delay_s: 0.074
+        delay_s: 0.034
       theta/col_force:
         num:
         - 89.48378298
@@ -498,7 +498,7 @@ records:
         - 1386.136893
         - 21.9689916
         - 11.12231171
-        delay_s: 0.074
+        delay_s: 0.034
       nz/col_force:
         num:
         - -0.5574027054
@@ -514,7 +514,7 @@ records:
         - 1386.136893
         - 21.9689916
         - 11.12231171
-        delay_s: 0.074
+        delay_s: 0.034
     notes: redesigned column, pre-delivery production aircraft
   orig_cruise:
     file: orig_cruise.csv
@@ -551,7 +551,7 @@ records:
       zeta_sp: 0.27
       inv_T_theta1: 0.008686821639
       inv_T_theta2: 0.72
-      tau_s: 0.07
+      tau_s: 0.03
       n_alpha_g_per_rad: 16.88650049
       CAP: 0.2368756039
       omega_sp_T_theta2: 2.777777778
@@ -577,23 +577,23 @@ records:
       M_delta: 0.03158341385
       Z_delta: 0.1105419485
     end_to_end_q_col_force_equivalent:
-      K_q: 0.1888040969
+      K_q: 0.188804097
       omega_sp: 2.028394668
-      zeta_sp: 0.2772657569
-      tau_s: 0.1214790914
+      zeta_sp: 0.277265757
+      tau_s: 0.08147909139
       cost: 1.626022538
       convention: seed Eq. 3 (K=0.02, 20 log points, 0.1-10 rad/s) on the exact q/col_force; phugoid and
         1/T_theta1,2 fixed at the airframe values
     bandwidth_theta_col_force:
-      omega_180: 2.984893405
-      omega_BW_phase: 2.12030183
-      omega_BW_gain: 2.355049284
-      tau_p_s: 0.1035350307
+      omega_180: 3.349983384
+      omega_BW_phase: 2.17503012
+      omega_BW_gain: 2.630873703
+      tau_p_s: 0.06768434561
     bandwidth_theta_col_pos:
-      omega_180: 3.417125449
-      omega_BW_phase: 2.181706907
-      omega_BW_gain: 2.684726193
-      tau_p_s: 0.06040469066
+      omega_180: 4.454179886
+      omega_BW_phase: 2.24544667
+      omega_BW_gain: 3.394689054
+      tau_p_s: 0.02485090446
     turbulence:
       model: Dryden vertical gust w_g entering as alpha_g = w_g/V
       sigma_w_mps: 0.3
@@ -675,7 +675,7 @@ records:
         - 4.007777
         - 0.020867
         - 0.0121
-        delay_s: 0.07
+        delay_s: 0.03
       theta/col_pos:
         num:
         - 1.809596316
@@ -687,7 +687,7 @@ records:
         - 4.007777
         - 0.020867
         - 0.0121
-        delay_s: 0.07
+        delay_s: 0.03
       alpha/col_pos:
         num:
         - 0.02753733525
@@ -700,7 +700,7 @@ records:
         - 4.007777
         - 0.020867
         - 0.0121
-        delay_s: 0.07
+        delay_s: 0.03
       nz/col_pos:
         num:
         - -0.01127214171
@@ -714,7 +714,7 @@ records:
         - 4.007777
         - 0.020867
         - 0.0121
-        delay_s: 0.07
+        delay_s: 0.03
       V_tas/col_pos:
         num:
         - 0.003844937338
@@ -726,7 +726,7 @@ records:
         - 4.007777
         - 0.020867
         - 0.0121
-        delay_s: 0.07
+        delay_s: 0.03
       q/col_force:
         num:
         - 75.30816029
@@ -741,7 +741,7 @@ records:
         - 1668.237639
         - 8.88641952
         - 5.035536
-        delay_s: 0.074
+        delay_s: 0.034
       theta/col_force:
         num:
         - 75.30816029
@@ -755,7 +755,7 @@ records:
         - 1668.237639
         - 8.88641952
         - 5.035536
-        delay_s: 0.074
+        delay_s: 0.034
       nz/col_force:
         num:
         - -0.4691014493
@@ -771,7 +771,7 @@ records:
         - 1668.237639
         - 8.88641952
         - 5.035536
-        delay_s: 0.074
+        delay_s: 0.034
     notes: original column, original-certification aircraft
   new_cruise:
     file: new_cruise.csv
@@ -808,7 +808,7 @@ records:
       zeta_sp: 0.28
       inv_T_theta1: 0.008785598993
       inv_T_theta2: 0.7092
-      tau_s: 0.07
+      tau_s: 0.03
       n_alpha_g_per_rad: 16.77783953
       CAP: 0.2313110692
       omega_sp_T_theta2: 2.777777778
@@ -836,21 +836,21 @@ records:
     end_to_end_q_col_force_equivalent:
       K_q: 0.1825793927
       omega_sp: 1.998844583
-      zeta_sp: 0.2876819461
-      tau_s: 0.1253236813
+      zeta_sp: 0.2876819464
+      tau_s: 0.0853236813
       cost: 1.560399241
       convention: seed Eq. 3 (K=0.02, 20 log points, 0.1-10 rad/s) on the exact q/col_force; phugoid and
         1/T_theta1,2 fixed at the airframe values
     bandwidth_theta_col_force:
-      omega_180: 2.967231496
-      omega_BW_phase: 2.091067938
-      omega_BW_gain: 2.328627382
-      tau_p_s: 0.1059574638
+      omega_180: 3.327098266
+      omega_BW_phase: 2.146160247
+      omega_BW_gain: 2.60195631
+      tau_p_s: 0.07037111448
     bandwidth_theta_col_pos:
-      omega_180: 3.439366975
-      omega_BW_phase: 2.157769999
-      omega_BW_gain: 2.688437843
-      tau_p_s: 0.05987931144
+      omega_180: 4.525266979
+      omega_BW_phase: 2.222726136
+      omega_BW_gain: 3.43241665
+      tau_p_s: 0.024630609
     turbulence:
       model: Dryden vertical gust w_g entering as alpha_g = w_g/V
       sigma_w_mps: 0.3
@@ -932,7 +932,7 @@ records:
         - 3.88877908
         - 0.02041314
         - 0.0117397225
-        delay_s: 0.07
+        delay_s: 0.03
       theta/col_pos:
         num:
         - 1.80314939
@@ -944,7 +944,7 @@ records:
         - 3.88877908
         - 0.02041314
         - 0.0117397225
-        delay_s: 0.07
+        delay_s: 0.03
       alpha/col_pos:
         num:
         - 0.02720268477
@@ -957,7 +957,7 @@ records:
         - 3.88877908
         - 0.02041314
         - 0.0117397225
-        delay_s: 0.07
+        delay_s: 0.03
       nz/col_pos:
         num:
         - -0.01123198321
@@ -971,7 +971,7 @@ records:
         - 3.88877908
         - 0.02041314
         - 0.0117397225
-        delay_s: 0.07
+        delay_s: 0.03
       V_tas/col_pos:
         num:
         - 0.003798211317
@@ -983,7 +983,7 @@ records:
         - 3.88877908
         - 0.02041314
         - 0.0117397225
-        delay_s: 0.07
+        delay_s: 0.03
       q/col_force:
         num:
         - 68.56994864
@@ -998,7 +998,7 @@ records:
         - 1524.916285
         - 8.2026714
         - 4.602440809
-        delay_s: 0.074
+        delay_s: 0.034
       theta/col_force:
         num:
         - 68.56994864
@@ -1012,7 +1012,7 @@ records:
         - 1524.916285
         - 8.2026714
         - 4.602440809
-        delay_s: 0.074
+        delay_s: 0.034
       nz/col_force:
         num:
         - -0.4271285099
@@ -1028,7 +1028,7 @@ records:
         - 1524.916285
         - 8.2026714
         - 4.602440809
-        delay_s: 0.074
+        delay_s: 0.034
     notes: redesigned column, pre-delivery production aircraft
   orig_approach:
     file: orig_approach.csv
@@ -1065,7 +1065,7 @@ records:
       zeta_sp: 0.62
       inv_T_theta1: 0.06546746002
       inv_T_theta2: 0.85
-      tau_s: 0.08
+      tau_s: 0.035
       n_alpha_g_per_rad: 7.367449639
       CAP: 0.2853769083
       omega_sp_T_theta2: 1.705882353
@@ -1091,23 +1091,23 @@ records:
       M_delta: 0.06341709073
       Z_delta: 0.2219598176
     end_to_end_q_col_force_equivalent:
-      K_q: 0.3850746164
+      K_q: 0.3850746163
       omega_sp: 1.484599502
-      zeta_sp: 0.6426041887
-      tau_s: 0.132874931
+      zeta_sp: 0.6426041888
+      tau_s: 0.08787493099
       cost: 1.249796056
       convention: seed Eq. 3 (K=0.02, 20 log points, 0.1-10 rad/s) on the exact q/col_force; phugoid and
         1/T_theta1,2 fixed at the airframe values
     bandwidth_theta_col_force:
-      omega_180: 2.998944243
-      omega_BW_phase: 1.502584766
-      omega_BW_gain: 2.12617986
-      tau_p_s: 0.1002003647
+      omega_180: 3.632410793
+      omega_BW_phase: 1.584462147
+      omega_BW_gain: 2.591194421
+      tau_p_s: 0.06548233512
     bandwidth_theta_col_pos:
-      omega_180: 3.636444029
-      omega_BW_phase: 1.583248815
-      omega_BW_gain: 2.606753708
-      tau_p_s: 0.06209930694
+      omega_180: 5.292353907
+      omega_BW_phase: 1.68095063
+      omega_BW_gain: 3.787040939
+      tau_p_s: 0.02672958855
     turbulence:
       model: Dryden vertical gust w_g entering as alpha_g = w_g/V
       sigma_w_mps: 0.5
@@ -1189,7 +1189,7 @@ records:
         - 2.1741288
         - 0.0998528
         - 0.053824
-        delay_s: 0.08
+        delay_s: 0.035
       theta/col_pos:
         num:
         - 3.633531648
@@ -1201,7 +1201,7 @@ records:
         - 2.1741288
         - 0.0998528
         - 0.053824
-        delay_s: 0.08
+        delay_s: 0.035
       alpha/col_pos:
         num:
         - 0.149616009
@@ -1214,7 +1214,7 @@ records:
         - 2.1741288
         - 0.0998528
         - 0.053824
-        delay_s: 0.08
+        delay_s: 0.035
       nz/col_pos:
         num:
         - -0.02263360246
@@ -1228,7 +1228,7 @@ records:
         - 2.1741288
         - 0.0998528
         - 0.053824
-        delay_s: 0.08
+        delay_s: 0.035
       V_tas/col_pos:
         num:
         - 0.01305645986
@@ -1240,7 +1240,7 @@ records:
         - 2.1741288
         - 0.0998528
         - 0.053824
-        delay_s: 0.08
+        delay_s: 0.035
       q/col_force:
         num:
         - 151.2130531
@@ -1255,7 +1255,7 @@ records:
         - 906.509603
         - 42.45510912
         - 22.39939584
-        delay_s: 0.084
+        delay_s: 0.039
       theta/col_force:
         num:
         - 151.2130531
@@ -1269,7 +1269,7 @@ records:
         - 906.509603
         - 42.45510912
         - 22.39939584
-        delay_s: 0.084
+        delay_s: 0.039
       nz/col_force:
         num:
         - -0.94192
@@ -1285,7 +1285,7 @@ records:
         - 906.509603
         - 42.45510912
         - 22.39939584
-        delay_s: 0.084
+        delay_s: 0.039
     notes: original column, original-certification aircraft
   new_approach:
     file: new_approach.csv
@@ -1322,7 +1322,7 @@ records:
       zeta_sp: 0.63
       inv_T_theta1: 0.06655123093
       inv_T_theta2: 0.83725
-      tau_s: 0.08
+      tau_s: 0.035
       n_alpha_g_per_rad: 7.427689374
       CAP: 0.2746342718
       omega_sp_T_theta2: 1.705882353
@@ -1348,23 +1348,23 @@ records:
       M_delta: 0.06227534508
       Z_delta: 0.2179637078
     end_to_end_q_col_force_equivalent:
-      K_q: 0.3668413219
-      omega_sp: 1.462626406
-      zeta_sp: 0.6531622735
-      tau_s: 0.1366801765
+      K_q: 0.3668413224
+      omega_sp: 1.462626407
+      zeta_sp: 0.6531622746
+      tau_s: 0.09168017663
       cost: 1.195676609
       convention: seed Eq. 3 (K=0.02, 20 log points, 0.1-10 rad/s) on the exact q/col_force; phugoid and
         1/T_theta1,2 fixed at the airframe values
     bandwidth_theta_col_force:
-      omega_180: 2.964270729
-      omega_BW_phase: 1.477547333
-      omega_BW_gain: 2.09652478
-      tau_p_s: 0.102735168
+      omega_180: 3.572943384
+      omega_BW_phase: 1.558162636
+      omega_BW_gain: 2.543899793
+      tau_p_s: 0.06818630287
     bandwidth_theta_col_pos:
-      omega_180: 3.641807634
-      omega_BW_phase: 1.563314197
-      omega_BW_gain: 2.606753708
-      tau_p_s: 0.06194868323
+      omega_180: 5.314405601
+      omega_BW_phase: 1.660737742
+      omega_BW_gain: 3.798393902
+      tau_p_s: 0.02669176385
     turbulence:
       model: Dryden vertical gust w_g entering as alpha_g = w_g/V
       sigma_w_mps: 0.5
@@ -1446,7 +1446,7 @@ records:
         - 2.111567694
         - 0.0982910224
         - 0.0522213904
-        delay_s: 0.08
+        delay_s: 0.035
       theta/col_pos:
         num:
         - 3.568114441
@@ -1458,7 +1458,7 @@ records:
         - 2.111567694
         - 0.0982910224
         - 0.0522213904
-        delay_s: 0.08
+        delay_s: 0.035
       alpha/col_pos:
         num:
         - 0.1435448338
@@ -1471,7 +1471,7 @@ records:
         - 2.111567694
         - 0.0982910224
         - 0.0522213904
-        delay_s: 0.08
+        delay_s: 0.035
       nz/col_pos:
         num:
         - -0.02222611267
@@ -1485,7 +1485,7 @@ records:
         - 2.111567694
         - 0.0982910224
         - 0.0522213904
-        delay_s: 0.08
+        delay_s: 0.035
       V_tas/col_pos:
         num:
         - 0.01252664987
@@ -1497,7 +1497,7 @@ records:
         - 2.111567694
         - 0.0982910224
         - 0.0522213904
-        delay_s: 0.08
+        delay_s: 0.035
       q/col_force:
         num:
         - 135.6878278
@@ -1512,7 +1512,7 @@ records:
         - 829.5449199
         - 39.42323826
         - 20.47287389
-        delay_s: 0.084
+        delay_s: 0.039
       theta/col_force:
         num:
         - 135.6878278
@@ -1526,7 +1526,7 @@ records:
         - 829.5449199
         - 39.42323826
         - 20.47287389
-        delay_s: 0.084
+        delay_s: 0.039
       nz/col_force:
         num:
         - -0.8452119454
@@ -1542,5 +1542,5 @@ records:
         - 829.5449199
         - 39.42323826
         - 20.47287389
-        delay_s: 0.084
+        delay_s: 0.039
     notes: redesigned column, pre-delivery production aircraft

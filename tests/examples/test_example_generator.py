@@ -219,7 +219,7 @@ def test_certification_truth_is_consistent_and_levels_differ():
         levels[name] = r["expected_levels"]
     assert levels["cruise"]["zeta_sp"] == 2 and recs["cruise"]["airframe"]["zeta_sp"] < 0.30
     assert levels["landing"]["equivalent_delay"] == 2
-    assert recs["landing"]["airframe"]["tau_s"] > 0.10
+    assert recs["landing"]["end_to_end_q_col_force_equivalent"]["tau_s"] > 0.10
     assert levels["climb"] == {"category": "B", "CAP": 1, "zeta_sp": 1, "equivalent_delay": 1}
 
 
