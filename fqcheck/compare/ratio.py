@@ -6,6 +6,10 @@
 Only frequencies where both responses are coherent (gamma^2 >= threshold) and
 inside both responses' bands are kept; the candidate is interpolated (gain dB
 and unwrapped phase, linear in log omega) onto the baseline's grid.
+
+The random error of the ratio combines both responses' normalised random errors
+eps_r (Bendat & Piersol, Sec. 9.2): sigma_G = (20 / ln 10) eps_r dB and
+sigma_phi = arcsin(min(eps_r, 1)) deg for each side, added in quadrature.
 """
 
 from __future__ import annotations
@@ -16,12 +20,23 @@ import numpy as np
 
 from fqcheck.freqresp.response import FrequencyResponse
 
+DB_PER_NEPER = 20.0 / np.log(10.0)  # 8.686 dB per unit of relative gain error
+
 
 @dataclass(frozen=True)
 class ResponseRatio:
     omega: np.ndarray  # rad/s
     gain_db: np.ndarray  # candidate / baseline
     phase_deg: np.ndarray
+    gain_sigma_db: np.ndarray | None = None  # 1-sigma random error of gain_db (NaN: unknown)
+    phase_sigma_deg: np.ndarray | None = None  # 1-sigma random error of phase_deg
+
+
+def _sigmas(eps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    eps = np.asarray(eps, dtype=float)
+    with np.errstate(invalid="ignore"):
+        phase = np.degrees(np.arcsin(np.minimum(eps, 1.0)))
+    return DB_PER_NEPER * eps, phase
 
 
 def _interp_log(omega_to: np.ndarray, omega_from: np.ndarray, values: np.ndarray) -> np.ndarray:
@@ -47,7 +62,7 @@ def response_ratio(
     w = wb[keep]
     if w.size == 0:
         empty = np.zeros(0)
-        return ResponseRatio(empty, empty, empty)
+        return ResponseRatio(empty, empty, empty, empty, empty)
     gain_b = baseline.gain_db[keep]
     gain_c = _interp_log(w, candidate.omega, candidate.gain_db)
     phase_b = baseline.phase_deg[keep]
@@ -55,7 +70,30 @@ def response_ratio(
     dphase = np.degrees(np.unwrap(np.radians(phase_c - phase_b)))
     # a whole-turn offset between the two unwrapped phases is not a difference
     dphase -= 360.0 * np.round(np.median(dphase) / 360.0)
-    return ResponseRatio(w, np.asarray(gain_c - gain_b), np.asarray(dphase))
+    gs_b, ps_b = _sigmas(baseline.random_error[keep])
+    gs_c, ps_c = _sigmas(_interp_log(w, candidate.omega, candidate.random_error))
+    return ResponseRatio(w, np.asarray(gain_c - gain_b), np.asarray(dphase),
+                         np.hypot(gs_b, gs_c), np.hypot(ps_b, ps_c))
+
+
+def contiguous_bands(omega: np.ndarray, mask: np.ndarray, *, min_points: int = 2
+                     ) -> list[tuple[float, float]]:
+    """[(first, last) omega] of the runs of True in ``mask``; runs shorter than
+    ``min_points`` are dropped (one stray point is not a band)."""
+    out: list[tuple[float, float]] = []
+    m = np.asarray(mask, dtype=bool)
+    i = 0
+    while i < m.size:
+        if not m[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < m.size and m[j + 1]:
+            j += 1
+        if j - i + 1 >= min_points:
+            out.append((float(omega[i]), float(omega[j])))
+        i = j + 1
+    return out
 
 
 def seed_cost(gain_db: np.ndarray, phase_deg: np.ndarray, omega: np.ndarray,
