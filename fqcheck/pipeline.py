@@ -397,11 +397,20 @@ def _check(c: _Campaign, index: int) -> criteria.Verdict:
 # --- comparisons -------------------------------------------------------------------------
 
 
-def _side(c: _Campaign, ref: str) -> Side:
+def _side(c: _Campaign, ref: str, with_checks: bool = True) -> Side:
+    """A comparison side: the fit (all its responses) or the response ``ref``, with the
+    verdicts of the checks that name it (for criteria side by side and chart overlays)."""
+    checks = _checks_of(c, ref) if with_checks else ()
     if ref in c.fits:
         fit = c.fits[ref]
-        return Side(ref, c.responses[fit.responses[0]], fit)
-    return Side(ref, c.responses[ref])
+        return Side(ref, c.responses[fit.responses[0]], fit,
+                    responses=tuple(c.responses[r] for r in fit.responses), checks=checks)
+    return Side(ref, c.responses[ref], checks=checks)
+
+
+def _checks_of(c: _Campaign, ref: str) -> tuple[criteria.Verdict, ...]:
+    """The verdicts of the checks on ``ref`` (re-evaluated: deterministic and cheap)."""
+    return tuple(_check(c, i) for i, chk in enumerate(c.spec.checks) if chk.subject == ref)
 
 
 def _compare(c: _Campaign, index: int) -> compare.Comparison:
@@ -411,11 +420,14 @@ def _compare(c: _Campaign, index: int) -> compare.Comparison:
     try:
         tol = Tolerances.from_mapping(cmp.tolerances, spec.settings.coherence_threshold)
     except (TypeError, ValueError) as exc:
-        known = ", ".join(Tolerances.__dataclass_fields__)
+        known = list(Tolerances.__dataclass_fields__)  # every field is a spec key
+        named = next((k for k in cmp.tolerances if str(k) in str(exc)), None)
+        where = f"{key}.tolerances" + (f".{named}" if named is not None else "")
         raise SpecError(f"bad tolerances ({exc})", file=spec.path,
-                        line=spec.nearest_line(f"{key}.tolerances"), key=f"{key}.tolerances",
-                        hint=f"known tolerances: {known}") from None
+                        line=spec.nearest_line(where), key=where,
+                        hint=f"known tolerances: {', '.join(known)}") from None
     return compare.compare(
         id=cmp.id, kind=cmp.kind, baseline=_side(c, cmp.baseline),
-        candidate=_side(c, cmp.candidate), spread=[_side(c, s) for s in cmp.spread or ()],
+        candidate=_side(c, cmp.candidate),
+        spread=[_side(c, s, with_checks=False) for s in cmp.spread or ()],
         tolerances=tol)
