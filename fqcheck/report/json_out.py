@@ -66,6 +66,8 @@ def _boundary(b: BoundaryRef) -> dict[str, Any]:
         "set": b.set,
         "name": b.name,
         "value": jsonable(b.value),
+        "units": b.units,
+        "note": b.note,
         "source": b.source,
         "confidence": b.confidence,
     }
@@ -200,6 +202,7 @@ def _convention(c: CostConvention) -> dict[str, Any]:
         "coherence_weighting": bool(c.coherence_weighting),
         "good_max": round_sig(c.good_max),
         "acceptable_max": round_sig(c.acceptable_max),
+        "tag": c.tag,
         "description": c.describe(),
     }
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import platform
 from importlib import metadata
 
 from fqcheck import __version__
@@ -21,9 +22,8 @@ REPORTED = {
 def software_versions(results: Results) -> dict[str, str]:
     """``results.versions`` (what the pipeline recorded) completed with fqcheck, python and
     the distributions in ``REPORTED`` that it did not name; "not installed" if absent."""
-    out = {"fqcheck": __version__}
+    out = {"fqcheck": __version__, "python": platform.python_version()}
     out.update(results.versions)
-    out.setdefault("fqcheck", __version__)
     for key, dist in REPORTED.items():
         if key not in out:
             try:

@@ -134,7 +134,8 @@ def test_mismatch_and_bode_plot_the_fit(results: Results) -> None:
     s = 1j * w
     h = v["K"] * np.exp(-v["tau"] * s) / (s**2 + 2 * v["zeta"] * v["omega"] * s + v["omega"] ** 2)
     np.testing.assert_allclose(g, 20 * np.log10(np.abs(h)), rtol=1e-12)
-    a, b = plots.to_svg(fig, "figA"), plots.to_svg(plots.bode_figure(fit, results.responses), "figA")
+    again = plots.bode_figure(fit, results.responses)
+    a, b = plots.to_svg(fig, "figA"), plots.to_svg(again, "figA")
     assert a == b and "Date" not in a
 
 
