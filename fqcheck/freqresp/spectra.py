@@ -31,11 +31,14 @@ and the actual overlap is at least the nominal one.
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from collections.abc import Sequence
+from contextlib import AbstractContextManager
 from dataclasses import dataclass
 
 import numpy as np
 from scipy import signal
+from threadpoolctl import ThreadpoolController
 
 from fqcheck.errors import DataError
 
@@ -152,10 +155,58 @@ def _is_uniform(omega: np.ndarray) -> bool:
     return bool(np.allclose(d, d[0], rtol=1e-9, atol=0.0))
 
 
+_controller: ThreadpoolController | None = None
+
+
+def _one_blas_thread() -> AbstractContextManager[object]:
+    """Context limiting BLAS to one thread: the products here are small, and a threaded
+    gemm of these shapes stalls for tens of ms on a loaded 2-core machine."""
+    global _controller
+    if _controller is None:
+        _controller = ThreadpoolController()
+    limiter: AbstractContextManager[object] = _controller.limit(limits=1, user_api="blas")
+    return limiter
+
+
+_KERNEL_BUDGET_BYTES = 64 * 2**20
+_kernels: OrderedDict[tuple[int, float, bytes], np.ndarray] = OrderedDict()
+
+
+def dft_kernel(n: int, dt: float, omega: np.ndarray) -> np.ndarray:
+    """[Re E | Im E] with E[n, f] = exp(-j omega_f n dt): (n, 2 len(omega)), read-only, cached.
+
+    Built as exp(-j omega a B dt) exp(-j omega b dt) with n = a B + b, B ~ sqrt(n) (two
+    small tables of exponentials and one product, a few times faster than exp of the
+    whole table; error ~1e-12 at 10^4 rad of phase). The most recently used kernels are
+    kept (64 MB in all), keyed on (n, dt, omega): the input channel's transforms for the
+    next response of the same record and grid reuse them.
+    """
+    omega = np.ascontiguousarray(omega, dtype=float)
+    key = (int(n), float(dt), omega.tobytes())
+    hit = _kernels.get(key)
+    if hit is not None:
+        _kernels.move_to_end(key)
+        return hit
+    b = max(1, int(np.sqrt(n)))
+    a = -(-n // b)
+    lo = np.exp(-1j * np.outer(np.arange(b) * dt, omega))
+    hi = np.exp(-1j * np.outer(np.arange(a) * (b * dt), omega))
+    e = (hi[:, None, :] * lo[None, :, :]).reshape(a * b, len(omega))[:n]
+    e = np.ascontiguousarray(np.hstack([e.real, e.imag]))
+    e.setflags(write=False)
+    if e.nbytes <= _KERNEL_BUDGET_BYTES:
+        _kernels[key] = e
+        total = sum(v.nbytes for v in _kernels.values())
+        while total > _KERNEL_BUDGET_BYTES:
+            total -= _kernels.popitem(last=False)[1].nbytes
+    return e
+
+
 def dft(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
     """X(omega) = sum_n x[..., n] exp(-j omega n dt) along the last axis, omega in rad/s.
 
-    Chirp-z transform (``scipy.signal.czt``) on a uniform grid, direct DFT otherwise.
+    Chirp-z transform (``scipy.signal.czt``) on a uniform grid, otherwise a matrix
+    product with the exact kernel :func:`dft_kernel` (cached).
     """
     x = np.asarray(x)
     omega = np.asarray(omega, dtype=float)
@@ -165,20 +216,18 @@ def dft(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
         a = np.exp(1j * omega[0] * dt)
         ww = np.exp(-1j * dw * dt)
         return np.asarray(signal.czt(x, m=len(omega), w=ww, a=a, axis=-1))
-    t = np.arange(n) * dt
-    out = np.empty((*x.shape[:-1], len(omega)), dtype=complex)
-    chunk = max(1, 2_000_000 // max(n, 1))
-    for i in range(0, len(omega), chunk):
-        arg = np.outer(t, omega[i : i + chunk])
-        # einsum, not BLAS: a threaded gemm of this shape stalls on a loaded machine
-        if np.iscomplexobj(x):
-            e = np.exp(-1j * arg)
-            out[..., i : i + chunk] = np.einsum("...n,nf->...f", x, e, optimize=False)
+    f = len(omega)
+    e = dft_kernel(n, dt, omega)
+    flat = x.reshape(-1, n)
+    with _one_blas_thread():
+        if np.iscomplexobj(flat):
+            p, q = flat.real @ e, flat.imag @ e
+            out = (p[:, :f] - q[:, f:]) + 1j * (p[:, f:] + q[:, :f])
         else:
-            re = np.einsum("...n,nf->...f", x, np.cos(arg), optimize=False)
-            im = np.einsum("...n,nf->...f", x, np.sin(arg), optimize=False)
-            out[..., i : i + chunk] = re - 1j * im
-    return out
+            # real data: one real product, not x promoted to complex
+            p = flat @ e
+            out = p[:, :f] + 1j * p[:, f:]
+    return np.asarray(out).reshape(*x.shape[:-1], f)
 
 
 def _band_transform(
