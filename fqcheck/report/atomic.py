@@ -6,6 +6,11 @@ point leaves the previous report complete. On Linux the swap is one
 ``renameat2(RENAME_EXCHANGE)`` system call (both directories always exist); elsewhere it
 falls back to two renames, whose only window leaves the previous report intact
 as ``<dir>.previous``.
+
+The temporary directory is ``.<dir>.tmp-<pid>-<random>`` (hidden). A run killed before
+or during the swap can leave one behind (holding the unfinished new report, or the old
+one being deleted); the next successful run into the same directory removes every such
+directory whose process is gone.
 """
 
 from __future__ import annotations
@@ -80,7 +85,8 @@ def atomic_directory(out_dir: Path) -> Iterator[Path]:
     parent = _check_writable(out_dir)
     try:
         parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.tmp-", dir=parent))
+        tmp = Path(tempfile.mkdtemp(prefix=f"{_tmp_prefix(out_dir)}{os.getpid()}-",
+                                    dir=parent))
     except OSError as exc:
         raise ReportError(f"cannot create the report directory: {exc.strerror}",
                           file=str(out_dir), key="--out") from None
@@ -101,3 +107,30 @@ def atomic_directory(out_dir: Path) -> Iterator[Path]:
         shutil.rmtree(tmp, ignore_errors=True)  # now holds the old report
     else:
         os.rename(tmp, target)
+    _remove_stale(parent, out_dir)
+
+
+def _tmp_prefix(out_dir: Path) -> str:
+    return f".{out_dir.name}.tmp-"
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
+
+
+def _remove_stale(parent: Path, out_dir: Path) -> None:
+    """Remove temporary report directories left by killed runs (their pid is gone)."""
+    prefix = _tmp_prefix(out_dir)
+    for entry in parent.iterdir():
+        if not entry.name.startswith(prefix) or not entry.is_dir() or entry.is_symlink():
+            continue
+        pid_text = entry.name[len(prefix):].split("-", 1)[0]
+        if pid_text.isdigit() and int(pid_text) != os.getpid() and _alive(int(pid_text)):
+            continue  # a run still writing
+        shutil.rmtree(entry, ignore_errors=True)
