@@ -1,0 +1,105 @@
+"""The main job, specs/717_column.yaml, against the generator's documented truth.
+
+Truth: examples/717_column/truth.yaml, written by examples/generate.py from the
+simulated models themselves (feel system: seed Eq. 6 form, original column
+omega 20.4 rad/s, zeta 0.41 as the seed's SIMONA column; end-to-end q/col_force:
+the best seed-Eq. 3 fit of the exact response).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from fqcheck import loes, pipeline
+from fqcheck.data import TransferFunctionModel
+from fqcheck.freqresp import model_response
+from fqcheck.report import results_to_json
+from fqcheck.report.results import Results
+
+ROOT = Path(__file__).resolve().parents[2]
+SPEC = ROOT / "specs" / "717_column.yaml"
+TRUTH = yaml.safe_load((ROOT / "examples" / "717_column" / "truth.yaml").read_text())["records"]
+CONDITIONS = ("climb", "cruise", "approach")
+
+
+@pytest.fixture(scope="module")
+def results() -> Results:
+    return pipeline.run(pipeline.load(SPEC))
+
+
+@pytest.fixture(scope="module")
+def results_json(results: Results) -> dict:
+    return results_to_json(results)
+
+
+@pytest.mark.parametrize("side", ["orig", "new"])
+@pytest.mark.parametrize("condition", CONDITIONS)
+def test_column_fit_recovers_the_feel_system(results_json: dict, side: str,
+                                             condition: str) -> None:
+    """Seed Eq. 6 over 0.3-30 rad/s: omega within 2 %, zeta within 0.03, cost <= 25."""
+    feel = TRUTH[f"{side}_{condition}"]["feel"]
+    fit = results_json["fits"][f"col_{side}_{condition}"]
+    assert fit["params"]["omega"]["value"] == pytest.approx(feel["omega"], rel=0.02)
+    assert fit["params"]["zeta"]["value"] == pytest.approx(feel["zeta"], abs=0.03)
+    assert fit["cost"] <= 25.0
+    assert fit["rating"] == "good"
+
+
+def test_original_column_is_the_seeds_simona_column(results_json: dict) -> None:
+    """The issue's acceptance numbers: 20.4 rad/s within 2 %, 0.41 within 0.03."""
+    for condition in CONDITIONS:
+        p = results_json["fits"][f"col_orig_{condition}"]["params"]
+        assert abs(p["omega"]["value"] / 20.4 - 1.0) <= 0.02
+        assert abs(p["zeta"]["value"] - 0.41) <= 0.03
+
+
+def _equivalent_of_exact(results: Results, fit_id: str, record: str) -> dict[str, float]:
+    """The same LOES (form, range, fixed values) fitted to the EXACT q/col_force of the
+    generating model: what a perfect frequency response would give."""
+    tf = TRUTH[record]["transfer_functions"]["q/col_force"]
+    model = TransferFunctionModel(tuple(tf["num"]), tuple(tf["den"]), float(tf["delay_s"]))
+    fit = results.fits[fit_id]
+    exact = model_response(model, np.geomspace(0.05, 30, 400))
+    fixed = {n: p.value for n, p in fit.params.items() if p.fixed}
+    ref = loes.fit([exact], fit.form, fit.range, fixed=fixed)
+    return {n: p.value for n, p in ref.params.items()}
+
+
+@pytest.mark.parametrize("side", ["orig", "new"])
+@pytest.mark.parametrize("condition", CONDITIONS)
+def test_end_to_end_fit_recovers_the_equivalent_system(results: Results, side: str,
+                                                       condition: str) -> None:
+    """q/Fcc, seed Eq. 4 with the phugoid fixed, 0.3-10 rad/s, against the same fit of the
+    exact response. The tolerances allow for the measured response's random error
+    (turbulence, sensor and pilot-remnant noise)."""
+    truth = _equivalent_of_exact(results, f"q_{side}_{condition}", f"{side}_{condition}")
+    p = results.fits[f"q_{side}_{condition}"].params
+    assert p["omega_sp"].value == pytest.approx(truth["omega_sp"], rel=0.03)
+    assert p["zeta_sp"].value == pytest.approx(truth["zeta_sp"], abs=0.03)
+    assert p["tau"].value == pytest.approx(truth["tau"], abs=0.01)
+    assert p["omega_ph"].fixed and p["zeta_ph"].fixed
+
+
+def test_every_check_passes_and_the_delay_is_level_1(results_json: dict) -> None:
+    """End-to-end equivalent delays 0.08-0.09 s (truth) are Level 1 (<= 0.10 s)."""
+    delays = [c for c in results_json["checks"] if c["criterion"] == "equivalent_time_delay"]
+    assert len(delays) == 6
+    assert all(c["level"] == 1 for c in delays)
+    assert all(c["pass"] for c in results_json["checks"])
+
+
+def test_the_redesigned_column_is_transparent(results_json: dict) -> None:
+    """The truth differs by 3 % in omega and 0.02 in zeta: inside MUAD, a pass; the
+    parameter differences are real and must be reported as resolved by the data."""
+    by_id = {c["id"]: c for c in results_json["comparisons"]}
+    for condition in CONDITIONS:
+        column = by_id[f"column_{condition}"]
+        assert column["verdict"] == "pass"
+        moved = {d["name"] for d in column["param_differences"] if d["significant"]}
+        assert "omega" in moved
+        assert by_id[f"end_to_end_{condition}"]["verdict"] == "pass"
+    assert results_json["verdict"] == "pass"
