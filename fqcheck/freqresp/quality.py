@@ -6,8 +6,10 @@ Codes (``Finding.code``) and rules:
   (seed Eq. 1, after Tischler: T_rec >= 5 periods of the lowest frequency); a warning
   when the fit range (or the grid) starts below it.
 * ``input_content``: bands where the input autospectrum is more than ``content_db``
-  (default 20 dB) below its peak within the band of interest (at least two adjacent
-  grid points: a single point is the sweep's spectral ripple).
+  (default 20 dB) below its peak within the band of interest AND the coherence is
+  below ``coherence_threshold`` (at least two adjacent grid points: a single point is
+  the sweep's spectral ripple). A weak but coherent input is no finding: a sweep's
+  force spectrum falls with frequency, and the response there is still identified.
 * ``coherence``: bands where the coherence is below ``coherence_threshold`` (0.6).
 * ``sample_rate``: the highest frequency of interest against omega_N / 5
   (omega_N = pi * sample rate); fqcheck's rule of thumb, i.e. sampling at least ten
@@ -140,7 +142,7 @@ def findings(
         guu = spectra([u], fs, omega, t_win, 0.8, segments=history.segments).G[0, 0].real
         with np.errstate(divide="ignore"):
             level = 10.0 * np.log10(guu / guu.max())
-        weak = level < -content_db
+        weak = (level < -content_db) & (fr.coherence[in_band] < coherence_threshold)
         # an isolated grid point is spectral ripple of the sweep, not a missing band
         weak = weak & (np.roll(weak, 1) | np.roll(weak, -1))
         if weak.any():
@@ -149,7 +151,8 @@ def findings(
                     subject,
                     "input_content",
                     "warning",
-                    f"the input {fr.input} is more than {content_db:g} dB below its peak at "
+                    f"the input {fr.input} is more than {content_db:g} dB below its peak and "
+                    f"the coherence below {coherence_threshold:g} at "
                     f"{_band_text(_bands(omega, weak))}: excite these frequencies more or "
                     f"narrow {what}",
                 )
