@@ -111,15 +111,15 @@ def effective_windows(w: np.ndarray, starts: Sequence[int]) -> float:
     k = len(s)
     if k == 0:
         return 0.0
-    total = float(k)
     n = len(w)
-    for i in range(k):
-        for j in range(i + 1, k):
-            d = s[j] - s[i]
-            if d >= n:
-                break
-            total += 2.0 * _overlap_correlation(w, d) ** 2
-    return k * k / total
+    # rho(d) for every shift d = 0 .. n-1: the taper's autocorrelation (one FFT)
+    size = 1 << int(np.ceil(np.log2(2 * n)))
+    spec = np.fft.rfft(w, size)
+    acf = np.fft.irfft(spec * np.conj(spec), size)[:n]
+    rho2 = (acf / acf[0]) ** 2
+    d = s[None, :] - s[:, None]
+    d = d[(d > 0) & (d < n)]
+    return float(k * k / (k + 2.0 * float(np.sum(rho2[d]))))
 
 
 def band_correlation_factor(w: np.ndarray, m: int) -> float:
@@ -202,23 +202,64 @@ def dft_kernel(n: int, dt: float, omega: np.ndarray) -> np.ndarray:
     return e
 
 
-def dft(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
+def _nufft(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
+    """sum_n x[k, n] exp(-j omega n dt) for rows x (K, N) by a type-2 NUFFT (FINUFFT).
+
+    Barnett, Magland & af Klinteberg, SIAM J. Sci. Comput. 41 (2019) C479: the sum
+    f(x_j) = sum_k c_k exp(-i k x_j), k = -N/2 .. N/2 - 1, at x_j = omega_j dt (mod 2 pi)
+    to a requested relative accuracy (1e-13 here: exact to rounding, not an
+    interpolation of FFT bins). c_k = x[k + N/2], so X = f exp(-i x_j N/2)^-1.
+    """
+    import finufft  # imported here: loading it costs ~50 ms
+
+    n = x.shape[-1]
+    k0 = -(n // 2)
+    xj = np.mod(omega * dt + np.pi, 2.0 * np.pi) - np.pi
+    c = np.ascontiguousarray(x, dtype=complex)
+    f = finufft.nufft1d2(xj, c, isign=-1, eps=1e-13, modeord=0, nthreads=1)
+    return np.asarray(f * np.exp(1j * k0 * xj))
+
+
+def _direct_is_cheaper(rows: int, n: int, f: int, cached: bool) -> bool:
+    """Rough cost model (measured on a 2-core x86 machine): the product costs ~0.4 ns per
+    row x sample x frequency plus ~40 ns per kernel entry to build it; the NUFFT about
+    40 us + 0.1 us per sample for each row."""
+    direct = 0.4e-9 * rows * n * f + (0.0 if cached else 40e-9 * n * f)
+    nufft = rows * (40e-6 + 0.1e-6 * n)
+    return direct < nufft and 16 * n * f <= _KERNEL_BUDGET_BYTES
+
+
+def dft(x: np.ndarray, dt: float, omega: np.ndarray, method: str = "auto") -> np.ndarray:
     """X(omega) = sum_n x[..., n] exp(-j omega n dt) along the last axis, omega in rad/s.
 
-    Chirp-z transform (``scipy.signal.czt``) on a uniform grid, otherwise a matrix
-    product with the exact kernel :func:`dft_kernel` (cached).
+    Chirp-z transform (``scipy.signal.czt``) on a uniform grid; otherwise a type-2
+    non-uniform FFT to 1e-13 (``method="nufft"``, FINUFFT) or the matrix product with
+    the exact kernel :func:`dft_kernel` (``method="direct"``); ``"auto"`` takes the
+    cheaper. All are the transform at the given frequencies, not FFT bins interpolated.
     """
     x = np.asarray(x)
     omega = np.asarray(omega, dtype=float)
     n = x.shape[-1]
+    f = len(omega)
+    if f == 0:
+        return np.zeros((*x.shape[:-1], 0), dtype=complex)
     if _is_uniform(omega):
         dw = omega[1] - omega[0]
         a = np.exp(1j * omega[0] * dt)
         ww = np.exp(-1j * dw * dt)
-        return np.asarray(signal.czt(x, m=len(omega), w=ww, a=a, axis=-1))
-    f = len(omega)
-    e = dft_kernel(n, dt, omega)
+        return np.asarray(signal.czt(x, m=f, w=ww, a=a, axis=-1))
     flat = x.reshape(-1, n)
+    if method == "auto":
+        key = (int(n), float(dt), np.ascontiguousarray(omega).tobytes())
+        cheaper = _direct_is_cheaper(flat.shape[0], n, f, key in _kernels)
+        method = "direct" if cheaper else "nufft"
+    if method == "nufft":
+        return _nufft(flat, dt, omega).reshape(*x.shape[:-1], f)
+    if method != "direct":
+        raise DataError(
+            f"method must be 'auto', 'nufft' or 'direct', got {method!r}", key="method"
+        )
+    e = dft_kernel(n, dt, omega)
     with _one_blas_thread():
         if np.iscomplexobj(flat):
             p, q = flat.real @ e, flat.imag @ e
@@ -235,30 +276,14 @@ def _band_transform(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Transforms at the band-averaging frequencies of every grid point.
 
-    Grid point k gets m_sub[k] frequencies omega_k + (i - (m - 1) / 2) d_omega. A run of
-    at least 2 log2(N) of them is uniform at the FFT spacing: one FFT of the window
-    modulated by exp(-j f0 t) gives them exactly (a zoom transform); the rest go through
-    the direct DFT. Returns (X (..., F), owner index of each frequency (F,)).
+    Grid point k gets m_sub[k] frequencies |omega_k + (i - (m - 1) / 2) d_omega|, all
+    transformed in one call of :func:`dft`. Returns (X (..., F), owner of each (F,)).
     """
-    pieces: list[np.ndarray] = []
-    owners: list[np.ndarray] = []
-    single: list[float] = []
-    single_owner: list[int] = []
-    for k, m in enumerate(m_sub):
-        f = np.abs(omega[k] + (np.arange(m) - (m - 1) / 2.0) * d_omega)
-        if m >= max(3.0, 2.0 * np.log2(x.shape[-1])) and f[0] > 0:
-            # spacing d_omega = 2 pi / (N dt): the FFT of the modulated window gives
-            # X(f0 + l d_omega) exactly for l = 0 .. m-1
-            t = np.arange(x.shape[-1]) * dt
-            pieces.append(np.fft.fft(x * np.exp(-1j * f[0] * t), axis=-1)[..., :m])
-            owners.append(np.full(m, k))
-        else:
-            single.extend(f.tolist())
-            single_owner.extend([k] * m)
-    if single:
-        pieces.append(dft(x, dt, np.asarray(single)))
-        owners.append(np.asarray(single_owner))
-    return np.concatenate(pieces, axis=-1), np.concatenate(owners)
+    owner = np.repeat(np.arange(len(omega)), m_sub)
+    start = np.concatenate([[0], np.cumsum(m_sub)[:-1]])
+    i = np.arange(int(m_sub.sum())) - start[owner]
+    f = np.abs(omega[owner] + (i - (m_sub[owner] - 1) / 2.0) * d_omega)
+    return dft(x, dt, f), owner
 
 
 def _cells(omega: np.ndarray) -> np.ndarray:

@@ -103,3 +103,19 @@ def test_bad_arguments_raise_data_errors_naming_the_key() -> None:
     with pytest.raises(DataError) as e:
         spectra([x, x], 10.0, np.array([1.0]), 5.0, overlap=1.0)
     assert e.value.key == "overlap"
+
+
+def test_nufft_and_direct_kernel_agree_with_the_defining_sum_off_the_bins() -> None:
+    # many windows, log-spaced (non-uniform) frequencies well between the FFT bins
+    rng = np.random.default_rng(7)
+    x = rng.standard_normal((2, 5, 3001))
+    dt = 0.02
+    omega = np.geomspace(0.05, 150.0, 97)
+    t = np.arange(3001) * dt
+    ref = x @ np.exp(-1j * np.outer(t, omega))  # the definition, term by term
+    scale = np.abs(ref).max()
+    for method in ("nufft", "direct", "auto"):
+        np.testing.assert_allclose(dft(x, dt, omega, method=method), ref, atol=1e-10 * scale)
+    with pytest.raises(DataError) as e:
+        dft(x, dt, omega, method="fast")
+    assert e.value.key == "method"
