@@ -26,7 +26,8 @@ DERIVED = {
     "cap": {"omega_sp": 2.0, "inv_T_theta2": -1.0},
     "omega_sp_T_theta2": {"omega_sp": 1.0, "inv_T_theta2": -1.0},
 }
-SKIP_VALUES = {"n_points", "n_outside", "band_low", "band_high"}
+SKIP_VALUES = {"n_points", "n_outside", "band_low", "band_high", "omega_min", "omega_max",
+               "gain_limited"}  # bookkeeping, not criterion points
 
 
 @dataclass(frozen=True)
@@ -127,7 +128,7 @@ def criteria_differences(
             xc = c.values.get(name)
             if name in SKIP_VALUES or name.endswith("_omega") or xc is None:
                 continue
-            if not (math.isfinite(xb) and math.isfinite(xc)):
+            if not (math.isfinite(xb) and math.isfinite(xc)) or (xb == 0 and xc == 0):
                 continue
             sb, sc = _sigma(baseline_fit, name, xb), _sigma(candidate_fit, name, xc)
             res = 2.0 * math.hypot(sb, sc)
@@ -148,8 +149,12 @@ def describe(d: CriterionDifference, baseline: str, candidate: str) -> str:
         parts.append(f"{v.name} {v.baseline:.4g} vs {v.candidate:.4g} "
                      f"({100 * v.relative:+.1f} %, {res})")
     moved = d.moved
-    head = (f"{d.criterion} moved" if moved or d.level_changed else f"{d.criterion} did not "
-            "move beyond what the data resolve")
+    if moved or d.level_changed:
+        head = f"{d.criterion} moved"
+    elif all(v.significant is None for v in d.values):
+        head = f"{d.criterion} (uncertainty of its values not known)"
+    else:
+        head = f"{d.criterion} did not move beyond what the data resolve"
     if d.baseline_level is None and d.candidate_level is None:
         lv = ("passes on both" if d.baseline_pass and d.candidate_pass else
               f"{'passes' if d.baseline_pass else 'fails'} on {baseline}, "

@@ -37,6 +37,8 @@ class EnvelopeTest:
     worst_omega: float
     accurate_bands: list[tuple[float, float]]  # rad/s, inside every envelope (within noise)
     outside_bands: dict[str, list[tuple[float, float]]]  # envelope name -> bands
+    raw_outside_bands: dict[str, list[tuple[float, float]]]  # on the estimate, noise ignored
+    raw_accurate_bands: list[tuple[float, float]]  # inside every envelope on the estimate
     n_outside_raw: int  # points outside on the estimate (ignoring the random error)
     n_unresolved: int  # of those, points inside within n_sigma random error
     n_isolated: int  # points outside beyond the random error but not part of a band
@@ -107,6 +109,12 @@ def envelope_test(
         any_beyond |= beyond[k]
     outside_bands = {k: contiguous_bands(w, beyond[k], min_points=min_points)
                      for k in ENVELOPE_NAMES}
+    raw_bands = {k: contiguous_bands(w, exceed[k] > 0, min_points=min_points)
+                 for k in ENVELOPE_NAMES}
+    raw_in_band = np.zeros(n, dtype=bool)
+    for k in ENVELOPE_NAMES:
+        for a, b in raw_bands[k]:
+            raw_in_band |= (w >= a) & (w <= b)
     in_band = np.zeros(n, dtype=bool)
     for k in ENVELOPE_NAMES:
         for a, b in outside_bands[k]:
@@ -131,6 +139,8 @@ def envelope_test(
         worst_omega=float(w[i]) if n else float("nan"),
         accurate_bands=contiguous_bands(w, accurate, min_points=min_points),
         outside_bands={k: v for k, v in outside_bands.items() if v},
+        raw_outside_bands={k: v for k, v in raw_bands.items() if v},
+        raw_accurate_bands=contiguous_bands(w, ~raw_in_band, min_points=min_points),
         n_outside_raw=int(np.sum(raw)),
         n_unresolved=int(np.sum(raw & ~any_beyond)),
         n_isolated=int(np.sum(any_beyond & ~in_band)),

@@ -52,7 +52,7 @@ MUAD_NOTE = (
 CLAIMS = {
     "redesign_transparency": "no perceptible difference",
     "same_type_rating": "no perceptible difference",
-    "model_validation": "the model matches the flight data",
+    "model_validation": "the model matches its reference (flight data or design)",
     "model_following": "the simulator follows the model",
 }
 
@@ -234,31 +234,42 @@ def _channel_details(ch: _Channel) -> dict[str, object]:
         "accurate_bands": [] if t is None else [list(b) for b in t.accurate_bands],
         "outside_bands": {} if t is None else {k: [list(b) for b in v]
                                                for k, v in t.outside_bands.items()},
+        "accurate_bands_estimate": [] if t is None else [list(b) for b in t.raw_accurate_bands],
+        "outside_bands_estimate": {} if t is None else {k: [list(b) for b in v]
+                                                        for k, v in t.raw_outside_bands.items()},
         "n_points_difference_resolved": resolved,
     }
 
 
 def _following_sentence(ch: _Channel, required: tuple[float, float] | None) -> tuple[str, bool]:
-    """'q_tifs/q_model: following is accurate from ...; the error exceeds ...' and ok."""
+    """'Channel q_tifs/q_model: following is accurate from ...; the error exceeds ...', ok.
+
+    Following is judged on the estimate (a band where the error leaves an envelope is
+    not called accurate even when the excursion is within the random error); the
+    sentence also says where the excursion exceeds the random error.
+    """
     t = ch.test
     assert t is not None
-    acc = t.accurate_bands
-    s = f"{ch.label}: following is accurate " + (bands_text(acc) if acc else "nowhere")
-    for name, bands in t.outside_bands.items():
+    acc = t.raw_accurate_bands
+    s = f"Channel {ch.label}: following is accurate " + (bands_text(acc) if acc else "nowhere")
+    for name, bands in t.raw_outside_bands.items():
         s += f"; the error exceeds the {name} envelope {bands_text(bands)}"
-    s += f" (common coherent band {t.omega[0]:.2f}-{t.omega[-1]:.2f} rad/s)"
-    lo, hi = required if required is not None else (float(t.omega[0]), float(t.omega[-1]))
-    ok = any(a <= lo * 1.0001 and b >= hi * 0.9999 for a, b in acc) if required else t.inside
-    if required is not None:
-        covered = t.omega[0] <= lo * 1.0001 and t.omega[-1] >= hi * 0.9999
-        if not covered:
-            ok = False
-            s += (f"; the data do not cover the required band {lo:g}-{hi:g} rad/s "
-                  "coherently")
-        else:
-            s += (f"; the required band {lo:g}-{hi:g} rad/s is "
-                  + ("inside the envelopes" if ok else "not inside the envelopes throughout"))
-    return s + ".", ok
+        beyond = t.outside_bands.get(name)
+        s += (f" (by more than its 2-sigma random error {bands_text(beyond)})" if beyond else
+              " (within its 2-sigma random error)")
+    w0, w1 = float(t.omega[0]), float(t.omega[-1])
+    s += f" (common coherent band {w0:.2f}-{w1:.2f} rad/s)"
+    if required is None:
+        return s + ".", not t.raw_outside_bands
+    lo, hi = required
+    # the grid need not hold the band's end points exactly: allow one 10 % step
+    lo_c, hi_c = max(lo, w0), min(hi, w1)
+    if w0 > lo * 1.1 or w1 < hi / 1.1:
+        return s + (f"; the data do not cover the required band {lo:g}-{hi:g} rad/s "
+                    "coherently."), False
+    ok = any(a <= lo_c * 1.0001 and b >= hi_c * 0.9999 for a, b in acc)
+    return s + (f"; the required band {lo:g}-{hi:g} rad/s is "
+                + ("inside the envelopes." if ok else "not inside the envelopes throughout.")), ok
 
 
 def compare(
@@ -321,12 +332,12 @@ def compare(
             continue
         if kind == "model_following":
             sentence, ch_ok = _following_sentence(ch, tol.required_band)
-            reasons.append(_cap(sentence))
+            reasons.append(sentence)
             inside_all &= ch.test.inside
             ok &= ch_ok
             continue
-        prefix = f"{ch.label}: " if n_ch > 1 else ""
-        reasons.append(_cap(prefix + ch.test.sentence()) + ".")
+        prefix = f"Channel {ch.label}: " if n_ch > 1 else ""
+        reasons.append(prefix + (ch.test.sentence() if prefix else _cap(ch.test.sentence())) + ".")
         inside_all &= ch.test.inside
         if tol.require_muad and not ch.test.inside:
             ok = False
