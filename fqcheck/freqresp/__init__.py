@@ -18,6 +18,7 @@ from fqcheck.data.timehistory import TimeHistory
 from fqcheck.errors import DataError
 from fqcheck.freqresp.composite import composite, default_windows
 from fqcheck.freqresp.estimate import estimate, phase_error_deg, random_error
+from fqcheck.freqresp.lpm import lpm
 from fqcheck.freqresp.miso import ConditionedResponses, conditioned
 from fqcheck.freqresp.quality import findings
 from fqcheck.freqresp.records import (
@@ -48,6 +49,7 @@ __all__ = [
     "identify",
     "log_grid",
     "lowpass",
+    "lpm",
     "model_response",
     "phase_error_deg",
     "random_error",
@@ -105,13 +107,18 @@ def identify(
     windows_s: Sequence[float] | None = None,
     overlap: float = 0.8,
     name: str = "",
+    method: str = "composite",
 ) -> FrequencyResponse:
-    """Composite frequency response of channel ``output`` to channel ``input`` of ``history``.
+    """Frequency response of channel ``output`` to channel ``input`` of ``history``.
 
-    ``omega`` defaults to :func:`log_grid` over :func:`default_band`; ``windows_s`` to
-    :func:`default_windows`. Windows are laid inside ``history.segments`` (never across
-    a join) and the mean is removed in every window.
+    ``method="composite"`` (default): the multi-window H1 composite, windows
+    ``windows_s`` (default :func:`default_windows`) laid inside ``history.segments``
+    (never across a join), mean removed in every window. ``method="lpm"``: the Local
+    Polynomial Method on each segment's DFT (:func:`lpm`; ``windows_s`` and ``overlap``
+    do not apply). ``omega`` defaults to :func:`log_grid` over :func:`default_band`.
     """
+    if method not in ("composite", "lpm"):
+        raise DataError(f"method must be 'composite' or 'lpm', got {method!r}", key="method")
     for key, ch in (("input", input), ("output", output)):
         if ch not in history.channels:
             raise DataError(
@@ -124,20 +131,32 @@ def identify(
     longest = max(b - a for a, b in segs) / fs
     if omega is None:
         omega = log_grid(*default_band(fs, history.duration_s, longest))
-    fr = composite(
-        history[input],
-        history[output],
-        fs,
-        np.asarray(omega, dtype=float),
-        windows_s,
-        overlap,
-        segments=segs,
-        name=name or f"{output}/{input}",
-        input=input,
-        output=output,
-    )
-    method = dict(fr.method)
-    method["dataset"] = history.name
+    if method == "lpm":
+        fr = lpm(
+            history[input],
+            history[output],
+            fs,
+            np.asarray(omega, dtype=float),
+            segments=segs,
+            name=name or f"{output}/{input}",
+            input=input,
+            output=output,
+        )
+    else:
+        fr = composite(
+            history[input],
+            history[output],
+            fs,
+            np.asarray(omega, dtype=float),
+            windows_s,
+            overlap,
+            segments=segs,
+            name=name or f"{output}/{input}",
+            input=input,
+            output=output,
+        )
+    record = dict(fr.method)
+    record["dataset"] = history.name
     return FrequencyResponse(
         name=fr.name,
         input=input,
@@ -149,7 +168,7 @@ def identify(
         input_units=history.units(input),
         output_units=history.units(output),
         source="measured",
-        method=method,
+        method=record,
     )
 
 
