@@ -175,7 +175,13 @@ def parse_dotted(key: str) -> list[str | int]:
 def load_yaml(text: str, file: str | Path | None = None) -> tuple[Any, dict[KeyPath, int]]:
     """Parse one YAML document safely; returns (data, {key path: 1-based line})."""
     fname = str(file) if file is not None else None
-    loader = _Loader(text)
+    try:
+        loader = _Loader(text)
+    except yaml.reader.ReaderError as exc:  # a control character: checked before parsing
+        where = text[: exc.position].count("\n") + 1
+        char = exc.character if isinstance(exc.character, int) else ord(exc.character)
+        raise SpecError(f"character U+{char:04X} is not allowed in YAML (a control "
+                        "character?)", file=fname, line=where) from None
     try:
         node = loader.get_single_node()
         if node is None:
