@@ -56,7 +56,7 @@ def corrupted_csv(recipe: Mapping[str, Any] | None = None) -> str:
     table = sweep_table(r.get("rate_hz", 50.0), r.get("duration_s", 60.0))
     if "jitter" in r:
         t = table["time"]
-        dt = t[1] - t[0]
+        dt = 1.0 / r.get("rate_hz", 50.0)
         table["time"] = t + np.random.default_rng(1).normal(0, r["jitter"] * dt, t.size)
     if "replace_with_noise" in r:
         col = r["replace_with_noise"]
@@ -78,8 +78,8 @@ def corrupted_csv(recipe: Mapping[str, Any] | None = None) -> str:
         rows[index(s["t"])][cols.index(s["column"])] = str(s["value"])
     if "truncate_row_at" in r:
         rows[index(r["truncate_row_at"])] = rows[index(r["truncate_row_at"])][:-1]
-    if "swap_rows_at" in r:
-        i = index(r["swap_rows_at"])
+    if "swap_rows_at" in r and len(rows) >= 2:
+        i = min(index(r["swap_rows_at"]), len(rows) - 2)
         rows[i], rows[i + 1] = rows[i + 1], rows[i]
     if "repeat_row_at" in r:
         i = index(r["repeat_row_at"])
