@@ -37,7 +37,8 @@ def test_noise_free_sweeps_with_transients_are_recovered_without_leakage() -> No
     assert np.max(err[omega >= 1.0]) < 1e-3
     assert np.all(fr.coherence > 0.999)
     h1 = composite(u, y, fs, omega, segments=segs)
-    assert np.max(np.abs(h1.H / truth - 1.0)) > 10 * np.max(np.abs(fr.H / truth - 1.0))
+    h1_err = np.abs(h1.H / truth - 1.0)
+    assert np.max(h1_err[omega >= 1.0]) > 10 * np.max(err[omega >= 1.0])  # H1 leaks
 
 
 def test_noise_variance_coherence_and_random_error_match_monte_carlo() -> None:
