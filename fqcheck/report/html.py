@@ -180,7 +180,7 @@ def _check_row(i: int, v: Verdict) -> dict[str, Any]:
         why = v.reason or "the check could not be computed"
     elif v.level is not None:
         req = f"; {level_text(v.required_level)} required" if v.required_level else ""
-        unc = " (the Level may change within the fit's uncertainty)" if v.level_uncertain else ""
+        unc = " (Level uncertain within the fit's standard errors)" if v.level_uncertain else ""
         why = f"{level_text(v.level)}{req}{unc}"
     else:
         why = v.reason or ("within the boundary" if v.passed else "outside the boundary")

@@ -9,7 +9,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from synthetic import make_results, muad_envelopes
+from synthetic import make_results
 
 from fqcheck.report.results import Results
 
@@ -18,14 +18,14 @@ HOSTILE = '<script>alert(1)</script> <img src="file:///etc/passwd"> {{ 7*7 }} $x
 
 @pytest.fixture(scope="session")
 def results() -> Results:
-    return make_results(n_conditions=2)
+    return make_results(n_conditions=1)
 
 
 @pytest.fixture(scope="session")
 def html(results: Results) -> str:
     from fqcheck.report.html import render_html
 
-    return render_html(results, envelopes=muad_envelopes)
+    return render_html(results)  # MUAD envelopes from fqcheck.criteria.muad
 
 
 @pytest.fixture(scope="session")

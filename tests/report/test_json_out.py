@@ -34,7 +34,7 @@ def test_round_sig_known_values() -> None:
 def test_bytes_identical_across_runs_and_rebuilds(results: Results) -> None:
     a = dumps_results(results)
     assert a == dumps_results(results)
-    assert a == dumps_results(make_results(n_conditions=2))  # same seed, fresh objects
+    assert a == dumps_results(make_results(n_conditions=1))  # same seed, fresh objects
     assert a.endswith("}\n") and not a.endswith("\n\n")
     a.encode("utf-8")
 

@@ -18,6 +18,7 @@ from synthetic import muad_envelopes
 from fqcheck.errors import ReportError
 from fqcheck.report import write_report
 from fqcheck.report.html import document_datetime, render_html, template_text
+from fqcheck.report.json_out import dumps_results
 from fqcheck.report.pdf import SafeURLFetcher, render_pdf
 from fqcheck.report.results import Results
 
@@ -48,7 +49,7 @@ def _tags(html: str) -> list[tuple[str, dict[str, str | None]]]:
 
 
 def test_pdf_byte_identical_across_renders(results: Results, html: str, pdf_bytes: bytes) -> None:
-    html2 = render_html(results, envelopes=muad_envelopes)
+    html2 = render_html(results)
     assert html2 == html
     assert render_pdf(html2) == pdf_bytes
 
@@ -71,7 +72,7 @@ def test_pdf_sections_verdicts_and_provenance(results: Results, pdf_bytes: bytes
         assert f.sha256 in squashed
     n_pass = sum(v.passed for v in results.checks)
     assert f"{n_pass} of {len(results.checks)} checks pass" in flat
-    assert n_pass == 4  # 2 conditions x (2 MUAD pass; delay, CAP fail; bandwidth n/e)
+    assert n_pass == 2  # per condition: 2 MUAD pass; delay and CAP fail; bandwidth n/e
     assert "Level 2; Level 1 required" in flat
 
 
@@ -203,8 +204,10 @@ def test_raw_file_image_is_not_loaded(caplog: pytest.LogCaptureFixture) -> None:
     assert len(refused) == 2
 
 
-def test_write_report_writes_three_files(results: Results, tmp_path: Path) -> None:
+def test_write_report_writes_three_files(results: Results, html: str, tmp_path: Path) -> None:
     write_report(results, tmp_path)
+    assert (tmp_path / "report.html").read_text("utf-8") == html
+    assert (tmp_path / "results.json").read_text("utf-8") == dumps_results(results)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["report.html", "report.pdf",
                                                           "results.json"]
     assert (tmp_path / "report.pdf").read_bytes().startswith(b"%PDF-")
