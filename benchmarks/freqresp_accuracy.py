@@ -1,20 +1,25 @@
 """Accuracy benchmark of the frequency-response stage against known systems.
 
-Run: ``python benchmarks/freqresp_accuracy.py`` (about a minute).
+Run: ``python benchmarks/freqresp_accuracy.py`` (about 10 s).
 
 For three known systems (a short-period pitch-rate response, a 20 rad/s column
 with zeta 0.41, a pure delay), each at three noise-and-turbulence levels, two
 piloted-like sweeps of 100 s (50 Hz) are simulated and concatenated (two segments).
 The table gives the RMS gain (dB) and phase (deg) error against the analytic
-response over the sweep band where fqcheck's composite coherence is >= 0.6, for
+response on the grid points where *every* estimate's own coherence is >= 0.6 (the
+intersection of their coherent bands, so no method chooses the points it is judged
+on), for
 
 * fqcheck's composite (default windows, 80 % overlap, Hann, band averaging),
+* fqcheck's Local Polynomial Method (``lpm``, defaults),
 * single-window ``scipy.signal.csd`` / ``welch`` H1 estimates (10, 20, 40 s windows,
-  80 % overlap, Hann) on the whole record, interpolated linearly (real and imaginary
-  parts) to the same grid,
+  80 % overlap, Hann) with windows inside each sweep (never across the join, as
+  fqcheck's), interpolated linearly (real and imaginary parts) to the same grid,
 
-and the ratio composite / best single window (per metric). The same points are
-used for every method. The sweep generator is written here (no dependency on
+and the ratio estimate / best single window, the best chosen per case and per metric
+(an oracle: no single window is best on every case). The former protocol's worst
+ratio (composite coherence alone picks the points, scipy windows across the join) is
+printed too. The sweep generator is written here (no dependency on
 ``examples/``); every random draw comes from a fixed seed.
 """
 
@@ -30,7 +35,7 @@ from scipy import signal
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from fqcheck.data.models import TransferFunctionModel
-from fqcheck.freqresp import composite, log_grid
+from fqcheck.freqresp import composite, log_grid, lpm
 
 FS = 50.0
 SWEEP_S = 100.0
@@ -108,13 +113,28 @@ def record(model: TransferFunctionModel, band: tuple[float, float], level: str, 
     return np.concatenate(us), np.concatenate(ys), ((0, n), (n, 2 * n))
 
 
-def welch_h1(u: np.ndarray, y: np.ndarray, window_s: float, omega: np.ndarray) -> np.ndarray:
+def welch_h1(
+    u: np.ndarray, y: np.ndarray, window_s: float, omega: np.ndarray, segs
+) -> tuple[np.ndarray, np.ndarray]:
+    """scipy H1 and coherence, windows inside each segment (spectra averaged over the
+    segments by their window counts), interpolated linearly (re, im) to ``omega``."""
     n = round(window_s * FS)
-    f, pxy = signal.csd(u, y, FS, window="hann", nperseg=n, noverlap=int(0.8 * n))
-    _, pxx = signal.welch(u, FS, window="hann", nperseg=n, noverlap=int(0.8 * n))
+    step = n - int(0.8 * n)
+    acc = [0.0, 0.0, 0.0]
+    count = 0
+    for a, b in segs:
+        k = (b - a - n) // step + 1
+        f, pxy = signal.csd(u[a:b], y[a:b], FS, window="hann", nperseg=n, noverlap=n - step)
+        _, pxx = signal.welch(u[a:b], FS, window="hann", nperseg=n, noverlap=n - step)
+        _, pyy = signal.welch(y[a:b], FS, window="hann", nperseg=n, noverlap=n - step)
+        acc = [acc[0] + k * pxy, acc[1] + k * pxx, acc[2] + k * pyy]
+        count += k
+    pxy, pxx, pyy = (x / count for x in acc)
     h = pxy / pxx
+    g2 = np.abs(pxy) ** 2 / (pxx * pyy)
     w = 2 * np.pi * f
-    return np.asarray(np.interp(omega, w, h.real) + 1j * np.interp(omega, w, h.imag))
+    H = np.interp(omega, w, h.real) + 1j * np.interp(omega, w, h.imag)
+    return np.asarray(H), np.asarray(np.interp(omega, w, g2))
 
 
 def rms_errors(H: np.ndarray, H_true: np.ndarray, mask: np.ndarray) -> tuple[float, float]:
@@ -126,18 +146,23 @@ def rms_errors(H: np.ndarray, H_true: np.ndarray, mask: np.ndarray) -> tuple[flo
 
 def main() -> int:
     t0 = time.time()
+    names = ("composite", "lpm")
     header = (
-        f"{'system':17s} {'level':7s} {'pts':>4s} {'band rad/s':>12s} | {'composite':>13s} | "
+        f"{'system':17s} {'level':7s} {'pts':>4s} | "
+        + " | ".join(f"{n:>13s}" for n in names)
+        + " | "
         + " | ".join(f"{f'welch {w:.0f} s':>13s}" for w in WELCH_WINDOWS_S)
-        + f" | {'ratio dB/deg':>12s}"
+        + " | "
+        + " | ".join(f"{f'{n} ratio':>15s}" for n in names)
     )
     print(
-        "RMS error vs analytic response, gain dB / phase deg "
-        "(points with composite coherence >= 0.6)"
+        "RMS error vs analytic response, gain dB / phase deg, on the points where EVERY "
+        "estimate's own coherence is >= 0.6"
     )
     print(header)
     print("-" * len(header))
-    worst = 0.0
+    worst = dict.fromkeys(names, 0.0)
+    worst_old = 0.0
     seed = 1
     for sys_name, (model, band) in SYSTEMS.items():
         for level in LEVELS:
@@ -145,22 +170,41 @@ def main() -> int:
             seed += 1
             omega = log_grid(band[0], band[1], 30)
             H_true = model.evaluate(omega)
-            fr = composite(u, y, FS, omega, None, 0.8, segments=segs)
-            mask = fr.coherence >= 0.6
-            c = rms_errors(fr.H, H_true, mask)
-            singles = [rms_errors(welch_h1(u, y, w, omega), H_true, mask) for w in WELCH_WINDOWS_S]
-            best_g = min(s[0] for s in singles)
-            best_p = min(s[1] for s in singles)
-            rg, rp = c[0] / best_g, c[1] / best_p
-            worst = max(worst, rg, rp)
-            lo, hi = omega[mask].min(), omega[mask].max()
-            print(
-                f"{sys_name:17s} {level:7s} {int(mask.sum()):4d} {lo:5.2f}-{hi:6.2f} | "
-                f"{c[0]:5.2f} / {c[1]:5.2f} | "
-                + " | ".join(f"{s[0]:5.2f} / {s[1]:5.2f}" for s in singles)
-                + f" | {rg:4.2f} / {rp:4.2f}"
+            est = {
+                "composite": composite(u, y, FS, omega, None, 0.8, segments=segs),
+                "lpm": lpm(u, y, FS, omega, segments=segs),
+            }
+            singles = [welch_h1(u, y, w, omega, segs) for w in WELCH_WINDOWS_S]
+            mask = np.logical_and.reduce(
+                [fr.coherence >= 0.6 for fr in est.values()] + [g2 >= 0.6 for _, g2 in singles]
             )
-    print(f"worst ratio composite / best single window: {worst:.2f} (goal <= 0.70)")
+            errs = {n: rms_errors(fr.H, H_true, mask) for n, fr in est.items()}
+            s_err = [rms_errors(H, H_true, mask) for H, _ in singles]
+            best_g = min(e[0] for e in s_err)
+            best_p = min(e[1] for e in s_err)
+            ratios = {n: (e[0] / best_g, e[1] / best_p) for n, e in errs.items()}
+            for n in names:
+                worst[n] = max(worst[n], *ratios[n])
+            # the former protocol: composite coherence alone chooses the points
+            old = est["composite"].coherence >= 0.6
+            c_old = rms_errors(est["composite"].H, H_true, old)
+            s_old = [rms_errors(H, H_true, old) for H, _ in singles]
+            worst_old = max(
+                worst_old,
+                c_old[0] / min(e[0] for e in s_old),
+                c_old[1] / min(e[1] for e in s_old),
+            )
+            print(
+                f"{sys_name:17s} {level:7s} {int(mask.sum()):4d} | "
+                + " | ".join(f"{errs[n][0]:5.2f} / {errs[n][1]:5.2f}" for n in names)
+                + " | "
+                + " | ".join(f"{e[0]:5.2f} / {e[1]:5.2f}" for e in s_err)
+                + " | "
+                + " | ".join(f"{ratios[n][0]:6.2f} / {ratios[n][1]:5.2f}" for n in names)
+            )
+    for n in names:
+        print(f"worst ratio {n} / best single window: {worst[n]:.2f} (goal <= 0.70)")
+    print(f"(composite, former protocol -- its own coherence picks the points: {worst_old:.2f})")
     print(f"windows: default_windows of the record; elapsed {time.time() - t0:.1f} s")
     return 0
 
