@@ -54,9 +54,14 @@ class EnvelopeTest:
         if self.inside:
             s = (f"the difference lies inside the MUAD envelopes from {lo:.2f} to {hi:.2f} "
                  f"rad/s ({largest})")
-            if self.n_outside_raw:
-                s += (f"; {self.n_outside_raw} point(s) outside on the estimate are within "
-                      "the random error (2 sigma) or isolated")
+            if self.raw_outside_bands:
+                s += "; on the estimate it leaves " + "; ".join(
+                    f"the {name} envelope {bands_text(b)}"
+                    for name, b in self.raw_outside_bands.items())
+                s += ", by less than its 2-sigma random error"
+            elif self.n_outside_raw:
+                s += (f"; {self.n_outside_raw} single point(s) outside on the estimate "
+                      "(no band)")
             return s
         parts = [f"the {name} envelope {bands_text(b)}"
                  for name, b in self.outside_bands.items() if b]

@@ -450,7 +450,8 @@ def _criteria_test(crit: Sequence[CriterionDifference], tol: Tolerances, baselin
         if tol.criteria_rel is not None:
             for v in d.moved:
                 if abs(v.relative) > tol.criteria_rel:
-                    reasons.append(f"{d.criterion} {v.name} changed by {100 * v.relative:+.1f} %, "
-                                   f"beyond the {100 * tol.criteria_rel:g} % allowed.")
+                    reasons.append(f"Criterion {d.criterion}: {v.name} changed by "
+                                   f"{100 * v.relative:+.1f} %, beyond the "
+                                   f"{100 * tol.criteria_rel:g} % allowed.")
                     ok = False
     return ok

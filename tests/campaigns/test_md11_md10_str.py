@@ -1,0 +1,152 @@
+"""specs/md11_md10_str.yaml (same type rating) against the generating truth and its golden
+file; and the same_type_rating argument on records of our own: one aircraft flown twice
+with different noise (no perceptible difference) and with a 15 % higher short-period
+frequency (a difference, naming omega_sp and CAP)."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fqcheck import pipeline
+from fqcheck.data.models import TransferFunctionModel
+from tests.campaigns.campaign_helpers import (
+    GOLDEN_DROP,
+    GOLDEN_TOLERANCES,
+    assert_pdf,
+    comparison,
+    params,
+    run_campaign,
+    truth,
+)
+from tests.golden import check_golden
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    return run_campaign("md11_md10_str", tmp_path_factory.mktemp("str") / "report")
+
+
+def test_writes_pdf(run):
+    assert_pdf(run[1])
+
+
+@pytest.mark.parametrize("fit, record", [("md11", "md11_lase"), ("md10", "md10")])
+def test_fits_match_truth(run, fit, record):
+    t = truth("md11_md10_str")["records"][record]["end_to_end_q_col_force_equivalent"]
+    p = params(run[0], fit)
+    assert abs(p["omega_sp"] - t["omega_sp"]) <= 0.03
+    assert abs(p["zeta_sp"] - t["zeta_sp"]) <= 0.04
+    assert abs(p["tau"] - t["tau_s"]) <= 0.01
+
+
+def test_almost_identical(run):
+    c = comparison(run[0], "str_pitch_rate")
+    assert c["verdict"] == "pass"  # seed: "almost identical flying qualities"
+    assert c["inside_muad"] is True
+    levels = {ch["id"]: ch["level"] for ch in run[0]["checks"]}
+    assert levels["cap:md11"] == levels["cap:md10"]
+
+
+def test_golden(run):
+    check_golden(run[0], "campaign_md11_md10_str", GOLDEN_TOLERANCES, drop=GOLDEN_DROP)
+
+
+# --- same_type_rating on records of our own ------------------------------------------------
+
+FS_HZ = 50.0
+AIRCRAFT = {"K": 0.2, "inv_T_theta1": 0.03, "inv_T_theta2": 0.79, "omega_ph": 0.1,
+            "zeta_ph": 0.07, "omega_sp": 1.3, "zeta_sp": 0.62, "tau": 0.16}
+
+
+def _q_over_f(omega_sp: float) -> TransferFunctionModel:
+    a = AIRCRAFT
+    num = a["K"] * np.polymul([1.0, 0.0], np.polymul([1.0, a["inv_T_theta1"]],
+                                                     [1.0, a["inv_T_theta2"]]))
+    den = np.polymul([1.0, 2 * a["zeta_ph"] * a["omega_ph"], a["omega_ph"] ** 2],
+                     [1.0, 2 * a["zeta_sp"] * omega_sp, omega_sp**2])
+    return TransferFunctionModel(tuple(num), tuple(den), a["tau"])
+
+
+def _record(path: Path, omega_sp: float, seed: int) -> None:
+    """An exponential sweep 0.3-12 rad/s (120 s) with hand remnant; q with sensor noise."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(0.0, 130.0, 1.0 / FS_HZ)
+    w0, w1, T = 0.3, 12.0, 120.0
+    tt = np.clip(t - 5.0, 0.0, T)
+    phase = w0 * T / np.log(w1 / w0) * (np.exp(tt / T * np.log(w1 / w0)) - 1.0)
+    active = (t >= 5.0) & (t <= 5.0 + T)
+    force = np.where(active, 10.0 * np.sin(phase), 0.0)
+    force += np.convolve(rng.normal(0, 0.5, t.size), np.ones(10) / 10, mode="same")
+    q = _q_over_f(omega_sp).simulate(t, force)
+    q += rng.normal(0.0, 0.05, t.size)
+    np.savetxt(path, np.column_stack([t, force, q]), delimiter=",", header="time,Fcc,q",
+               comments="", fmt="%.6g")
+
+
+def _spec(tmp: Path, a: str, b: str) -> Path:
+    fixed = {k: AIRCRAFT[k] for k in ("inv_T_theta1", "inv_T_theta2", "omega_ph", "zeta_ph")}
+    text = f"""
+fqcheck: 1
+title: same type rating on synthetic records
+settings: {{category: C, cost: {{convention: seed}}}}
+datasets:
+  a: {{file: {a}, sample_rate_hz: 50, channels: {{Fcc: {{column: Fcc}}, q: {{column: q}}}},
+      condition: {{V_tas_mps: 140.0}}}}
+  b: {{file: {b}, sample_rate_hz: 50, channels: {{Fcc: {{column: Fcc}}, q: {{column: q}}}},
+      condition: {{V_tas_mps: 140.0}}}}
+responses:
+  a: {{dataset: a, input: Fcc, output: q, omega: {{min: 0.2, max: 12}}}}
+  b: {{dataset: b, input: Fcc, output: q, omega: {{min: 0.2, max: 12}}}}
+fits:
+  a: {{response: a, form: pitch_rate_4th, range: [0.3, 10], fixed: {fixed}}}
+  b: {{response: b, form: pitch_rate_4th, range: [0.3, 10], fixed: {fixed}}}
+checks:
+  - {{criterion: cap, fit: a}}
+  - {{criterion: cap, fit: b}}
+  - {{criterion: equivalent_time_delay, fit: a}}
+  - {{criterion: equivalent_time_delay, fit: b}}
+comparisons:
+  - {{id: str, kind: same_type_rating, baseline: a, candidate: b,
+      tolerances: {{param_rel: 0.10, criteria_rel: 0.20}}}}
+"""
+    path = tmp / "spec" / "str.yaml"
+    path.parent.mkdir(exist_ok=True)
+    path.write_text(text)
+    return path
+
+
+def _compare(tmp: Path, omega_sp_b: float):
+    _record(tmp / "a.csv", AIRCRAFT["omega_sp"], seed=1)
+    _record(tmp / "b.csv", omega_sp_b, seed=2)  # different pilot remnant and sensor noise
+    res = pipeline.run(pipeline.load(_spec(tmp, "../a.csv", "../b.csv")))
+    return res, res.comparisons[0]
+
+
+def test_same_aircraft_different_noise_no_perceptible_difference(tmp_path):
+    res, c = _compare(tmp_path, AIRCRAFT["omega_sp"])
+    assert res.fits["a"].value("omega_sp") == pytest.approx(1.3, rel=0.02)
+    assert c.verdict == "pass"
+    assert c.reasons[0].startswith("Claim: no perceptible difference")
+    assert c.details["summary"] == "no perceptible difference"
+    assert c.inside_muad
+    crit = {d["criterion"]: d for d in c.details["criteria"]}
+    assert not crit["cap"]["level_changed"]
+
+
+def test_fifteen_percent_short_period_change_is_a_difference(tmp_path):
+    res, c = _compare(tmp_path, 1.15 * AIRCRAFT["omega_sp"])
+    assert res.fits["b"].value("omega_sp") == pytest.approx(1.495, rel=0.02)
+    assert c.verdict == "fail"
+    moved = {d.name: d for d in c.param_differences if d.significant}
+    assert "omega_sp" in moved and moved["omega_sp"].difference > 0.15
+    assert any(r.startswith("Parameter omega_sp moved") and "beyond" in r for r in c.reasons)
+    assert any(r.startswith("Criterion cap moved") for r in c.reasons)
+    cap = next(d for d in c.details["criteria"] if d["criterion"] == "cap")
+    v = {x["name"]: x for x in cap["values"]}
+    # CAP ~ omega_sp^2: +32 %
+    assert v["cap"]["candidate"] / v["cap"]["baseline"] == pytest.approx(1.15**2, rel=0.05)
+    assert v["cap"]["significant"]
+    # the overlay knows which checks belong to which side
+    assert c.details["overlay"]["baseline"]["checks"] == ["cap:a", "equivalent_time_delay:a"]
+    assert c.details["overlay"]["candidate"]["checks"] == ["cap:b", "equivalent_time_delay:b"]
