@@ -422,9 +422,9 @@ def _compare(c: _Campaign, index: int) -> compare.Comparison:
     except (TypeError, ValueError) as exc:
         known = list(Tolerances.__dataclass_fields__)  # every field is a spec key
         named = next((k for k in cmp.tolerances if str(k) in str(exc)), None)
-        where = f"{key}.tolerances" + (f".{named}" if named is not None else "")
-        raise SpecError(f"bad tolerances ({exc})", file=spec.path,
-                        line=spec.nearest_line(where), key=where,
+        where = f"{key}.tolerances"  # the message names the tolerance itself
+        line = spec.nearest_line(f"{where}.{named}" if named is not None else where)
+        raise SpecError(f"bad tolerances ({exc})", file=spec.path, line=line, key=where,
                         hint=f"known tolerances: {', '.join(known)}") from None
     return compare.compare(
         id=cmp.id, kind=cmp.kind, baseline=_side(c, cmp.baseline),
