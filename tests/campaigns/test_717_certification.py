@@ -11,7 +11,9 @@ Tolerances, from the data quality. A Monte Carlo of the generator's recipe (12 o
 whole-record q/col_pos, the spec's fit) gave for approach and cruise: omega_sp bias +0.6 %,
 sd 0.7-1.1 %; zeta_sp bias +0.013/+0.016, sd 0.014/0.007 (the committed approach record
 lies at +0.055, 3 sd); tau bias +0.001, sd 0.0015 s. Hence omega_sp 4 %, zeta_sp 0.06,
-tau 0.008 s. Bandwidth (8 seeds, theta/col_force from 0.3 rad/s): see BW_REL_TOL.
+tau 0.008 s. Bandwidth (8 seeds per condition, theta/col_force from 0.3 rad/s): w_BW,phase
+bias +3-6 %, sd 1.5-3.4 %; w_BW,gain and w_180 sd up to 4.7 %, largest error 11 %; tau_p sd
+0.003-0.005 s, largest error 0.009 s. Hence 15 % and 0.015 s.
 """
 
 from __future__ import annotations
@@ -38,7 +40,7 @@ KINDS = ("cap", "zeta_sp", "delay", "bandwidth")
 OMEGA_REL_TOL = 0.04
 ZETA_TOL = 0.06
 TAU_TOL = 0.008  # s
-BW_REL_TOL = 0.12  # w_BW and w_180, relative
+BW_REL_TOL = 0.15  # w_BW and w_180, relative
 TAU_P_TOL = 0.015  # s
 
 
@@ -153,6 +155,21 @@ def test_the_near_boundary_cases_are_the_cruise_damping_only(
     assert _checks(run[1])["zeta_sp_cruise"]["level_uncertain"] is True
 
 
+def _pdf_section(pdf: Path, title: str) -> str:
+    """Text of the pages of the top-level PDF outline entry ending in ``title`` (the
+    outline locates it, so only those pages are extracted)."""
+    from pypdf import PdfReader
+    reader = PdfReader(pdf)
+    top = [(o.title, reader.get_destination_page_number(o)) for o in reader.outline
+           if not isinstance(o, list)]
+    for i, (name, page) in enumerate(top):
+        if name.endswith(title):
+            stop = top[i + 1][1] if i + 1 < len(top) else len(reader.pages)
+            pages = range(page, max(stop, page + 1))
+            return "\n".join(reader.pages[k].extract_text() for k in pages)
+    raise AssertionError(f"no section {title!r} in the PDF outline: {[n for n, _ in top]}")
+
+
 def _split(check_id: str) -> tuple[str, str]:
     kind, condition = check_id.rsplit("_", 1)
     return kind, condition
@@ -202,16 +219,19 @@ def test_every_condition_is_in_the_results_and_the_pdf(run: tuple[Results, dict,
     results, rj, out = run
     ids = set(_checks(rj))
     assert ids == {f"{k}_{c}" for k in KINDS for c in CONDITIONS}
-    assert rj["verdict"] == "fail"  # cruise damping and landing delay are Level 2 by design
-    from pypdf import PdfReader
-    text = "\n".join(p.extract_text() for p in PdfReader(out / "report.pdf").pages)
-    start = text.find("Flying-qualities criteria\nEvery criterion verdict")
-    assert start >= 0, "criteria charts section missing"
-    section = text[start:]
-    cap_chart = section[section.find("CAP vs zeta_sp"):section.find("omega_sp vs n/alpha")]
+    # landing delay Level 2, Cat C bandwidth Levels 2 and 3, Cat B bandwidth not evaluated
+    assert rj["verdict"] == "fail"
+    assert {c for c, v in _checks(rj).items() if not v["pass"]} == {
+        "delay_landing", "bandwidth_approach", "bandwidth_landing", "bandwidth_climb",
+        "bandwidth_cruise"}
+    section = _pdf_section(out / "report.pdf", "Flying-qualities criteria")
+    i_cap, i_w = section.find("CAP vs zeta_sp"), section.find("omega_sp vs n/alpha")
+    i_bw = section.find("Bandwidth criterion: tau_p vs omega_BW")
+    assert 0 <= i_cap < i_w and i_bw >= 0, "criteria charts missing from the PDF"
+    cap_chart = section[i_cap:i_w]
     for c in CONDITIONS:
         assert c in cap_chart, f"{c} not on the CAP chart"
-    bw_chart = section[section.find("Bandwidth criterion: tau_p vs omega_BW"):]
+    bw_chart = section[i_bw:]
     for c in ("approach", "landing"):  # Category B bandwidth has no Level, so no chart point
         assert c in bw_chart
     assert len(results.fits) == 8
