@@ -160,8 +160,8 @@ def _pdf_section(pdf: Path, title: str) -> str:
     outline locates it, so only those pages are extracted)."""
     from pypdf import PdfReader
     reader = PdfReader(pdf)
-    top = [(o.title, reader.get_destination_page_number(o)) for o in reader.outline
-           if not isinstance(o, list)]
+    top = [(str(o.title), int(reader.get_destination_page_number(o) or 0))
+           for o in reader.outline if not isinstance(o, list)]
     for i, (name, page) in enumerate(top):
         if name.endswith(title):
             stop = top[i + 1][1] if i + 1 < len(top) else len(reader.pages)
