@@ -377,16 +377,21 @@ def _check(c: _Campaign, index: int) -> criteria.Verdict:
         mismatch = Mismatch(w, dg, dp)
     output = "theta" if (spec.responses[rid].output or "").lower().startswith("theta") else "q"
     n_alpha = _condition_number(cond, "n_alpha")
-    inputs = CriterionInputs(
-        params=params,
-        response=FrequencyData(fr.omega, fr.H, fr.coherence, output=output),
-        V_tas_mps=_condition_number(cond, "V_tas_mps"),
-        n_alpha=n_alpha,
-        mismatch=mismatch,
-        subject=chk.subject,
-        subject_kind="fit" if chk.fit else "response",
-        label=str(cond.get("config", dataset)),
-    )
+    try:
+        inputs = CriterionInputs(
+            params=params,
+            response=FrequencyData(fr.omega, fr.H, fr.coherence, output=output),
+            V_tas_mps=_condition_number(cond, "V_tas_mps"),
+            n_alpha=n_alpha,
+            mismatch=mismatch,
+            subject=chk.subject,
+            subject_kind="fit" if chk.fit else "response",
+            label=str(cond.get("config", dataset)),
+        )
+    except FqcheckError as err:  # e.g. a negative V_tas_mps in the dataset's condition
+        where = (f"datasets.{dataset}.condition.{err.key}" if err.key in ("V_tas_mps", "n_alpha")
+                 else key)
+        raise spec.error(err.message, where, err.hint, type(err)) from err
     if fit is not None and not fit.converged:
         return criteria.Verdict(chk.id, chk.criterion, chk.subject, "fit", {}, passed=False,
                                 evaluated=False,
