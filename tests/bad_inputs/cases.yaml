@@ -1068,3 +1068,25 @@
     responses:
       r: {dataset: m}
   expect: {key: "--out", file: "blocker", message: "exists and is not a directory"}
+
+# --- found by fuzzing --------------------------------------------------------------------------
+
+- id: negative_true_airspeed
+  spec: |
+    fqcheck: 1
+    title: V_tas below zero
+    datasets:
+      sp:
+        model: {num: [3.0, 2.1], den: [1, 2.8, 4.0], delay: 0.05}
+        condition: {config: cruise, V_tas_mps: -120}
+    responses:
+      sp: {dataset: sp}
+    fits:
+      sp: {response: sp, form: pitch_rate_sp, range: [0.3, 10]}
+    checks:
+      - {criterion: cap, fit: sp}
+  expect: {key: datasets.sp.condition.V_tas_mps, line: 6, message: "must be positive, got -120"}
+
+- id: control_character_in_spec
+  spec: "fqcheck: 1\ntitle: bell \x07 here\ndatasets:\n  m: {model: {num: [1], den: [1, 1]}}\n"
+  expect: {key: null, line: 2, message: "U+0007 is not allowed in YAML"}
