@@ -477,12 +477,14 @@ class TurbulenceSpec:
 
 @dataclass(frozen=True)
 class Sensor:
-    """Measurement: value(t - delay) + N(0, noise_sd^2), rounded to lsb, plus offset."""
+    """Measurement: value(t - delay) + N(0, noise_sd^2), rounded to lsb, plus offset,
+    limited to ``full_scale`` (a transducer or databus word range: +/- that value)."""
 
     noise_sd: float
     lsb: float = 0.0
     delay_s: float = 0.0
     offset: float = 0.0
+    full_scale: float | None = None
 
 
 def measure(y: np.ndarray, s: Sensor, rng: np.random.Generator, step: int) -> np.ndarray:
@@ -491,6 +493,8 @@ def measure(y: np.ndarray, s: Sensor, rng: np.random.Generator, step: int) -> np
     v = v + s.noise_sd * rng.standard_normal(len(v))
     if s.lsb:
         v = np.round(v / s.lsb) * s.lsb
+    if s.full_scale is not None:
+        v = np.clip(v, -s.full_scale, s.full_scale)
     return v
 
 
@@ -906,6 +910,32 @@ def records_717_column() -> list[PilotedRecord]:
                        else "redesigned column, pre-delivery production aircraft"),
             ))
     return recs
+
+
+INTRO_717_QUICK_LOOK = """
+A quick look at a test point that should be re-flown (the data-quality findings
+of `specs/717_quick_look.yaml`): the original 717 at the cruise condition of
+`../717_column/`, but one short sweep only (the pilot was interrupted), flown in
+moderate turbulence, with a column-force transducer whose range (+/- 16 lb) the
+pilot's larger mid-frequency inputs exceed. A correct analysis reports that the
+record is too short for a fit range starting at 0.1 rad/s, that `col_force` is
+clipped, and where the coherence is low; the fit itself is then not to be trusted.
+"""
+
+
+def records_717_quick_look() -> list[PilotedRecord]:
+    cond, air, fg, alpha0, _ = _717_condition("cruise", "orig")
+    plan = SweepPlan(low_period_s=12.0, n_low_cycles=1, omega_start=0.6, omega_end=10.0,
+                     ratio_low=1.3, ratio_high=1.15, amp_low=4.0 * fg / 60.0,
+                     amp_mid=14.0 * fg / 60.0, amp_high=12.0 * fg / 60.0)
+    sensors = _717_sensors(alpha0, alpha0, 0.6, 0.020, False, air.V_tas_mps)
+    sensors["col_force"] = Sensor(0.15, 0.05, full_scale=16.0)
+    return [PilotedRecord(
+        name="cruise_short", seed=7300, condition=cond, feel=FEEL_717_ORIG, airframe=air,
+        timeline=(Trim(3.0), Sweep(plan, "sweep_1"), Trim(3.0)),
+        turbulence=TurbulenceSpec(1.8), sensors=sensors,
+        notes="one short sweep in moderate turbulence; col_force transducer range +/- 16 lb",
+    )]
 
 
 def records_717_certification() -> list[PilotedRecord]:
@@ -1727,6 +1757,9 @@ def campaigns() -> dict[str, Campaign]:
         Campaign("717_certification", "Boeing 717 original certification sweeps (example data)",
                  INTRO_717_CERT, records_717_certification,
                  build_piloted, certification_tables),  # type: ignore[arg-type]
+        Campaign("717_quick_look", "Boeing 717 quick look at a short, clipped sweep (example data)",
+                 INTRO_717_QUICK_LOOK, records_717_quick_look,
+                 build_piloted, piloted_tables),  # type: ignore[arg-type]
         Campaign("simona", "TU Delft SIMONA: control column and motion system (example data)",
                  INTRO_SIMONA, records_simona,
                  lambda r: build_column(r) if isinstance(r, ColumnRecord)  # type: ignore[arg-type]

@@ -1,0 +1,35 @@
+# A quick look at a test point that should be re-flown: one short sweep in turbulence,
+# with a column-force transducer that clips. Example data: examples/717_quick_look
+# (generated; truth in its README.md and truth.yaml). The report's data-quality
+# section says what is wrong with the record and why the fit is not to be trusted.
+fqcheck: 1
+title: Boeing 717 quick look, cruise test point
+aircraft: Boeing 717-200 (example data)
+purpose: >-
+  Decide whether the cruise sweep of this flight can be analysed or must be re-flown:
+  identify q/Fcc and fit seed Eq. 4 over the flying-qualities band 0.1-10 rad/s.
+data_date: example data (generated)
+settings:
+  category: B
+  aircraft_class: III
+datasets:
+  cruise:
+    file: ../examples/717_quick_look/cruise_short.csv
+    sample_rate_hz: 50
+    channels:
+      Fcc: {column: col_force, units: lb}
+      dcc: {column: col_pos, units: in}
+      q:   {column: q, units: deg/s, delay: 0.02}
+    segments: [[1.0, 62.9]]
+    condition: {config: cruise, altitude_ft: 31000, V_tas_mps: 230.0}
+responses:
+  q_cruise: {dataset: cruise, input: Fcc, output: q}
+fits:
+  q_cruise:
+    response: q_cruise
+    form: pitch_rate_4th
+    range: [0.1, 10]
+    fixed: {omega_ph: 0.055, zeta_ph: 0.04, inv_T_theta1: 0.008687, inv_T_theta2: 0.72}
+checks:
+  - {criterion: muad, fit: q_cruise}
+  - {criterion: equivalent_time_delay, fit: q_cruise}

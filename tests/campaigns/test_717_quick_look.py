@@ -1,0 +1,72 @@
+"""specs/717_quick_look.yaml: a short, clipped sweep flown in turbulence.
+
+Truth (examples/717_quick_look/README.md, truth.yaml): one 58 s sweep, so by the
+seed's Eq. 1 the record identifies down to 10 pi / T ~ 0.5 rad/s, not the 0.1 rad/s
+the fit range asks for; the col_force transducer clips at +/- 16 lb; the Dryden
+gust (sigma_w 1.8 m/s) lowers the coherence. Each defect must be a finding in the
+report, and the fit must not be rated good.
+"""
+
+from __future__ import annotations
+
+import html
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fqcheck import pipeline
+from fqcheck.report import render_html
+from fqcheck.report.results import Results
+
+ROOT = Path(__file__).resolve().parents[2]
+SPEC = ROOT / "specs" / "717_quick_look.yaml"
+DATA = ROOT / "examples" / "717_quick_look" / "cruise_short.csv"
+
+
+@pytest.fixture(scope="module")
+def results() -> Results:
+    return pipeline.run(pipeline.load(SPEC))
+
+
+@pytest.fixture(scope="module")
+def report_text(results: Results) -> str:
+    return html.unescape(render_html(results))
+
+
+def _finding(results: Results, code: str) -> str:
+    found = [f for f in results.findings if f.code == code]
+    assert len(found) == 1, [f.code for f in results.findings]
+    assert found[0].severity == "warning"
+    return found[0].message
+
+
+def test_record_too_short_for_the_fit_range(results: Results, report_text: str) -> None:
+    msg = _finding(results, "record_length")
+    duration = results.datasets["cruise"].duration_s
+    assert duration is not None
+    w_min = 10 * np.pi / duration  # seed Eq. 1
+    assert f"identifies down to {w_min:.3g} rad/s" in msg
+    assert "fit range starts at 0.1 rad/s" in msg
+    assert msg in report_text
+
+
+def test_clipped_force_transducer(results: Results, report_text: str) -> None:
+    msg = _finding(results, "clipping")
+    assert "channel Fcc" in msg
+    force = np.genfromtxt(DATA, delimiter=",", names=True)["col_force"]
+    assert np.max(np.abs(force)) == pytest.approx(16.0)  # the generator's full scale
+    assert msg in report_text
+
+
+def test_low_coherence_band(results: Results, report_text: str) -> None:
+    msg = _finding(results, "coherence")
+    fr = results.responses["q_cruise"]
+    low = fr.omega[(fr.coherence < 0.6) & (fr.omega >= 0.1) & (fr.omega <= 10)]
+    assert low.size > 0
+    assert f"{low[0]:.3g}" in msg
+    assert msg in report_text
+
+
+def test_the_fit_is_not_rated_good(results: Results) -> None:
+    assert results.fits["q_cruise"].rating != "good"
