@@ -358,3 +358,26 @@ def polygon_margin(
     if best is None:
         return None, "", per
     return best[1], f"{units[best[2]]} ({names[best[2]]})", per
+
+
+def polygon_regions(bset: BoundarySet, prefix: str, options: Options
+                    ) -> dict[int, BoundaryRef]:
+    """The Level polygons ``<prefix>...level_<n>.region`` for the options' category and
+    class, most specific key first: {level: BoundaryRef} (validated as polygons)."""
+    out = {}
+    for n in (1, 2, 3):
+        ref = bset.get(*candidate_keys(prefix, options, n, "region"))
+        if ref is not None:
+            as_polygon(ref)
+            out[n] = ref
+    return out
+
+
+def polygon_level(x: float, y: float, regions: Mapping[int, BoundaryRef]) -> int:
+    """The best Level whose polygon holds (x, y); outside all: one worse than the worst
+    polygon given (BEYOND_LEVEL_3 when the Level 3 polygon is given)."""
+    for n in sorted(regions):
+        if point_in_polygon(x, y, as_polygon(regions[n])):
+            return n
+    worst = max(regions)
+    return BEYOND_LEVEL_3 if worst >= 3 else worst + 1

@@ -28,15 +28,15 @@ import numpy as np
 
 from fqcheck.criteria._common import (
     as_polygon,
-    candidate_keys,
     level_name,
     not_evaluated,
-    point_in_polygon,
+    polygon_level,
     polygon_margin,
+    polygon_regions,
 )
 from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
 from fqcheck.criteria.inputs import CriterionInputs, FrequencyData, Options
-from fqcheck.criteria.verdict import BEYOND_LEVEL_3, BoundaryRef, Verdict
+from fqcheck.criteria.verdict import BoundaryRef, Verdict
 
 ID = "bandwidth"
 TITLE = "Pitch attitude bandwidth and phase delay (w_BW, tau_p), gain-limited PIO flag"
@@ -149,21 +149,7 @@ def bandwidth_parameters(data: FrequencyData, threshold: float = 0.6) -> Bandwid
 
 def level_regions(bset: BoundarySet, options: Options) -> dict[int, BoundaryRef]:
     """The (w_BW, tau_p) Level polygons for the category: {level: BoundaryRef}."""
-    out = {}
-    for n in (1, 2, 3):
-        ref = bset.get(*candidate_keys("bandwidth", options, n, "region"))
-        if ref is not None:
-            as_polygon(ref)
-            out[n] = ref
-    return out
-
-
-def polygon_level(x: float, y: float, regions: dict[int, BoundaryRef]) -> int:
-    for n in sorted(regions):
-        if point_in_polygon(x, y, as_polygon(regions[n])):
-            return n
-    worst = max(regions)
-    return BEYOND_LEVEL_3 if worst >= 3 else worst + 1
+    return polygon_regions(bset, "bandwidth", options)
 
 
 def evaluate(

@@ -35,8 +35,9 @@ from fqcheck.criteria._common import (
     level_uncertainty,
     missing,
     not_evaluated,
-    point_in_polygon,
+    polygon_level,
     polygon_margin,
+    polygon_regions,
 )
 from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
 from fqcheck.criteria.inputs import CriterionInputs, Options
@@ -136,26 +137,6 @@ def _omega_bw(options: Options, bset: BoundarySet) -> tuple[float | None, Bounda
     return (as_number(ref), ref) if ref is not None else (None, None)
 
 
-def _regions(bset: BoundarySet, options: Options) -> dict[int, BoundaryRef]:
-    out = {}
-    c, k = options.category, options.aircraft_class
-    for n in (1, 2, 3):
-        ref = bset.get(f"neal_smith.{c}.{k}.level_{n}.region", f"neal_smith.{c}.level_{n}.region",
-                       f"neal_smith.level_{n}.region")
-        if ref is not None:
-            as_polygon(ref)
-            out[n] = ref
-    return out
-
-
-def _level(x: float, y: float, regions: dict[int, BoundaryRef]) -> int:
-    for n in sorted(regions):
-        if point_in_polygon(x, y, as_polygon(regions[n])):
-            return n
-    worst = max(regions)
-    return BEYOND_LEVEL_3 if worst >= 3 else worst + 1
-
-
 def evaluate(
     inputs: CriterionInputs,
     options: Options | None = None,
@@ -170,7 +151,7 @@ def evaluate(
             id, ID, inputs, options,
             f"no Neal-Smith bandwidth frequency for Category {options.category}: set "
             "Options.neal_smith_omega_bw or supply neal_smith.<CAT>.omega_bw.")
-    regions = _regions(bset, options)
+    regions = polygon_regions(bset, "neal_smith", options)
     if not regions:
         return not_evaluated(id, ID, inputs, options,
                              "the boundary set has no Neal-Smith Level regions.")
@@ -211,11 +192,11 @@ def evaluate(
                              f"closed-loop phase at w_BW = {w_bw:g} rad/s with droop no worse "
                              "than -3 dB.", boundaries=tuple(regions.values()))
     x, y = nominal.compensation_deg, nominal.resonance_db
-    level = _level(x, y, regions)
+    level = polygon_level(x, y, regions)
 
     def level_of(v: Mapping[str, float]) -> int:
         c = closure(v)
-        return BEYOND_LEVEL_3 if c is None else _level(c.compensation_deg, c.resonance_db,
+        return BEYOND_LEVEL_3 if c is None else polygon_level(c.compensation_deg, c.resonance_db,
                                                        regions)
 
     uncertain, _ = level_uncertainty(base, level_of, level) if base else (None, [])
