@@ -8,9 +8,10 @@ string from the spec or the data reaches the page escaped; only the SVG that
 
 from __future__ import annotations
 
+import functools
 import math
 import os
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from datetime import UTC, date, datetime
 from importlib import resources
@@ -22,12 +23,13 @@ from markupsafe import Markup
 
 from fqcheck import __version__
 from fqcheck.compare.comparison import Comparison
-from fqcheck.criteria.verdict import BEYOND_LEVEL_3, Verdict
+from fqcheck.criteria.verdict import Verdict
 from fqcheck.errors import ReportError
 from fqcheck.loes.result import FitResult
-from fqcheck.report import plots
+from fqcheck.report import parallel, plots, summary
 from fqcheck.report.json_out import all_boundaries, jsonable, muad_inside
 from fqcheck.report.results import Results
+from fqcheck.report.summary import level_text, status_of
 from fqcheck.report.versions import software_versions
 
 TEMPLATE = "report.html.j2"
@@ -105,18 +107,6 @@ def fmt_value(value: object) -> str:
     return fmt(v) if isinstance(v, int | float) else str(v)
 
 
-def level_text(level: int | None) -> str:
-    if level is None:
-        return "–"
-    return "worse than Level 3" if level >= BEYOND_LEVEL_3 else f"Level {level}"
-
-
-def status_of(v: Verdict) -> str:
-    if not v.evaluated:
-        return "NOT EVALUATED"
-    return "PASS" if v.passed else "FAIL"
-
-
 def document_datetime(results: Results) -> datetime:
     """The date stamped into the report's metadata: ``SOURCE_DATE_EPOCH`` when set
     (reproducible-builds convention), else the data date, else 1980-01-01 UTC."""
@@ -160,21 +150,48 @@ class Counter:
         return Numbered(self.kind, self.n, f"{self.prefix}{self.n}", caption)
 
 
-def _figure(counter: Counter, caption: str, make: Callable[[], Any]) -> Numbered:
-    item = counter.next(caption)
-    fig = make()
-    item.src = plots.to_data_uri(plots.to_svg(fig, item.anchor))
-    return item
+class Figures(Counter):
+    """Numbered figures whose drawing is deferred: ``render`` draws them all at once
+    (in parallel, ``fqcheck.report.parallel``) and fills in their ``src``."""
+
+    def __init__(self) -> None:
+        super().__init__("Figure", "fig")
+        self.jobs: list[tuple[Numbered, Callable[[], Any], bool]] = []
+
+    def add(self, caption: str, make: Callable[[], Any], optional: bool = False) -> Numbered:
+        """A figure drawn by ``make()``; an ``optional`` one that fails to draw is dropped
+        (and named in ``failed``), any other failure is a ReportError."""
+        item = self.next(caption)
+        self.jobs.append((item, make, optional))
+        return item
+
+    def render(self) -> list[tuple[Numbered, BaseException]]:
+        """Draw every figure, drop the optional ones that failed, number the rest in order."""
+        outcomes = parallel.render_svgs([(item.anchor, make) for item, make, _ in self.jobs])
+        failed: list[tuple[Numbered, BaseException]] = []
+        number = 0
+        for (item, _, optional), out in zip(self.jobs, outcomes, strict=True):
+            if isinstance(out, BaseException):
+                if not optional:
+                    raise ReportError(f"figure {item.anchor} ({item.caption[:60]}…) could not "
+                                      f"be drawn: {out!r}", key="figures") from out
+                failed.append((item, out))
+                continue
+            number += 1
+            item.number = number
+            item.src = plots.to_data_uri(out)
+        self.jobs = []
+        return failed
+
+
+def _figure(counter: Figures, caption: str, make: Callable[[], Any]) -> Numbered:
+    return counter.add(caption, make)
 
 
 # --- view model ------------------------------------------------------------------------
 
 
-def _values_text(values: Mapping[str, float]) -> str:
-    return ", ".join(f"{k} = {fmt(v)}" for k, v in values.items())
-
-
-def _check_row(i: int, v: Verdict) -> dict[str, Any]:
+def _check_row(i: int, v: Verdict, envelopes: plots.Envelopes | None) -> dict[str, Any]:
     status = status_of(v)
     if not v.evaluated:
         why = v.reason or "the check could not be computed"
@@ -184,28 +201,49 @@ def _check_row(i: int, v: Verdict) -> dict[str, Any]:
         why = f"{level_text(v.level)}{req}{unc}"
     else:
         why = v.reason or ("within the boundary" if v.passed else "outside the boundary")
-    margin = "" if v.margin is None else f"{fmt(v.margin)} {v.margin_units}".strip()
+    why = _sentence(why)
+    margin = ""
+    if v.margin is not None:
+        margin = f"{summary.sig(v.margin, 3)} {v.margin_units}".strip()
+    env_arrays = None
+    if envelopes is not None:
+        env_fn = envelopes
+
+        def env_arrays(w: Any) -> dict[str, Any]:
+            return plots.envelope_arrays(env_fn, w)
+
+    rows = summary.boundary_rows(v)
     return {
         "no": i,
         "id": v.id,
         "anchor": f"check-{i}",
         "criterion": v.criterion,
+        "title": summary.criterion_title(v.criterion),
         "subject": v.subject,
         "subject_kind": v.subject_kind,
-        "values_text": _values_text(v.values),
+        "short_title": summary.criterion_title(v.criterion, short=True),
+        "key": summary.key_numbers(v, env_arrays) if v.evaluated else "",
+        "key_full": summary.key_numbers(v, env_arrays, both=True) if v.evaluated else "",
+        "values_text": summary.values_text(v),
         "level": level_text(v.level),
         "required": level_text(v.required_level),
+        "level_cell": summary.level_cell(v),
         "status": status,
+        "mark": summary.STATUS_MARK[status],
         "css": status.lower().replace(" ", "-"),
         "why": why,
-        "reason": v.reason,
+        "reason": _sentence(v.reason),
         "margin": margin,
-        "boundaries": [
-            {"name": f"{b.set}: {b.name}", "value": fmt_value(b.value), "units": b.units,
-             "source": b.source, "confidence": b.confidence, "note": b.note}
-            for b in v.boundaries
-        ],
+        "boundaries": rows,
+        "n_unverified": sum(1 for r in rows if r["unverified"]),
     }
+
+
+def _sentence(text: str) -> str:
+    """``text`` as a sentence without its final full stop (the template adds it):
+    first letter capitalised, ``.;`` joins mended."""
+    text = text.strip().replace(".;", ";").replace(".,", ",").rstrip(".")
+    return text[:1].upper() + text[1:]
 
 
 def _param_rows(fit: FitResult) -> list[dict[str, str]]:
@@ -217,7 +255,12 @@ def _param_rows(fit: FitResult) -> list[dict[str, str]]:
             status = "at bound"
         else:
             status = "free"
-        bounds = "–" if p.fixed else f"{fmt(p.min)} … {fmt(p.max)}"
+        if p.fixed:
+            bounds = "–"
+        elif math.isinf(p.min) and math.isinf(p.max):
+            bounds = "none"
+        else:
+            bounds = f"{summary.sig(p.min, 3)} … {summary.sig(p.max, 3)}"
         rows.append({
             "name": name,
             "value": fmt(p.value) + (" (fixed)" if p.fixed else ""),
@@ -246,8 +289,8 @@ def _loes_tables(results: Results, tables: Counter) -> list[dict[str, Any]]:
             cells = []
             for n in names:
                 p = f.params.get(n)
-                cells.append("" if p is None else fmt(p.value) + (" (fixed)" if p.fixed else "")
-                             + (" (at bound)" if p.at_bound else ""))
+                cells.append("" if p is None else fmt(p.value) + ("†" if p.fixed else "")
+                             + ("‡" if p.at_bound else ""))
             rows.append({"fit": f.name, "anchor": f"fit-{_slug(f.name)}", "cells": cells,
                          "cost": fmt(f.cost, 3), "rating": f.rating})
         heads = [n + (f", {units[n]}" if n in units else "") for n in names]
@@ -262,7 +305,7 @@ def _slug(s: str) -> str:
 
 
 def _fit_view(
-    fit: FitResult, results: Results, figures: Counter, tables: Counter,
+    fit: FitResult, results: Results, figures: Figures, tables: Counter,
     checks: Iterable[dict[str, Any]], envelopes: plots.Envelopes | None,
 ) -> dict[str, Any]:
     lo, hi = fit.range
@@ -292,11 +335,11 @@ def _fit_view(
         "cost": fmt(fit.cost, 3),
         "rating": fit.rating,
         "converged": fit.converged,
-        "message": fit.message,
+        "message": _sentence(fit.message),
         "n_starts": fit.n_starts,
         "n_best_basin": fit.n_best_basin,
         "ill_posed": fit.ill_posed,
-        "warnings": list(fit.warnings),
+        "warnings": [_sentence(w) for w in fit.warnings],
         "per_response": [{"response": r.response, "cost": fmt(r.cost, 3)}
                          for r in fit.per_response],
         "params": _param_rows(fit),
@@ -310,12 +353,13 @@ def _fit_view(
             for i, a in enumerate(fit.correlation_names)
             for j, b in enumerate(fit.correlation_names)
             if j > i and abs(fit.correlation[i, j]) >= 0.9
+            and not any(a in w and b in w and "correlat" in w for w in fit.warnings)
         ] if fit.correlation.shape == (len(fit.correlation_names),) * 2 else [],
     }
 
 
 def _comparison_view(
-    c: Comparison, i: int, results: Results, figures: Counter, tables: Counter,
+    c: Comparison, i: int, results: Results, figures: Figures, tables: Counter,
     envelopes: plots.Envelopes | None,
 ) -> dict[str, Any]:
     def side(name: str) -> tuple[Any, FitResult | None]:
@@ -346,6 +390,8 @@ def _comparison_view(
         "verdict": c.verdict.upper(),
         "css": "pass" if c.verdict == "pass" else "fail",
         "reasons": list(c.reasons),
+        "key_reason": _key_reason(c),
+        "mark": summary.STATUS_MARK["PASS" if c.verdict == "pass" else "FAIL"],
         "inside_muad": {True: "inside", False: "outside", None: "not assessed"}[c.inside_muad],
         "overlay": overlay,
         "ratio": ratio,
@@ -357,6 +403,15 @@ def _comparison_view(
             for d in c.param_differences
         ],
     }
+
+
+def _key_reason(c: Comparison) -> str:
+    """The finding a comparison's verdict rests on: the first reason after the claim
+    (the claim itself only restates the verdict)."""
+    for r in c.reasons:
+        if not r.startswith("Claim:"):
+            return r
+    return c.reasons[0] if c.reasons else ""
 
 
 #: (criterion, function of ``fqcheck.report.criteria_charts``, caption)
@@ -376,36 +431,29 @@ CRITERIA_CHARTS = (
 )
 
 
-def _criteria_chart_views(results: Results, figures: Counter) -> tuple[list[Numbered], list[str]]:
-    """The charts ``fqcheck.report.criteria_charts`` draws for the evaluated checks, and a
-    sentence for each chart that could not be drawn (the report is still written)."""
+def _criteria_chart_views(results: Results, figures: Figures) -> list[tuple[str, Numbered]]:
+    """The charts ``fqcheck.report.criteria_charts`` draws for the evaluated checks (drawn
+    with the other figures; one that fails is dropped and named in the text)."""
     try:
         from fqcheck.report import criteria_charts
     except ImportError:
-        return [], []
-    out: list[Numbered] = []
-    notes: list[str] = []
+        return []
+    out: list[tuple[str, Numbered]] = []
     for criterion, fn_name, caption in CRITERIA_CHARTS:
         verdicts = [v for v in results.checks if v.criterion == criterion and v.evaluated]
         make = getattr(criteria_charts, fn_name, None)
         if not verdicts or not callable(make):
             continue
-        try:
-            fig = make(verdicts)
-        except (KeyError, ValueError, TypeError, IndexError) as exc:
-            notes.append(f"The {criterion} chart could not be drawn: {exc!r}.")
-            continue
-        item = figures.next(caption)
-        item.src = plots.to_data_uri(plots.to_svg(fig, item.anchor))
-        out.append(item)
-    return out, notes
+        draw = functools.partial(make, verdicts)
+        out.append((criterion, figures.add(caption, draw, optional=True)))
+    return out
 
 
 def view_model(results: Results, envelopes: plots.Envelopes | None = None) -> dict[str, Any]:
     """Everything the template shows, numbered, as plain values."""
     env_fn = envelopes if envelopes is not None else plots.default_envelopes()
-    figures, tables = Counter("Figure", "fig"), Counter("Table", "tab")
-    rows = [_check_row(i, v) for i, v in enumerate(results.checks, 1)]
+    figures, tables = Figures(), Counter("Table", "tab")
+    rows = [_check_row(i, v, env_fn) for i, v in enumerate(results.checks, 1)]
     by_subject: dict[str, list[dict[str, Any]]] = {}
     for v, row in zip(results.checks, rows, strict=True):
         by_subject.setdefault(v.subject, []).append(row)
@@ -448,9 +496,13 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None) -> di
 
     response_checks = [r for v, r in zip(results.checks, rows, strict=True)
                        if v.subject not in results.fits]
-    charts, chart_notes = _criteria_chart_views(results, figures)
+    chart_items = _criteria_chart_views(results, figures)
     comparisons = [_comparison_view(c, i, results, figures, tables, env_fn)
                    for i, c in enumerate(results.comparisons, 1)]
+    failed = {id(item): exc for item, exc in figures.render()}
+    charts = [item for _, item in chart_items if id(item) not in failed]
+    chart_notes = [f"The {crit} chart could not be drawn: {failed[id(item)]!r}."
+                   for crit, item in chart_items if id(item) in failed]
     boundaries_table = tables.next("Every boundary used, with its source and confidence")
     inputs_table = tables.next("Input files")
     versions_table = tables.next("Software versions")
@@ -489,11 +541,7 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None) -> di
         "comparisons": comparisons,
         "findings": [{"severity": f.severity, "subject": f.subject, "code": f.code,
                       "message": f.message} for f in results.findings],
-        "boundaries": [
-            {"set": b.set, "name": b.name, "value": fmt_value(b.value), "units": b.units,
-             "source": b.source, "confidence": b.confidence, "note": b.note}
-            for b in all_boundaries(results)
-        ],
+        "boundary_groups": summary.grouped_boundaries(all_boundaries(results)),
         "boundaries_table": boundaries_table,
         "convention": results.convention.describe(),
         "convention_obj": results.convention,

@@ -21,6 +21,7 @@ from fqcheck.report.html import document_datetime, render_html, template_text
 from fqcheck.report.json_out import dumps_results
 from fqcheck.report.pdf import SafeURLFetcher, render_pdf
 from fqcheck.report.results import Results
+from fqcheck.report.summary import criterion_title
 
 
 def _pdf_text(pdf: bytes) -> tuple[pypdf.PdfReader, str]:
@@ -61,11 +62,14 @@ def test_pdf_sections_verdicts_and_provenance(results: Results, pdf_bytes: bytes
                   "Appendix C Cost convention", "Appendix D Provenance"):
         assert title in text, title
     flat = " ".join(text.split())
-    expected = {(True, True): "PASS", (False, True): "FAIL", (False, False): "NOT EVALUATED"}
-    for v in results.checks:
-        assert f"{expected[(v.passed, v.evaluated)]} {v.id} ({v.criterion})" in flat, v.id
+    expected = {(True, True): "✓ PASS", (False, True): "✗ FAIL",
+                (False, False): "? NOT EVALUATED"}
+    for i, v in enumerate(results.checks, 1):
+        title = criterion_title(v.criterion)
+        assert f"{expected[(v.passed, v.evaluated)]} {title} (check {i}, {v.id})" in flat, v.id
     for c in results.comparisons:
-        assert f"{c.verdict.upper()} The redesign transparency comparison of {c.candidate}" in flat
+        mark = "✓ PASS" if c.verdict == "pass" else "✗ FAIL"
+        assert f"{mark} The redesign transparency comparison of {c.candidate}" in flat
     squashed = _squash(text)
     assert results.spec_sha256 in squashed
     for f in results.inputs:
