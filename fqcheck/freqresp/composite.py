@@ -35,7 +35,7 @@ import numpy as np
 from fqcheck.errors import DataError
 from fqcheck.freqresp.estimate import random_error
 from fqcheck.freqresp.response import FrequencyResponse
-from fqcheck.freqresp.spectra import Spectra, spectra
+from fqcheck.freqresp.spectra import Spectra, _cells, spectra
 
 _G2_CAP = 1.0 - 1e-12
 
@@ -63,24 +63,14 @@ def default_windows(record_s: float, omega_min: float, omega_max: float) -> tupl
     return tuple(float(f"{t:.3g}") for t in sorted(out))
 
 
-def combine(
-    per_window: Sequence[Spectra],
-    i_in: int = 0,
-    i_out: int = 1,
-    min_periods: float = 2.0,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Composite (G, n_c, weights, valid, H) from the spectra of several windows (module rule).
+_HANN_BANDWIDTH2 = 4.0 * np.pi**2 / 3.0  # T^2 x second moment of the Hann spectral window
 
-    Returns the composite spectral matrix G (m, m, n_omega), n_c, the normalised
-    weights (n_windows, n_omega), the validity mask and H^c.
-    """
-    omega = per_window[0].omega
-    t = np.array([sp.window_s for sp in per_window])
-    valid = omega[None, :] >= (2.0 * np.pi * min_periods / t)[:, None]
-    longest = int(np.argmax(t))
-    none = ~valid.any(axis=0)
-    valid[longest, none] = True
-    weights = np.zeros((len(per_window), len(omega)))
+
+def _coherence_weights(
+    per_window: Sequence[Spectra], valid: np.ndarray, i_in: int, i_out: int
+) -> np.ndarray:
+    """Inverse-variance weights 2 n g / (1 - g), g the bias-corrected coherence (rule 3)."""
+    weights = np.zeros(valid.shape)
     for i, sp in enumerate(per_window):
         guu = sp.G[i_in, i_in].real
         gyy = sp.G[i_out, i_out].real
@@ -90,16 +80,110 @@ def combine(
         g2u = np.clip((g2 - 1.0 / n) / (1.0 - 1.0 / np.maximum(n, 1.0 + 1e-9)), 0.0, _G2_CAP)
         g2u = np.where(n <= 1.0, np.clip(g2, 0.0, _G2_CAP), g2u)
         weights[i] = np.where(valid[i], 2.0 * n * g2u / (1.0 - g2u), 0.0)
-    # Where no valid window has any coherence, weight the valid ones by n_d alone.
-    zero = weights.sum(axis=0) <= 0.0
-    for i, sp in enumerate(per_window):
-        weights[i, zero] = np.where(valid[i, zero], sp.n_d[zero], 0.0)
-    weights /= weights.sum(axis=0, keepdims=True)
-    G = sum(weights[i][None, None, :] * sp.G for i, sp in enumerate(per_window))
-    G = np.asarray(G)
-    n_c = np.sum(weights * np.array([sp.n_d for sp in per_window]), axis=0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        H = G[i_in, i_out] / G[i_in, i_in].real
+    return weights
+
+
+def curvature(omega: np.ndarray, H: np.ndarray, sd: np.ndarray, span: float = 0.5) -> np.ndarray:
+    """|H''(omega)| (per (rad/s)^2) from a weighted local quadratic, shrunk by its noise.
+
+    At each omega_k: least squares H(w) ~ c0 + c1 (w - omega_k) + c2 (w - omega_k)^2 over
+    |w - omega_k| <= span omega_k, weights 1/sd^2 (sd the standard error of |H|), residual
+    variance inflation max(1, chi^2/dof); then |H''| = sqrt(max(0, |2 c2|^2 - var(2 c2)))
+    so that curvature that is only noise counts as none (a delay or a flat gain).
+    """
+    out = np.zeros(len(omega))
+    wts = 1.0 / np.maximum(np.nan_to_num(sd, nan=np.inf, posinf=np.inf), 1e-300) ** 2
+    wts = np.where(np.isfinite(sd) & (sd > 0), wts, 0.0)
+    for k, w0 in enumerate(omega):
+        s = (np.abs(omega - w0) <= span * w0) & (wts > 0)
+        if s.sum() < 4:
+            continue
+        V = np.vander(omega[s] - w0, 3, increasing=True)
+        W = wts[s] / wts[s].max()
+        A = V.T @ (W[:, None] * V)
+        try:
+            c = np.linalg.solve(A, V.T @ (W * H[s]))
+            cov = np.linalg.inv(A)
+        except np.linalg.LinAlgError:
+            continue
+        r = H[s] - V @ c
+        chi2 = float(np.sum(wts[s] * np.abs(r) ** 2)) / max(int(s.sum()) - 3, 1)
+        var2 = 4.0 * cov[2, 2] / wts[s].max() * max(chi2, 1.0)
+        out[k] = np.sqrt(max(abs(2.0 * c[2]) ** 2 - var2, 0.0))
+    return out
+
+
+def combine(
+    per_window: Sequence[Spectra],
+    i_in: int = 0,
+    i_out: int = 1,
+    min_periods: float = 1.0,
+    weighting: str = "bias",
+    noise_span: float = 0.1,
+    bias_factor: float = 2.0,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Composite (G, n_c, weights, valid, H) from the spectra of several windows (module rule).
+
+    Returns the composite spectral matrix G (m, m, n_omega), n_c, the normalised
+    weights (n_windows, n_omega), the validity mask and H^c.
+    """
+    if weighting not in ("bias", "coherence"):
+        raise DataError(
+            f"weighting must be 'bias' or 'coherence', got {weighting!r}", key="weighting"
+        )
+    omega = per_window[0].omega
+    t = np.array([sp.window_s for sp in per_window])
+    valid = omega[None, :] >= (2.0 * np.pi * min_periods / t)[:, None]
+    longest = int(np.argmax(t))
+    none = ~valid.any(axis=0)
+    valid[longest, none] = True
+    nd = np.array([sp.n_d for sp in per_window])
+
+    def normalised(w: np.ndarray) -> np.ndarray:
+        w = w.copy()
+        # where no valid window has any coherence, weight the valid ones by n_d alone
+        zero = w.sum(axis=0) <= 0.0
+        w[:, zero] = np.where(valid[:, zero], nd[:, zero], 0.0)
+        return np.asarray(w / w.sum(axis=0, keepdims=True))
+
+    def mean_h(w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        G = np.asarray(sum(w[i][None, None, :] * sp.G for i, sp in enumerate(per_window)))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return G, G[i_in, i_out] / G[i_in, i_in].real
+
+    if weighting == "bias":
+        # first pass: the coherence-weighted composite of windows holding >= 2 periods
+        first = omega[None, :] >= (4.0 * np.pi / t)[:, None]
+        first[longest, ~first.any(axis=0)] = True
+        weights = normalised(_coherence_weights(per_window, first & valid, i_in, i_out))
+        G, H = mean_h(weights)
+        guu = np.array([sp.G[i_in, i_in].real for sp in per_window])
+        gyy = np.array([sp.G[i_out, i_out].real for sp in per_window])
+        guy = np.array([sp.G[i_in, i_out] for sp in per_window])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            g2 = np.nan_to_num(np.clip(np.abs(guy) ** 2 / (guu * gyy), 0.0, 1.0), nan=0.0)
+            n1 = np.sum(weights * nd, axis=0)
+            g21 = np.abs(G[i_in, i_out]) ** 2 / (G[i_in, i_in].real * G[i_out, i_out].real)
+            sd1 = np.abs(H) * random_error(np.nan_to_num(np.clip(g21, 0, 1), nan=0.0), n1)
+            # random error of H_i from the incoherent output power, smoothed along log omega
+            # so that a window's weight does not follow its own noise at that point
+            gvv = (1.0 - g2) * gyy * nd / np.maximum(nd - 1.0, 1e-9)
+            lw = np.log(np.maximum(omega, 1e-300))
+            kern = np.exp(-0.5 * ((lw[:, None] - lw[None, :]) / noise_span) ** 2)
+            gvv_s = (gvv @ kern.T) / kern.sum(axis=1)[None, :]
+            var = gvv_s / (nd * guu)
+        h2 = curvature(omega, H, sd1)
+        d = 2.0 * np.pi / t[:, None]
+        m_sub = np.maximum(1.0, np.floor(_cells(omega)[None, :] / d))
+        second_moment = _HANN_BANDWIDTH2 / t[:, None] ** 2 + (m_sub**2 - 1.0) * d**2 / 12.0
+        bias = bias_factor * 0.5 * h2[None, :] * second_moment
+        with np.errstate(divide="ignore", invalid="ignore"):
+            w = np.where(valid, 1.0 / (var + bias**2), 0.0)
+        weights = normalised(np.nan_to_num(w, nan=0.0, posinf=0.0))
+    else:
+        weights = normalised(_coherence_weights(per_window, valid, i_in, i_out))
+    G, H = mean_h(weights)
+    n_c = np.sum(weights * nd, axis=0)
     return G, n_c, weights, valid, H
 
 
@@ -114,7 +198,8 @@ def composite(
     taper: str = "hann",
     detrend: str = "constant",
     segments: Sequence[tuple[int, int]] | None = None,
-    min_periods: float = 2.0,
+    min_periods: float = 1.0,
+    weighting: str = "bias",
     band_average: bool = True,
     name: str = "",
     input: str = "u",
@@ -157,7 +242,7 @@ def composite(
         )
         for w in wins
     ]
-    G, n_c, weights, _valid, H = combine(per, 0, 1, min_periods)
+    G, n_c, weights, _valid, H = combine(per, 0, 1, min_periods, weighting)
     guu, gyy = G[0, 0].real, G[1, 1].real
     with np.errstate(divide="ignore", invalid="ignore"):
         g2 = np.nan_to_num(np.clip(np.abs(G[0, 1]) ** 2 / (guu * gyy), 0.0, 1.0), nan=0.0)
@@ -179,6 +264,7 @@ def composite(
             "detrend": detrend,
             "band_average": band_average,
             "min_periods": min_periods,
+            "weighting": weighting,
             "n_windows": [sp.n_windows for sp in per],
             "n_d": n_c.tolist(),
             "weights": weights.tolist(),

@@ -29,7 +29,9 @@ def test_windows_only_contribute_with_enough_periods() -> None:
     omega = log_grid(0.2, 10.0)
     fr = composite(u, y, 50.0, omega, [10.0, 40.0])
     weights = np.array(fr.method["weights"])  # type: ignore[arg-type]
-    short_ok = omega >= 2 * 2 * np.pi / 10.0
+    periods = float(fr.method["min_periods"])  # type: ignore[arg-type]
+    assert periods == 1.0
+    short_ok = omega >= periods * 2 * np.pi / 10.0
     assert np.all(weights[0, ~short_ok] == 0.0)
     assert np.all(weights[0, short_ok] > 0.0)
     np.testing.assert_allclose(weights.sum(axis=0), 1.0)
