@@ -26,7 +26,8 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure
-from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+from matplotlib.ticker import LogLocator, MaxNLocator, NullLocator
+from matplotlib.transforms import ScaledTranslation
 
 from fqcheck.compare.comparison import Comparison
 from fqcheck.freqresp.response import FrequencyResponse
@@ -116,15 +117,14 @@ def _new_figure(height_in: float, width_in: float = TEXT_WIDTH_IN) -> Figure:
 
 
 def _style_axes(ax: Axes) -> None:
+    """Log frequency axis; the frame is the axes patch's edge (one path, not four spines).
+    Grid and tick labels are drawn by ``_decorate`` once the limits are known."""
     ax.set_xscale("log")
-    # minor grid at 2 and 5 only: every extra tick costs matplotlib ~1 ms per axes
-    ax.xaxis.set_minor_locator(LogLocator(subs=(2.0, 5.0)))
-    ax.xaxis.set_minor_formatter(NullFormatter())
-    ax.xaxis.set_major_formatter(FuncFormatter(lambda x, _pos: f"{x:g}"))
-    ax.grid(True, which="major", color="#bbbbbb", linewidth=0.45)
-    ax.grid(True, which="minor", color="#e3e3e3", linewidth=0.3)
-    # the grid marks the ticks; tick marks would only add nodes to render
-    ax.tick_params(which="both", bottom=False, left=False)
+    ax.grid(False)
+    for spine in ax.spines.values():
+        spine.set_visible(False)
+    ax.patch.set_edgecolor("black")
+    ax.patch.set_linewidth(0.6)
 
 
 def _subplots(fig: Figure, nrows: int, ncols: int, ratios: Sequence[float]) -> np.ndarray:
@@ -136,23 +136,85 @@ def _subplots(fig: Figure, nrows: int, ncols: int, ratios: Sequence[float]) -> n
     return np.asarray(axes)
 
 
+def _tick_text(v: float) -> str:
+    text = f"{v:g}"
+    return text.replace("-", "\u2212")
+
+
+def _in(values: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    span = abs(hi - lo) * 1e-9
+    a, b = min(lo, hi), max(lo, hi)
+    return values[(values >= a - span) & (values <= b + span)]
+
+
+def _grid_line(ax: Axes, at: np.ndarray, vertical: bool, **style: Any) -> None:
+    """Every grid line of one kind as one path (NaN-separated), behind the data."""
+    if at.size == 0:
+        return
+    ends = np.column_stack([np.zeros_like(at), np.ones_like(at), np.full_like(at, np.nan)])
+    pos = np.repeat(at, 3)
+    along = ends.ravel()
+    xy = (pos, along) if vertical else (along, pos)
+    transform = ax.get_xaxis_transform() if vertical else ax.get_yaxis_transform()
+    ax.plot(*xy, transform=transform, scalex=False, scaley=False, zorder=0.5,
+            linestyle="-", marker="", **style)
+
+
+def _decorate(ax: Axes, fig: Figure, x_labels: bool) -> None:
+    """Grid and tick labels by hand: matplotlib's Tick objects (a dozen artists each)
+    cost most of a figure's drawing time and most of its SVG nodes."""
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    major_x = _in(np.asarray(LogLocator(base=10.0).tick_values(x0, x1)), x0, x1)
+    minor_x = _in(np.asarray(LogLocator(base=10.0, subs=(2.0, 5.0)).tick_values(x0, x1)),
+                  x0, x1)
+    minor_x = np.setdiff1d(minor_x, major_x)
+    size = matplotlib.rcParams["ytick.labelsize"]
+    height_pt = ax.get_position().height * fig.get_figheight() * 72
+    # a label every 2.5 font sizes at most (matplotlib's "auto" allows two: crowded)
+    nbins = int(np.clip(height_pt // (2.5 * size), 4, 9))
+    major_y = _in(np.asarray(MaxNLocator(nbins=nbins, steps=[1, 2, 5, 10])
+                             .tick_values(y0, y1)), y0, y1)
+    _grid_line(ax, minor_x, True, color="#e3e3e3", linewidth=0.3)
+    _grid_line(ax, major_x, True, color="#bbbbbb", linewidth=0.45)
+    _grid_line(ax, major_y, False, color="#bbbbbb", linewidth=0.45)
+    ax.xaxis.set_major_locator(NullLocator())
+    ax.xaxis.set_minor_locator(NullLocator())
+    ax.yaxis.set_major_locator(NullLocator())
+    ax.yaxis.set_minor_locator(NullLocator())
+    pad = ScaledTranslation(-2.5 / 72, 0, fig.dpi_scale_trans)
+    for y in major_y:
+        ax.text(0.0, y, _tick_text(y), transform=ax.get_yaxis_transform() + pad,
+                ha="right", va="center", fontsize=size)
+    if x_labels:
+        pad = ScaledTranslation(0, -2.5 / 72, fig.dpi_scale_trans)
+        for x in major_x:
+            ax.text(x, 0.0, _tick_text(x), transform=ax.get_xaxis_transform() + pad,
+                    ha="center", va="top", fontsize=size)
+
+
 def _layout(fig: Figure, axes: np.ndarray) -> None:
     """Fixed margins (tight_layout would draw the figure twice: too slow for a report)."""
     h = fig.get_figheight()
     ncols = axes.shape[1]
+    fig.patch.set_visible(False)  # the page is white: one node less per figure
     fig.subplots_adjust(
         left=0.085 if ncols == 1 else 0.075, right=0.985, top=1.0 - 0.25 / h,
         bottom=0.42 / h, hspace=0.12, wspace=0.22,
     )
-    for ax in axes[:-1, :].flat:
-        ax.tick_params(labelbottom=False)
     # fixed label and title positions: aligned, and no per-draw layout search
     x_label = -0.075 if ncols == 1 else -0.16
-    for ax in axes.flat:
-        ax.yaxis.set_label_coords(x_label, 0.5)
-        title = ax.title
-        if title.get_text():
-            ax.set_title(title.get_text(), y=1.0, pad=3.0)
+    for r, row in enumerate(axes):
+        for ax in row:
+            _decorate(ax, fig, x_labels=r == axes.shape[0] - 1)
+            ax.yaxis.set_label_coords(x_label, 0.5)
+            height_in = ax.get_position().height * h
+            ax.xaxis.set_label_coords(0.5, -(13.0 / 72) / height_in)
+            title = ax.title
+            if title.get_text():
+                ax.set_title(title.get_text(), y=1.0, pad=3.0)
 
 
 def _align_branch(phase_deg: np.ndarray, reference_deg: np.ndarray) -> np.ndarray:
@@ -403,6 +465,92 @@ def _flatten(root: ET.Element) -> None:
                 root.set(name.strip(), value.strip())
 
 
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+_PATH_TOKEN = re.compile(r"[MLQCZz]|" + _NUMBER.pattern)
+
+
+def _translated(d: str, dx: float, dy: float) -> str | None:
+    """An absolute M/L/Q/C/z path moved by (dx, dy); None for any other command."""
+    out: list[str] = []
+    k = 0
+    for tok in _PATH_TOKEN.findall(d):
+        if tok in "MLQCZz":
+            out.append(tok)
+            k = 0
+            continue
+        out.append(f"{float(tok) + (dx if k % 2 == 0 else dy):.3f}")
+        k += 1
+    if len("".join(out)) == 0 or re.sub(r"[MLQCZz\s,.eE0-9+-]", "", d):
+        return None
+    return " ".join(out)
+
+
+def _use_key(el: ET.Element) -> tuple[object, ...]:
+    return (el.tag, tuple(sorted((k, v) for k, v in el.attrib.items() if k not in ("x", "y"))))
+
+
+def _compound(run: list[ET.Element], symbols: Mapping[str, ET.Element]) -> list[ET.Element]:
+    """One ``<path>`` for a run of identical ``<use>`` markers (the run unchanged if the
+    symbol is unknown or its path has commands other than M/L/Q/C/z)."""
+    href = f"{{{_XLINK}}}href"
+    first = run[0]
+    sym = symbols.get((first.get(href) or "#")[1:])
+    if sym is None:
+        return run
+    parts = []
+    for u in run:
+        d = _translated(sym.get("d", ""), float(u.get("x", 0)), float(u.get("y", 0)))
+        if d is None:
+            return run
+        parts.append(d)
+    attrs = {k: v for k, v in first.attrib.items() if k not in ("x", "y", href)}
+    attrs.update({k: v for k, v in sym.attrib.items() if k not in ("id", "d")})
+    return [ET.Element(f"{{{_SVG}}}path", {"d": " ".join(parts), **attrs})]
+
+
+def _merge_markers(root: ET.Element) -> None:
+    """Every run of ``<use>`` markers that share one symbol and style becomes one compound
+    ``<path>``: the PDF renderer pays per node, and a sweep plot has hundreds of markers."""
+    use = f"{{{_SVG}}}use"
+    symbols = {el.get("id", ""): el for el in root.iter(f"{{{_SVG}}}path") if el.get("id")}
+    for parent in root.iter():
+        children = list(parent)
+        if not any(c.tag == use for c in children):
+            continue
+        merged: list[ET.Element] = []
+        run: list[ET.Element] = []
+        for c in children:
+            if c.tag == use and run and _use_key(c) == _use_key(run[0]):
+                run.append(c)
+                continue
+            if run:
+                merged.extend(_compound(run, symbols))
+            run = [c] if c.tag == use else []
+            if c.tag != use:
+                merged.append(c)
+        if run:
+            merged.extend(_compound(run, symbols))
+        parent[:] = merged
+
+
+def _drop_unused_defs(root: ET.Element) -> None:
+    refs: set[str] = set()
+    for el in root.iter():
+        for key, value in el.attrib.items():
+            if key in _HREFS and value.startswith("#"):
+                refs.add(value[1:])
+            refs.update(_URL.findall(value))
+    for parent in list(root.iter()):
+        for child in list(parent):
+            if child.tag != f"{{{_SVG}}}defs":
+                continue
+            for d in list(child):
+                if d.get("id") not in refs and d.tag == f"{{{_SVG}}}path":
+                    child.remove(d)
+            if len(child) == 0:
+                parent.remove(child)
+
+
 def to_svg(fig: Figure, fig_id: str) -> str:
     """``fig`` as a stand-alone SVG document, reproducible to the byte: no date, fixed
     hash salt, no unreferenced ids, the others prefixed with ``fig_id`` (an XML name)."""
@@ -416,6 +564,8 @@ def to_svg(fig: Figure, fig_id: str) -> str:
     ET.register_namespace("xlink", _XLINK)
     root = ET.fromstring(buf.getvalue())
     _flatten(root)
+    _merge_markers(root)
+    _drop_unused_defs(root)
     refs: set[str] = set()
     for el in root.iter():
         for key, value in el.attrib.items():
