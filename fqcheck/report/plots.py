@@ -226,7 +226,9 @@ def _align_branch(phase_deg: np.ndarray, reference_deg: np.ndarray) -> np.ndarra
     return np.asarray(phase_deg) + 360.0 * np.round(np.median(d) / 360.0)
 
 
-def _dense_grid(lo: float, hi: float, n: int = 300) -> np.ndarray:
+def _dense_grid(lo: float, hi: float, n: int = 150) -> np.ndarray:
+    """Log-spaced frequencies for a smooth model curve: 150 points over a plot's few
+    decades are finer than the pen (and every point is paid for in the PDF renderer)."""
     return np.asarray(np.logspace(np.log10(lo), np.log10(hi), n))
 
 
@@ -311,7 +313,7 @@ def mismatch_figure(
     fig = _new_figure(3.9, TEXT_WIDTH_IN)
     axes = _subplots(fig, 2, n, (1.0, 1.0))
     lo, hi = fit.range
-    w_env = _dense_grid(*MUAD_RANGE, 200)
+    w_env = _dense_grid(*MUAD_RANGE, 101)  # 50 per decade, decades on the grid
     env = envelope_arrays(env_fn, w_env) if env_fn is not None else None
     for i, rf in enumerate(fit.per_response):
         ax_g, ax_p = axes[:, i]
@@ -389,7 +391,7 @@ def comparison_bode_figure(
         ax_p.plot(fr.omega, p, **kw)
         ax_c.plot(fr.omega, fr.coherence, **kw)
         if fit is not None:
-            dense = _dense_grid(fr.omega[0], fr.omega[-1], 200)
+            dense = _dense_grid(fr.omega[0], fr.omega[-1], 120)
             lg, lp = _loes_on(fit, 0, dense)
             lp = _align_branch(lp, np.interp(dense, fr.omega, p))
             thin = {"color": style["color"], "linestyle": ":", "linewidth": 1.0}
@@ -420,7 +422,7 @@ def ratio_figure(comparison: Comparison, envelopes: Envelopes | None = None) -> 
         ax.plot(w, y, **MEASURED, marker="o", markersize=2.6, markerfacecolor="white",
                 markevery=max(1, len(w) // 25), label="candidate / baseline")
     if env_fn is not None:
-        w_env = _dense_grid(*MUAD_RANGE, 200)
+        w_env = _dense_grid(*MUAD_RANGE, 101)  # 50 per decade, decades on the grid
         env = envelope_arrays(env_fn, w_env)
         ax_g.plot(w_env, env["upper_gain_db"], **ENVELOPE, label="MUAD envelope")
         ax_g.plot(w_env, env["lower_gain_db"], **ENVELOPE)
