@@ -9,10 +9,11 @@ boundary flagged. Pure functions of the result types; no template, no matplotlib
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from fqcheck.criteria.verdict import BEYOND_LEVEL_3, BoundaryRef, Verdict
 
@@ -157,8 +158,7 @@ def criterion_title(criterion: str, short: bool = False) -> str:
 
 
 def envelope_use(
-    omega: Sequence[float], dgain_db: Sequence[float], dphase_deg: Sequence[float],
-    envelopes: EnvelopeArrays,
+    omega: ArrayLike, dgain_db: ArrayLike, dphase_deg: ArrayLike, envelopes: EnvelopeArrays,
 ) -> dict[str, float]:
     """The largest share of the MUAD envelope the mismatch uses, gain and phase:
     ``max_i d_i / e_i`` with ``e_i`` the envelope on the side of ``d_i`` (upper for

@@ -180,10 +180,16 @@ def make_results(
             fits[fid] = fit_of(fid, fr, params, _so)
             fit_datasets[fid] = ds
             pairs.append(fid)
-            checks.append(Verdict(
+            rf = fits[fid].per_response[0]
+            checks.append(Verdict(  # value names and details as fqcheck.criteria.muad gives
                 id=f"muad_{fid}", criterion="muad", subject=fid, subject_kind="fit",
-                values={"max_gain_excess_db": -0.8, "max_phase_excess_deg": -4.1}, passed=True,
-                boundaries=(MUAD_BOUND,), margin=0.8, margin_units="dB",
+                values={"worst_gain_excursion_db": -0.8, "worst_gain_excursion_omega": 2.75,
+                        "worst_phase_excursion_deg": -4.1, "worst_phase_excursion_omega": 1.19,
+                        "n_points": float(len(rf.omega)), "n_outside": 0.0,
+                        "band_low": float(rf.omega[0]), "band_high": float(rf.omega[-1])},
+                passed=True, boundaries=(MUAD_BOUND,), margin=0.8, margin_units="dB",
+                details={"omega": rf.omega.tolist(), "dgain_db": rf.mismatch_gain_db.tolist(),
+                         "dphase_deg": rf.mismatch_phase_deg.tolist()},
             ))
         # pitch-rate LOES with fixed zero and a Level-2 delay
         rid = f"q_{cfg}{hostile}"
@@ -203,7 +209,7 @@ def make_results(
         fit_datasets[fid] = ds
         checks.append(Verdict(
             id=f"tau_e_{cfg}{hostile}", criterion="equivalent_time_delay", subject=fid,
-            subject_kind="fit", values={"tau_e_s": 0.2}, passed=False, level=2, required_level=1,
+            subject_kind="fit", values={"tau": 0.2}, passed=False, level=2, required_level=1,
             margin=-0.1, margin_units="s", boundaries=tuple(TAU_BOUNDS), level_uncertain=True,
         ))
         n_alpha = (V_tas := 230.0 - 30 * (k % 4)) / 9.80665 / 1.4  # (V/g)(1/T_theta2)
