@@ -219,11 +219,12 @@ def test_every_condition_is_in_the_results_and_the_pdf(run: tuple[Results, dict,
     results, rj, out = run
     ids = set(_checks(rj))
     assert ids == {f"{k}_{c}" for k in KINDS for c in CONDITIONS}
-    # landing delay Level 2, Cat C bandwidth Levels 2 and 3, Cat B bandwidth not evaluated
+    # landing delay Level 2, Cat C bandwidth Levels 2 and 3, Cat B bandwidth not evaluated,
+    # cruise damping (truth zeta_sp 0.27) Level 2, and so its CAP-vs-zeta_sp box
     assert rj["verdict"] == "fail"
     assert {c for c, v in _checks(rj).items() if not v["pass"]} == {
         "delay_landing", "bandwidth_approach", "bandwidth_landing", "bandwidth_climb",
-        "bandwidth_cruise"}
+        "bandwidth_cruise", "zeta_sp_cruise", "cap_cruise"}
     section = _pdf_section(out / "report.pdf", "Flying-qualities criteria")
     i_cap, i_w = section.find("CAP vs zeta_sp"), section.find("omega_sp vs n/alpha")
     i_bw = section.find("Bandwidth criterion: tau_p vs omega_BW")

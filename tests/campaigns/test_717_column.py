@@ -8,6 +8,7 @@ the best seed-Eq. 3 fit of the exact response).
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +20,8 @@ from fqcheck.data import TransferFunctionModel
 from fqcheck.freqresp import model_response
 from fqcheck.report import results_to_json
 from fqcheck.report.results import Results
+from tests.campaigns.campaign_helpers import GOLDEN_DROP, GOLDEN_TOLERANCES
+from tests.golden import check_golden
 
 ROOT = Path(__file__).resolve().parents[2]
 SPEC = ROOT / "specs" / "717_column.yaml"
@@ -27,13 +30,32 @@ CONDITIONS = ("climb", "cruise", "approach")
 
 
 @pytest.fixture(scope="module")
-def results() -> Results:
-    return pipeline.run(pipeline.load(SPEC))
+def run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Results, Path]:
+    """The main job as the CLI runs it: results and the written report directory."""
+    out = tmp_path_factory.mktemp("717_column") / "report"
+    return pipeline.run_to(SPEC, out), out
 
 
 @pytest.fixture(scope="module")
-def results_json(results: Results) -> dict:
-    return results_to_json(results)
+def results(run: tuple[Results, Path]) -> Results:
+    return run[0]
+
+
+@pytest.fixture(scope="module")
+def results_json(run: tuple[Results, Path]) -> dict:
+    return json.loads((run[1] / "results.json").read_text())
+
+
+def test_writes_the_report(run: tuple[Results, Path]) -> None:
+    out = run[1]
+    assert (out / "report.pdf").read_bytes()[:5] == b"%PDF-"
+    assert (out / "report.html").stat().st_size > 10_000
+    assert json.loads((out / "results.json").read_text()) == results_to_json(run[0])
+
+
+def test_golden(results_json: dict) -> None:
+    """results.json pinned with per-key tolerances (regenerate: FQCHECK_UPDATE_GOLDEN=1)."""
+    check_golden(results_json, "campaign_717_column", GOLDEN_TOLERANCES, drop=GOLDEN_DROP)
 
 
 @pytest.mark.parametrize("side", ["orig", "new"])
