@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 from scipy import signal
 
+from fqcheck.data import Channel, TimeHistory
 from fqcheck.errors import FitError
-from fqcheck.freqresp.response import FrequencyResponse
+from fqcheck.freqresp import identify, log_grid
 from fqcheck.loes import fit, fit_phugoid, mismatch
 
 SIDPAC = Path("/work/shared/data/sidpac/fdoe_example.mat")
@@ -38,25 +39,25 @@ def test_phugoid_from_pull_and_release(omega, zeta):
 
 @pytest.mark.skipif(not SIDPAC.exists(), reason="SIDPAC reference data not present")
 def test_sidpac_fdoe_time_history_to_pitch_rate_sp():
-    """True q/u = (0.4 s + 0.1) e^(-0.2 s)/(s^2 + 0.9 s + 2): omega_sp 1.414, zeta_sp 0.318,
-    1/T_theta2 0.25, tau 0.2.  H1 = Puz/Puu, 40 s Hann windows, 80 % overlap; fit range
-    0.3-5 rad/s (inside the 0.13-12.6 rad/s sweep, where the coherence is mostly > 0.9)."""
+    """Time history to LOES with fqcheck's own estimator, noisy channel ``z``.
+
+    True q/u = (0.4 s + 0.1) e^(-0.2 s)/(s^2 + 0.9 s + 2): omega_sp 1.414, zeta_sp 0.318,
+    1/T_theta2 0.25, tau 0.2 (SIDPAC README). Composite H1 on a log grid holding the 20
+    cost points; fit range 0.3-6 rad/s (inside the 0.13-12.6 rad/s sweep)."""
     from scipy.io import loadmat
 
     d = loadmat(SIDPAC)
     u, z, fs = d["u"].ravel(), d["z"].ravel(), 32.0
-    kw = {"fs": fs, "window": "hann", "nperseg": 1280, "noverlap": 1024}
-    f, puz = signal.csd(u, z, **kw)
-    _, puu = signal.welch(u, **kw)
-    _, coh = signal.coherence(u, z, **kw)
-    keep = f > 0
-    fr = FrequencyResponse("q", "u", "q", 2 * np.pi * f[keep], (puz / puu)[keep], coh[keep],
-                           np.full(int(keep.sum()), np.nan), input_units="cm",
-                           output_units="deg/s")
-    res = fit([fr], "pitch_rate_sp", (0.3, 5.0))
+    history = TimeHistory("fdoe", np.arange(len(u)) / fs, fs,
+                          {"u": Channel("u", u, "cm"), "q": Channel("q", z, "deg/s")})
+    fit_range = (0.3, 6.0)
+    cost_points = np.logspace(np.log10(fit_range[0]), np.log10(fit_range[1]), 20)
+    grid = np.unique(np.concatenate([log_grid(0.1, 12.0), cost_points]))
+    fr = identify(history, "u", "q", omega=grid)
+    res = fit([fr], "pitch_rate_sp", fit_range)
     assert res.converged and res.rating == "good"
     assert res.value("omega_sp") == pytest.approx(1.414, rel=0.03)
     assert abs(res.value("zeta_sp") - 0.318) < 0.03
     assert abs(res.value("tau") - 0.2) < 0.015
     w, dg, dp = mismatch(res, fr, 0)
-    assert w.min() >= 0.3 and w.max() <= 5.0 and len(w) == len(dg) == len(dp) > 20
+    assert w.min() >= 0.3 and w.max() <= 6.0 and len(w) == len(dg) == len(dp) > 20
