@@ -60,4 +60,5 @@ def test_sidpac_fdoe_time_history_to_pitch_rate_sp():
     assert abs(res.value("zeta_sp") - 0.318) < 0.03
     assert abs(res.value("tau") - 0.2) < 0.015
     w, dg, dp = mismatch(res, fr, 0)
-    assert w.min() >= 0.3 and w.max() <= 6.0 and len(w) == len(dg) == len(dp) > 20
+    assert w.min() >= 0.3 * (1 - 1e-9) and w.max() <= 6.0 * (1 + 1e-9)
+    assert len(w) == len(dg) == len(dp) > 20
