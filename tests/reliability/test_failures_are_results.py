@@ -88,7 +88,7 @@ def test_unevaluable_criteria_and_comparison_are_results(
     assert "V_tas_mps" in cap["reason"]
     (cmp,) = res["comparisons"]
     assert cmp["verdict"] == "fail"
-    assert any("no common coherent band" in r for r in cmp["reasons"])
+    assert any("no common coherent band" in r.lower() for r in cmp["reasons"])
 
 
 def test_optimizer_failure_is_a_result(tmp_path: Path, capsys: pytest.CaptureFixture[str],
