@@ -74,4 +74,10 @@ class FitError(FqcheckError):
 
 
 class ReportError(FqcheckError):
-    """The report cannot be written (output directory not writable, template broken)."""
+    """The report cannot be written where the user asked (output directory not writable,
+    a bad SOURCE_DATE_EPOCH)."""
+
+
+class RenderingBugError(RuntimeError):
+    """A report template or figure of fqcheck itself failed: a bug or a broken
+    installation, not bad input (the CLI exits 3 for it, not 2)."""

@@ -189,6 +189,13 @@ class Options:
             raise SpecError(
                 f"must be 1, 2 or 3, got {self.required_level!r}", key="required_level"
             )
+        for name in ("coherence_threshold", "pilot_delay_s", "neal_smith_omega_bw"):
+            v = getattr(self, name)
+            if v is not None and (isinstance(v, bool) or not isinstance(v, int | float)):
+                raise SpecError(f"must be a number, got {v!r}", key=name)
+        if not (isinstance(self.muad_band, list | tuple) and all(
+                isinstance(b, int | float) and not isinstance(b, bool) for b in self.muad_band)):
+            raise SpecError("must be [low, high] rad/s with 0 < low < high", key="muad_band")
         if not 0.0 <= float(self.coherence_threshold) <= 1.0:
             raise SpecError("must lie in [0, 1]", key="coherence_threshold")
         if self.response_type not in RESPONSE_TYPES:

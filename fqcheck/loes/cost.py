@@ -112,6 +112,11 @@ def prepare(fr: FrequencyResponse, label: str, fit_range: tuple[float, float],
     """Interpolate ``fr`` to the cost points; FitError when the range holds fewer than
     five coherent points."""
     lo, hi = check_range(fit_range)
+    if lo >= fr.omega[-1] or hi <= fr.omega[0]:
+        raise FitError(
+            f"response {label!r}: the fit range [{lo:g}, {hi:g}] rad/s lies outside the "
+            f"response's band {fr.omega[0]:.3g}-{fr.omega[-1]:.3g} rad/s", key="range",
+            hint="choose a range inside the band the data support")
     idx, w, g, ph = coherent_points(fr, threshold)
     inside = (w >= lo) & (w <= hi)
     if int(inside.sum()) < MIN_COHERENT_POINTS:

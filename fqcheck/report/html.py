@@ -24,7 +24,7 @@ from markupsafe import Markup
 from fqcheck import __version__
 from fqcheck.compare.comparison import Comparison
 from fqcheck.criteria.verdict import Verdict
-from fqcheck.errors import ReportError
+from fqcheck.errors import RenderingBugError, ReportError
 from fqcheck.loes.result import FitResult
 from fqcheck.report import parallel, plots, summary
 from fqcheck.report.json_out import all_boundaries, jsonable, muad_inside
@@ -51,7 +51,8 @@ def template_text(name: str) -> str:
     try:
         return local.read_text("utf-8")
     except OSError as exc:
-        raise ReportError(f"report template {name!r} not found", key="templates") from exc
+        raise RenderingBugError(f"report template {name!r} not found (broken installation)"
+                           ) from exc
 
 
 def environment() -> jinja2.Environment:
@@ -173,8 +174,8 @@ class Figures(Counter):
         for (item, _, optional), out in zip(self.jobs, outcomes, strict=True):
             if isinstance(out, BaseException):
                 if not optional:
-                    raise ReportError(f"figure {item.anchor} ({item.caption[:60]}…) could not "
-                                      f"be drawn: {out!r}", key="figures") from out
+                    raise RenderingBugError(f"figure {item.anchor} ({item.caption[:60]}…) could "
+                                       f"not be drawn: {out!r}") from out
                 failed.append((item, out))
                 continue
             number += 1
@@ -559,4 +560,4 @@ def render_html(results: Results, envelopes: plots.Envelopes | None = None) -> s
         template = environment().get_template(TEMPLATE)
         return template.render(**view_model(results, envelopes))
     except jinja2.TemplateError as exc:
-        raise ReportError(f"report template failed: {exc}", key=TEMPLATE) from exc
+        raise RenderingBugError(f"report template {TEMPLATE} failed: {exc}") from exc
