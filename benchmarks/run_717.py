@@ -52,16 +52,14 @@ def main() -> None:
 
     spec = timed("load spec", pipeline.load, spec_path)
     c = pipeline._Campaign(spec, {}, {}, {}, {}, {}, [])
-    timed("read data", pipeline._load_datasets, c)
+    inputs = timed("read data", pipeline._load_datasets, c)
     timed("phugoid", pipeline._identify_phugoids, c)
     timed("identification", pipeline._identify_responses, c)
     timed("fitting", pipeline._fit_all, c)
-    t = time.perf_counter()
-    results = pipeline.run(spec)  # the whole run again, for the check/compare share
-    whole_run = time.perf_counter() - t
-    stages["criteria, comparisons, findings"] = max(
-        0.0, whole_run - sum(stages[k] for k in ("read data", "phugoid", "identification",
-                                                   "fitting")))
+    timed("data-quality findings", pipeline._quality_findings, c)
+    checks = timed("criteria", pipeline._check_all, c)
+    comparisons = timed("comparisons", pipeline._compare_all, c)
+    results = pipeline._results(c, inputs, checks, comparisons)
     with tempfile.TemporaryDirectory() as out:
         timed("rendering", write_report, results, Path(out))
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0

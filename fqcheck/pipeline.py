@@ -79,8 +79,23 @@ def run(spec: Spec) -> Results:
     _identify_responses(c)
     _fit_all(c)
     _quality_findings(c)
-    checks = tuple(_check(c, i) for i in range(len(spec.checks)))
-    comparisons = tuple(_compare(c, i) for i in range(len(spec.comparisons)))
+    checks = _check_all(c)
+    comparisons = _compare_all(c)
+    return _results(c, inputs, checks, comparisons)
+
+
+def _check_all(c: _Campaign) -> tuple[criteria.Verdict, ...]:
+    return tuple(_check(c, i) for i in range(len(c.spec.checks)))
+
+
+def _compare_all(c: _Campaign) -> tuple[compare.Comparison, ...]:
+    return tuple(_compare(c, i) for i in range(len(c.spec.comparisons)))
+
+
+def _results(c: _Campaign, inputs: tuple[InputFile, ...], checks: tuple[criteria.Verdict, ...],
+             comparisons: tuple[compare.Comparison, ...]) -> Results:
+    """Freeze the working state into Results (boundaries used, deduplicated in order)."""
+    spec = c.spec
     seen: dict[tuple[str, str], criteria.BoundaryRef] = {}
     for v in checks:
         for b in v.boundaries:
