@@ -111,7 +111,26 @@ def _results(c: _Campaign, inputs: tuple[InputFile, ...], checks: tuple[criteria
         convention=_convention(spec, None), boundaries=tuple(seen.values()),
         versions={"fqcheck": __version__},
         fit_datasets=fit_datasets,
+        muad_by_fit={fid: _muad_inside(c, fid) for fid in c.fits},
     )
+
+
+def _muad_inside(c: _Campaign, fid: str) -> bool | None:
+    """The MUAD envelope test on every response of a fit (default boundaries), whether or
+    not the spec asked for a ``muad`` check: the seed reads every fit's mismatch so."""
+    fit = c.fits[fid]
+    if not fit.converged:
+        return None
+    verdicts = []
+    for i, rid in enumerate(fit.responses):
+        w, dg, dp = loes.mismatch(fit, c.responses[rid], i)
+        if w.size == 0:
+            return None
+        inputs = CriterionInputs(mismatch=Mismatch(w, dg, dp), subject=fid)
+        verdicts.append(evaluate_criterion("muad", inputs, Options(), None, f"muad:{fid}"))
+    if not all(v.evaluated for v in verdicts):
+        return None
+    return all(v.passed for v in verdicts)
 
 
 def _display_path(path: Path) -> str:

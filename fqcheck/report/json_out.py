@@ -92,11 +92,12 @@ def _response(fr: FrequencyResponse) -> dict[str, Any]:
 
 
 def muad_inside(results: Results, fit_id: str) -> bool | None:
-    """Verdict of the ``muad`` check on ``fit_id``; None when absent or not evaluated."""
+    """Verdict of the ``muad`` check on ``fit_id``; without such a check the pipeline's
+    own MUAD evaluation of every fit; None when not evaluable."""
     for v in results.checks:
         if v.criterion == "muad" and v.subject_kind == "fit" and v.subject == fit_id:
             return bool(v.passed) if v.evaluated else None
-    return None
+    return results.muad_by_fit.get(fit_id)
 
 
 def _fit(fit: FitResult, results: Results) -> dict[str, Any]:

@@ -51,9 +51,12 @@ class Results:
     purpose: str = ""
     data_date: str = ""
     fit_datasets: Mapping[str, str] = field(default_factory=dict)  # fit id -> dataset id
+    # every fit's HOS/LOES mismatch against the MUAD envelopes, checked or not:
+    # True inside (all its responses), False outside, None not evaluable
+    muad_by_fit: Mapping[str, bool | None] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        for name in ("datasets", "responses", "fits", "versions", "fit_datasets"):
+        for name in ("datasets", "responses", "fits", "versions", "fit_datasets", "muad_by_fit"):
             object.__setattr__(self, name, MappingProxyType(dict(getattr(self, name))))
 
     @property

@@ -39,6 +39,8 @@ def test_run_passes_and_writes_the_three_files(tmp_path: Path, capsys) -> None:
     # the model's own parameters: zeta 0.41, omega 20.4 rad/s, delay 0.01 s (Level 1)
     assert results["fits"]["col"]["params"]["omega"]["value"] == pytest.approx(20.4, rel=1e-6)
     assert results["checks"][0]["level"] == 1
+    # no muad check named, yet every fit's mismatch is tested: a fit of its own form is inside
+    assert results["fits"]["col"]["muad"]["inside"] is True
     assert capsys.readouterr().out.startswith("PASS:")
 
 
