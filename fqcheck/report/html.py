@@ -73,29 +73,11 @@ def environment() -> jinja2.Environment:
 
 
 def fmt(x: object, sig: int = 4) -> str:
-    """A number for a table: ``sig`` significant digits, "–" for None/NaN, ±inf spelled out."""
-    if x is None:
-        return "–"
-    if isinstance(x, bool):
-        return "yes" if x else "no"
-    if isinstance(x, int):
+    """A number for a table: ``sig`` significant digits kept (trailing zeros too), integers
+    as they are, "–" for None/NaN, ±∞ spelled out."""
+    if isinstance(x, int) and not isinstance(x, bool):
         return str(x)
-    try:
-        v = float(x)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        return str(x)
-    if math.isnan(v):
-        return "–"
-    if math.isinf(v):
-        return "∞" if v > 0 else "−∞"
-    if v == 0:
-        return "0"
-    if 1e-4 <= abs(v) < 1e6:
-        digits = max(sig - 1 - math.floor(math.log10(abs(v))), 0)
-        s = f"{round(v, digits):.{digits}f}"
-    else:
-        s = f"{v:.{sig - 1}e}"
-    return s.replace("-", "−")
+    return summary.sig(x, sig, strip_zeros=False)
 
 
 def fmt_value(value: object) -> str:

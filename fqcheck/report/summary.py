@@ -90,9 +90,10 @@ MUAD_KEYS = ("upper_gain_db", "lower_gain_db", "upper_phase_deg", "lower_phase_d
 EnvelopeArrays = Callable[[np.ndarray], Mapping[str, np.ndarray]]
 
 
-def sig(x: object, digits: int = 3) -> str:
-    """``x`` to ``digits`` significant digits, trailing zeros dropped (``0.08``, ``20.4``),
-    a true minus sign, "–" for None/NaN."""
+def sig(x: object, digits: int = 3, *, strip_zeros: bool = True) -> str:
+    """``x`` to ``digits`` significant digits (``0.08``, ``20.4``; with ``strip_zeros``
+    False ``0.08000``, as table columns want), a true minus sign, "–" for None/NaN,
+    ±∞ spelled out."""
     if x is None or isinstance(x, bool):
         return "–" if x is None else ("yes" if x else "no")
     try:
@@ -108,7 +109,7 @@ def sig(x: object, digits: int = 3) -> str:
     if 1e-4 <= abs(v) < 1e6:
         decimals = max(digits - 1 - math.floor(math.log10(abs(v))), 0)
         s = f"{round(v, decimals):.{decimals}f}"
-        if "." in s:
+        if strip_zeros and "." in s:
             s = s.rstrip("0").rstrip(".")
     else:
         s = f"{v:.{digits - 1}e}"
