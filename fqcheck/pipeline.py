@@ -148,7 +148,7 @@ def _load_datasets(c: _Campaign) -> tuple[InputFile, ...]:
     inputs: list[InputFile] = []
     for ds_id, ds in spec.datasets.items():
         if isinstance(ds, FileDataset):
-            c.histories[ds_id] = spec.read_dataset(ds_id)
+            c.histories[ds_id] = _with_own_time_channels(c, ds_id, spec.read_dataset(ds_id))
             inputs.append(InputFile(ds.file, _sha256(spec.data_path(ds_id))))
         elif isinstance(ds, ModelDataset):
             c.models[ds_id] = ds.model.transfer_function()
@@ -156,6 +156,30 @@ def _load_datasets(c: _Campaign) -> tuple[InputFile, ...]:
         if isinstance(ds, SimulateDataset):
             c.histories[ds_id] = _simulate(c, ds_id, ds)
     return tuple(inputs)
+
+
+def _with_own_time_channels(c: _Campaign, ds_id: str, h: TimeHistory) -> TimeHistory:
+    """Add the channels recorded with their own ``time`` column, resampled onto ``h``'s
+    time base (``freqresp.resample_to``), each shifted earlier by its ``delay``."""
+    ds = c.spec.datasets[ds_id]
+    assert isinstance(ds, FileDataset)
+    own = [n for n, ch in ds.channels.items() if ch.time is not None]
+    if not own:
+        return h
+    channels = dict(h.channels)
+    for n in own:
+        ch = ds.channels[n]
+        t, x, new_t = c.spec.read_own_time_channel(ds_id, n, h)
+        try:
+            values = freqresp.resample_to(t, x, new_t + ch.delay)
+        except FqcheckError as err:
+            raise c.spec.error(f"channel {n!r} (own time column {ch.time!r}): {err.message}",
+                               f"datasets.{ds_id}.channels.{n}.time", err.hint,
+                               type(err)) from err
+        channels[n] = Channel(n, values, units=ch.units, delay_s=ch.delay)
+    return TimeHistory(name=h.name, time_s=h.time_s, sample_rate_hz=h.sample_rate_hz,
+                       channels=channels, segments=h.segments, source=h.source,
+                       condition=h.condition)
 
 
 def _simulate(c: _Campaign, ds_id: str, ds: SimulateDataset) -> TimeHistory:
@@ -261,14 +285,55 @@ def _identify_responses(c: _Campaign) -> None:
         longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
         try:
             band = freqresp.default_band(h.sample_rate_hz, h.duration_s, longest)
-            c.responses[rid] = freqresp.identify(
-                h, r.input, r.output, omega=_grid(c, rid, band), windows_s=r.windows,
-                overlap=r.overlap, name=rid)
+            if r.conditioned_on is None:
+                fr = freqresp.identify(h, r.input, r.output, omega=_grid(c, rid, band),
+                                       windows_s=r.windows, overlap=r.overlap, name=rid)
+            else:
+                fr = _conditioned(c, rid, h, _grid(c, rid, band), band)
+            c.responses[rid] = _filter_removed(c, rid, h, fr)
         except FqcheckError as err:
             if err.file is not None and err.line is not None:
                 raise
             raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
                              type(err)) from err
+
+
+def _conditioned(c: _Campaign, rid: str, h: TimeHistory, omega: np.ndarray,
+                 band: tuple[float, float]) -> freqresp.FrequencyResponse:
+    """Output/input conditioned on the second input ``conditioned_on`` (partial coherence
+    as its coherence), one window: the given one or the middle default window."""
+    r = c.spec.responses[rid]
+    assert r.input is not None and r.output is not None and r.conditioned_on is not None
+    if r.windows is not None:
+        window_s = r.windows[0]
+    else:
+        longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
+        defaults = freqresp.default_windows(min(h.duration_s, 2 * longest), *band)
+        window_s = defaults[len(defaults) // 2]
+    cr = freqresp.conditioned(
+        h[r.input], h[r.conditioned_on], h[r.output], h.sample_rate_hz, omega, window_s,
+        r.overlap, segments=h.segments, names=(r.input, r.conditioned_on, r.output))
+    fr = cr.first
+    return freqresp.FrequencyResponse(
+        name=rid, input=r.input, output=r.output, omega=fr.omega, H=fr.H,
+        coherence=fr.coherence, random_error=fr.random_error,
+        input_units=h.units(r.input), output_units=h.units(r.output), source="measured",
+        method={**fr.method, "dataset": h.name})
+
+
+def _filter_removed(c: _Campaign, rid: str, h: TimeHistory,
+                    fr: freqresp.FrequencyResponse) -> freqresp.FrequencyResponse:
+    """Divide the data system's filter (``filter_removed``) out of ``fr``."""
+    f = c.spec.responses[rid].filter_removed
+    if f is None:
+        return fr
+    nyq = h.sample_rate_hz / 2.0
+    if not f.cutoff_hz < nyq:
+        raise c.spec.error(f"cutoff_hz {f.cutoff_hz:g} Hz is not below the Nyquist frequency "
+                           f"{nyq:g} Hz of dataset {h.name!r}",
+                           f"responses.{rid}.filter_removed.cutoff_hz")
+    filt = freqresp.lowpass(f.cutoff_hz, h.sample_rate_hz, f.order)
+    return freqresp.filtered(fr, filt, f.applied_to)
 
 
 def _quality_findings(c: _Campaign) -> None:

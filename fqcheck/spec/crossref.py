@@ -105,6 +105,7 @@ def check(
             if check_files and not path.is_file():
                 what = "is a directory" if path.is_dir() else "does not exist"
                 raise where(f"{key}.file", f"data file {ds.file!r} {what} ({path})", None)
+            _check_own_times(ds, key, where)
         elif isinstance(ds, SimulateDataset):
             src = ds.simulate.input
             _ref("dataset", src.dataset, doc.datasets, f"{key}.simulate.input.dataset", where)
@@ -128,7 +129,8 @@ def check(
                             None)
         ds = doc.datasets[r.dataset]
         if isinstance(ds, ModelDataset):
-            for k in ("input", "output", "windows", "overlap", "coherence_threshold"):
+            for k in ("input", "output", "windows", "overlap", "coherence_threshold",
+                      "conditioned_on", "filter_removed"):
                 if k in r.model_fields_set:
                     raise where(f"{key}.{k}", f"dataset {r.dataset!r} is an analytic model: "
                                 f"its response takes no {k!r}", f"remove '{k}'")
@@ -146,6 +148,17 @@ def check(
         if r.input == r.output:
             raise where(f"{key}.output", f"input and output are the same channel {r.input!r}",
                         None)
+        if r.conditioned_on is not None:
+            k = f"{key}.conditioned_on"
+            if r.conditioned_on not in chans:
+                raise where(k, f"dataset {r.dataset!r} has no channel {r.conditioned_on!r}",
+                            did_you_mean(r.conditioned_on, chans))
+            if r.conditioned_on in (r.input, r.output):
+                raise where(k, f"conditioned_on {r.conditioned_on!r} must be a second input, "
+                            "not the response's input or output", None)
+            if r.windows is not None and len(r.windows) != 1:
+                raise where(f"{key}.windows", f"a conditioned response uses one window, got "
+                            f"{len(r.windows)}", "give one window length, e.g. 'windows: [20]'")
 
     for pid, ph in doc.phugoid.items():
         key = f"phugoid.{pid}"
@@ -193,6 +206,21 @@ def check(
                         f"(also comparisons[{seen[cmp.id]}])",
                         "give one of them an explicit, distinct 'id'")
         seen[cmp.id] = i
+
+
+def _check_own_times(ds: FileDataset, key: str, where: Where) -> None:
+    """Channels with their own ``time`` column: not the column itself, and at least one
+    channel on the dataset's time base."""
+    own = [n for n, c in ds.channels.items() if c.time is not None]
+    for n in own:
+        c = ds.channels[n]
+        if c.time == c.column:
+            raise where(f"{key}.channels.{n}.time", f"channel {n!r} names its own column "
+                        f"{c.column!r} as its time", None)
+    if own and len(own) == len(ds.channels):
+        raise where(f"{key}.channels.{own[0]}.time", "every channel has its own time column; "
+                    "at least one must be on the dataset's time base (the one others are "
+                    "resampled onto)", None)
 
 
 def _check_fits(doc: SpecDocument, where: Where,

@@ -15,11 +15,12 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 from pydantic import BaseModel, PrivateAttr, ValidationError
 
-from fqcheck.data.readers import load_time_history
+from fqcheck.data.readers import load_time_history, open_table
 from fqcheck.data.timehistory import TimeHistory
-from fqcheck.errors import FqcheckError, SpecError
+from fqcheck.errors import DataError, FqcheckError, SpecError
 from fqcheck.spec import crossref
 from fqcheck.spec.schema import (
     UNION_TAGS,
@@ -115,11 +116,64 @@ class Spec(SpecDocument):
             raise KeyError(f"dataset {dataset!r} has no data file")
         try:
             return load_time_history(
-                self.data_path(dataset), name=dataset, time=ds.time, channels=ds.channels,
+                self.data_path(dataset), name=dataset, time=ds.time,
+                channels={n: c for n, c in ds.channels.items() if c.time is None},
                 segments=ds.segments, sample_rate_hz=ds.sample_rate_hz,
                 format=self.data_format(dataset), condition=ds.condition)
         except FqcheckError as err:
             raise self.locate(err, dataset) from err
+
+    def read_own_time_channel(self, dataset: str, channel: str,
+                              history: TimeHistory) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """A channel with its own ``time`` column (``read_dataset`` leaves it out).
+
+        Returns (its time stamps s, its values = scale * column, the file time of every
+        sample of ``history``), all on the file's clock; rows where the channel's time is
+        blank/NaN are not its samples, a blank value at a stamped time is a DataError.
+        ``history.time_s`` runs on across joined segments, so each segment's file times
+        are rebuilt as in ``load_time_history``: the first stamp at or after the segment
+        start (and the usable start), then steps of 1 / rate.
+        """
+        ds = self.datasets[dataset]
+        if not isinstance(ds, FileDataset):
+            raise KeyError(f"dataset {dataset!r} has no data file")
+        c = ds.channels[channel]
+        assert c.time is not None
+        key = f"channels.{channel}"
+        try:
+            with open_table(self.data_path(dataset), self.data_format(dataset)) as table:
+                got: dict[str, np.ndarray] = {}
+                for k, col in (("time", c.time), ("column", c.column)):
+                    try:
+                        got[k] = table.get(col)
+                    except DataError as e:
+                        raise e.located(key=f"{key}.{k}") from None
+                t_file = table.get(ds.time) if ds.time is not None else None
+        except FqcheckError as err:
+            raise self.locate(err, dataset) from err
+        t, x = got["time"], got["column"]
+        if len(t) != len(x):
+            raise self.error(f"channel {channel!r}: time column {c.time!r} has {len(t)} "
+                             f"rows, column {c.column!r} {len(x)}",
+                             f"datasets.{dataset}.{key}.time", cls=DataError)
+        stamped = np.isfinite(t)
+        bad = np.flatnonzero(stamped & ~np.isfinite(x))
+        if bad.size:
+            raise self.error(f"channel {channel!r} is not finite at its time stamp "
+                             f"t = {t[bad[0]]:.6g} s (row {int(bad[0])})",
+                             f"datasets.{dataset}.{key}.column", cls=DataError)
+        dt = 1.0 / history.sample_rate_hz
+        if t_file is None:
+            t_file = np.arange(len(t)) * dt
+        lo = t_file[0] + max(0.0, -min(
+            (b.delay for b in ds.channels.values() if b.time is None), default=0.0))
+        new_t = np.empty(len(history.time_s))
+        starts = ([history.time_s[0]] if ds.segments is None else
+                  [t_file[min(int(np.searchsorted(t_file, max(s0, lo) - 0.05 * dt)),
+                              len(t_file) - 1)] for s0, _ in ds.segments])
+        for (a, b), t0 in zip(history.segments, starts, strict=True):
+            new_t[a:b] = t0 + np.arange(b - a) * dt
+        return t[stamped], x[stamped] * c.scale, new_t
 
     def channels_of(self, dataset: str) -> tuple[str, ...]:
         return crossref.channel_names(self, dataset)

@@ -143,12 +143,18 @@ Condition = dict[str, Number | Text]
 
 
 class ChannelSpec(_Model):
-    """A channel of a file dataset: ``values = scale * column``, shifted earlier by ``delay`` s."""
+    """A channel of a file dataset: ``values = scale * column``, shifted earlier by ``delay`` s.
+
+    ``time``: the channel's own time column in the same file (a channel recorded at another
+    rate); it is resampled onto the dataset's time base (rows where that column is blank are
+    not samples of the channel).
+    """
 
     column: NonEmpty
     units: Text = ""
     scale: Number = 1.0
     delay: Number = 0.0
+    time: NonEmpty | None = None
 
     @field_validator("scale")
     @classmethod
@@ -362,8 +368,24 @@ Dataset = Annotated[
 # --- responses, fits, phugoid ---------------------------------------------------------
 
 
+class FilterRemoved(_Model):
+    """A filter the data system applied, whose exact response is divided out of the
+    identified response (``freqresp.filtered``): a digital Butterworth low-pass of ``order``
+    with -3 dB at ``cutoff_hz``, at the dataset's sample rate, on the output, the input or
+    both channels."""
+
+    kind: Literal["lowpass"]
+    cutoff_hz: PositiveNumber
+    order: Annotated[StrictInt, Field(ge=1, le=10)] = 4
+    applied_to: Literal["output", "input", "both"] = "output"
+
+
 class Response(_Model):
-    """A frequency response of a dataset (input -> output for time histories)."""
+    """A frequency response of a dataset (input -> output for time histories).
+
+    ``conditioned_on``: a second, correlated input channel whose linearly related part is
+    removed from input and output (``freqresp.conditioned``); ``filter_removed``: a data
+    system filter divided out of the result."""
 
     dataset: Id
     input: Id | None = None
@@ -372,6 +394,8 @@ class Response(_Model):
     overlap: Annotated[float, Strict(), Field(ge=0, lt=1)] = 0.8
     omega: OmegaOverride | None = None
     coherence_threshold: Annotated[float, Strict(), Field(gt=0, lt=1)] | None = None
+    conditioned_on: Id | None = None
+    filter_removed: FilterRemoved | None = None
 
 
 class Polynomial(_Model):
