@@ -1090,3 +1090,179 @@
 - id: control_character_in_spec
   spec: "fqcheck: 1\ntitle: bell \x07 here\ndatasets:\n  m: {model: {num: [1], den: [1, 1]}}\n"
   expect: {key: null, line: 2, message: "U+0007 is not allowed in YAML"}
+
+# --- record handling and conditioning (channels.<c>.time, filter_removed, conditioned_on) -------
+
+- id: spec_conditioned_on_unknown_channel
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Conditioned on a channel that is not declared
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    responses:
+      r: {dataset: flt, input: F, output: d, conditioned_on: FF}
+  expect: {key: responses.r.conditioned_on, line: 10, message: "has no channel 'FF'",
+           hint: "did you mean 'F'?"}
+
+- id: spec_conditioned_on_its_own_output
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Conditioned on the output
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    responses:
+      r: {dataset: flt, input: F, output: d, conditioned_on: d}
+  expect: {key: responses.r.conditioned_on, line: 10, message: "must be a second input"}
+
+- id: spec_conditioned_two_windows
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Conditioning takes one window
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+          F2: {column: force, scale: 2}
+    responses:
+      r: {dataset: flt, input: F, output: d, conditioned_on: F2, windows: [10, 20]}
+  expect: {key: responses.r.windows, line: 11, message: "uses one window, got 2"}
+
+- id: spec_conditioned_on_model_dataset
+  spec: |
+    fqcheck: 1
+    title: An analytic model has nothing to condition on
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+    responses:
+      r:
+        dataset: m
+        conditioned_on: u2
+  expect: {key: responses.r.conditioned_on, line: 8, message: "its response takes no 'conditioned_on'"}
+
+- id: spec_filter_cutoff_above_nyquist
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A 30 Hz low-pass in 50 Hz data
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    responses:
+      r:
+        dataset: flt
+        input: F
+        output: d
+        filter_removed: {kind: lowpass, cutoff_hz: 30, order: 4}
+  expect: {key: responses.r.filter_removed.cutoff_hz, line: 14,
+           message: "cutoff_hz 30 Hz is not below the Nyquist frequency 25 Hz"}
+
+- id: spec_filter_unknown_kind
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Only a low-pass is known
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    responses:
+      r:
+        dataset: flt
+        input: F
+        output: d
+        filter_removed: {kind: notch, cutoff_hz: 5}
+  expect: {key: responses.r.filter_removed.kind, line: 14, message: "lowpass"}
+
+- id: spec_filter_applied_to_typo
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: applied_to misspelt
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    responses:
+      r:
+        dataset: flt
+        input: F
+        output: d
+        filter_removed: {kind: lowpass, cutoff_hz: 5, applied_to: outptu}
+  expect: {key: responses.r.filter_removed.applied_to, line: 14, message: "'output'",
+           hint: "did you mean 'output'?"}
+
+- id: spec_channel_time_is_its_column
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A channel that is its own time
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos, time: pos}
+  expect: {key: datasets.flt.channels.d.time, line: 8, message: "names its own column 'pos'"}
+
+- id: spec_channel_own_time_everywhere
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: No channel on the dataset's time base
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force, time: time}
+          d: {column: pos, time: time}
+  expect: {key: datasets.flt.channels.F.time, line: 7, message: "at least one must be on the dataset's time base"}
+
+- id: data_channel_own_time_column_missing
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: The channel's time column is not in the file
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos, time: t_databus}
+    responses:
+      r: {dataset: flt, input: F, output: d}
+  expect: {key: datasets.flt.channels.d.time, line: 8, message: "t_databus"}
+
+- id: data_channel_own_time_not_increasing
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A channel's time column that is not a time (the force)
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos, time: force}
+    responses:
+      r: {dataset: flt, input: F, output: d}
+  expect: {key: datasets.flt.channels.d.time, line: 8, message: "strictly increasing"}
