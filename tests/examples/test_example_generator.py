@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-import importlib.util
 import math
+import subprocess
 import sys
 from pathlib import Path
 
@@ -11,6 +11,12 @@ import numpy as np
 import pytest
 import yaml
 from scipy import signal
+from sweepgen.atmosphere import dryden_w
+from sweepgen.campaigns import build_record
+from sweepgen.constants import DEG, INTERNAL_HZ
+from sweepgen.models import Airframe, airframe_ss, channel_tf, eq4_truth
+from sweepgen.truth import rounded
+from sweepgen.writer import time_decimals, write_csv
 
 from fqcheck.data.models import TransferFunctionModel
 
@@ -18,22 +24,9 @@ ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 
 
-def _load_generator():
-    spec = importlib.util.spec_from_file_location("fqcheck_examples_generate",
-                                                  EXAMPLES / "generate.py")
-    assert spec and spec.loader
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = mod
-    spec.loader.exec_module(mod)
-    return mod
-
-
-gen = _load_generator()
-
-
 @pytest.fixture(scope="module")
 def orig_cruise():
-    rec, built = gen.build_record("717_column", "orig_cruise")
+    rec, built = build_record("717_column", "orig_cruise")
     return rec, built
 
 
@@ -59,24 +52,36 @@ def _h1(x: np.ndarray, y: np.ndarray, fs: float, nper: int):
 def test_regenerated_record_is_byte_identical(orig_cruise, tmp_path):
     rec, built = orig_cruise
     out = tmp_path / "orig_cruise.csv"
-    gen.write_csv(out, built.columns, gen.time_decimals(rec.sample_hz))
+    write_csv(out, built.columns, time_decimals(rec.sample_hz))
     assert out.read_bytes() == (EXAMPLES / "717_column" / "orig_cruise.csv").read_bytes()
+
+
+def test_command_line_regenerates_a_campaign_byte_for_byte(tmp_path):
+    """``python examples/generate.py 717_quick_look --out DIR``: every file as committed."""
+    r = subprocess.run([sys.executable, str(EXAMPLES / "generate.py"), "717_quick_look",
+                        "--out", str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    made = sorted(p.name for p in (tmp_path / "717_quick_look").iterdir())
+    assert made == ["README.md", "cruise_short.csv", "truth.yaml"]
+    for name in made:
+        fresh = (tmp_path / "717_quick_look" / name).read_bytes()
+        assert fresh == (EXAMPLES / "717_quick_look" / name).read_bytes(), name
 
 
 def test_committed_truth_matches_regenerated_truth(orig_cruise):
     _, built = orig_cruise
     committed = _truth("717_column", "orig_cruise")
-    fresh = gen.rounded(built.truth, 10)
+    fresh = rounded(built.truth, 10)
     for key in ("airframe", "feel", "events", "sensors", "end_to_end_q_col_force_equivalent"):
         assert committed[key] == fresh[key], key
 
 
 def test_noise_free_column_follows_the_feel_model(orig_cruise):
     rec, built = orig_cruise
-    t = np.arange(len(built.clean["col_force"])) / gen.INTERNAL_HZ
+    t = np.arange(len(built.clean["col_force"])) / INTERNAL_HZ
     # independent route: exact FOH discretisation of Eq. 6 via cont2discrete + dlsim
     f = rec.feel
-    h = 1.0 / gen.INTERNAL_HZ
+    h = 1.0 / INTERNAL_HZ
     sysd = signal.cont2discrete(([f.eq6_K], [1.0, 2 * f.zeta * f.omega, f.omega**2]), h,
                                 method="foh")
     n_delay = round(f.delay_s / h)
@@ -84,7 +89,7 @@ def test_noise_free_column_follows_the_feel_model(orig_cruise):
     u = np.concatenate([np.full(n_delay, force[0]), force[:-n_delay]])  # held before t = 0
     _, y = signal.dlsim(sysd, u)
     # the two discretisations start from different initial-state conventions: skip 1 s
-    err = np.max(np.abs(np.ravel(y) - built.clean["col_pos"])[gen.INTERNAL_HZ:])
+    err = np.max(np.abs(np.ravel(y) - built.clean["col_pos"])[INTERNAL_HZ:])
     assert err < 1e-6 * np.max(np.abs(built.clean["col_pos"]))
     assert t[-1] > 200
 
@@ -153,38 +158,38 @@ def test_small_inputs_at_low_frequency(orig_cruise):
 
 
 def test_airframe_modes_are_the_design_and_eq4_structure_holds():
-    a = gen.Airframe(V_tas_mps=120.0, omega_sp=1.7, zeta_sp=0.5, inv_T_theta2=0.8,
-                     omega_ph=0.11, zeta_ph=0.07, X_alpha=6.0, nz_per_unit=0.15,
-                     delay_s=0.05, lever_m=3.0)
-    ss = gen.airframe_ss(a)
+    a = Airframe(V_tas_mps=120.0, omega_sp=1.7, zeta_sp=0.5, inv_T_theta2=0.8,
+                 omega_ph=0.11, zeta_ph=0.07, X_alpha=6.0, nz_per_unit=0.15,
+                 delay_s=0.05, lever_m=3.0)
+    ss = airframe_ss(a)
     poles = np.linalg.eigvals(ss.A)
     wanted = np.concatenate([
         np.roots([1, 2 * 0.07 * 0.11, 0.11**2]), np.roots([1, 2 * 0.5 * 1.7, 1.7**2])])
     assert np.allclose(np.sort_complex(poles), np.sort_complex(wanted), atol=1e-10)
-    num, _ = gen.channel_tf(ss, 0)
+    num, _ = channel_tf(ss, 0)
     zeros = np.roots(num)
     assert np.min(np.abs(zeros)) < 1e-9  # q/delta has a zero at s = 0 (Eq. 4)
-    t = gen.eq4_truth(a)
+    t = eq4_truth(a)
     assert t["inv_T_theta2"] == pytest.approx(0.8, rel=1e-10)
     assert t["n_alpha_g_per_rad"] == pytest.approx(120.0 / 9.80665 * 0.8, rel=1e-10)
     assert t["CAP"] == pytest.approx(1.7**2 / (120.0 / 9.80665 * 0.8), rel=1e-10)
     # nz = (V/g)(q - alpha_dot) for the body alpha: check on the transfer functions (no gust)
     w = np.array([0.3, 1.0, 3.0])
     s = 1j * w
-    hq = np.polyval(num, s) / np.polyval(gen.channel_tf(ss, 0)[1], s) / gen.DEG
-    na, da = gen.channel_tf(ss, 2)
-    ha = np.polyval(na, s) / np.polyval(da, s) / gen.DEG
-    nn, dn = gen.channel_tf(ss, 3)
+    hq = np.polyval(num, s) / np.polyval(channel_tf(ss, 0)[1], s) / DEG
+    na, da = channel_tf(ss, 2)
+    ha = np.polyval(na, s) / np.polyval(da, s) / DEG
+    nn, dn = channel_tf(ss, 3)
     hn = np.polyval(nn, s) / np.polyval(dn, s)
     assert np.allclose(hn, 120.0 / 9.80665 * (hq - s * ha), rtol=1e-8)
 
 
 def test_dryden_filter_has_the_stated_sigma():
-    dr = gen.dryden_w(1.5, 533.4, 100.0)
+    dr = dryden_w(1.5, 533.4, 100.0)
     rng = np.random.default_rng(0)
     n = 400_000
-    t = np.arange(n) / gen.INTERNAL_HZ
-    e = rng.standard_normal(n) * math.sqrt(gen.INTERNAL_HZ)
+    t = np.arange(n) / INTERNAL_HZ
+    e = rng.standard_normal(n) * math.sqrt(INTERNAL_HZ)
     _, y, _ = signal.lsim(dr, e, t)
     assert np.std(y[20_000:]) == pytest.approx(1.5, rel=0.1)
 
