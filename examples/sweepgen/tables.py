@@ -160,7 +160,7 @@ def piloted_tables(recs: list[object], built: list[Built]) -> str:
     parts += ["## Dimensional derivatives of the simulated airframe\n",
               "State space in stability axes (u m/s, alpha rad, q rad/s, theta rad), level "
               f"flight; input {inp} ({unit}) delayed by tau; see `Airframe` in "
-              "`examples/generate.py`.\n",
+              "`examples/sweepgen/models.py`.\n",
               md_table(("file", "X_u 1/s", "X_alpha m/s^2", "Z_u 1/s", "Z_alpha m/s^2",
                         "M_alpha 1/s^2", "M_q 1/s", f"M_delta 1/(s^2 {unit})",
                         f"Z_delta m/(s^2 {unit})"), d_rows), ""]
