@@ -8,10 +8,11 @@ string from the spec or the data reaches the page escaped; only the SVG that
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 import os
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from datetime import UTC, date, datetime
 from importlib import resources
@@ -365,6 +366,7 @@ def _comparison_view(
         lambda: plots.ratio_figure(c, envelopes),
     )
     return {
+        "criteria_overlays": _criteria_overlays(c, results, figures),
         "id": c.id,
         "anchor": f"cmp-{i}",
         "kind": c.kind.replace("_", " "),
@@ -386,6 +388,37 @@ def _comparison_view(
             for d in c.param_differences
         ],
     }
+
+
+def _criteria_overlays(c: Comparison, results: Results, figures: Figures) -> list[Numbered]:
+    """The criteria charts of the checks on the two sides of a comparison, baseline and
+    candidate labelled as such (``Comparison.details["overlay"]`` names the checks)."""
+    overlay = c.details.get("overlay")
+    if not isinstance(overlay, Mapping):
+        return []
+    try:
+        from fqcheck.report import criteria_charts
+    except ImportError:
+        return []
+    by_id = {v.id: v for v in results.checks}
+    out = []
+    for criterion, fn_name, caption in CRITERIA_CHARTS:
+        points: list[Verdict] = []
+        for role in ("baseline", "candidate"):
+            side = overlay.get(role)
+            if not isinstance(side, Mapping):
+                continue
+            for check_id in side.get("checks", ()):
+                v = by_id.get(check_id)
+                if v is not None and v.criterion == criterion and v.evaluated:
+                    label = f"{side.get('id', check_id)} ({role})"
+                    points.append(dataclasses.replace(v, details={**v.details, "label": label}))
+        make = getattr(criteria_charts, fn_name, None)
+        if len(points) < 2 or not callable(make):
+            continue
+        out.append(figures.add(f"Comparison {c.id}, baseline against candidate. {caption}",
+                               functools.partial(make, points), optional=True))
+    return out
 
 
 def _key_reason(c: Comparison) -> str:
@@ -483,6 +516,8 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None) -> di
     comparisons = [_comparison_view(c, i, results, figures, tables, env_fn)
                    for i, c in enumerate(results.comparisons, 1)]
     failed = {id(item): exc for item, exc in figures.render()}
+    for cv in comparisons:
+        cv["criteria_overlays"] = [f for f in cv["criteria_overlays"] if id(f) not in failed]
     charts = [item for _, item in chart_items if id(item) not in failed]
     chart_notes = [f"The {crit} chart could not be drawn: {failed[id(item)]!r}."
                    for crit, item in chart_items if id(item) in failed]

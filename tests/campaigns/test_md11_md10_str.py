@@ -150,3 +150,14 @@ def test_fifteen_percent_short_period_change_is_a_difference(tmp_path):
     # the overlay knows which checks belong to which side
     assert c.details["overlay"]["baseline"]["checks"] == ["cap:a", "equivalent_time_delay:a"]
     assert c.details["overlay"]["candidate"]["checks"] == ["cap:b", "equivalent_time_delay:b"]
+
+
+def test_report_overlays_both_aircraft_on_the_criteria_charts(run):
+    """Each side's CAP and bandwidth points on one chart per comparison, labelled by role."""
+    from pypdf import PdfReader
+
+    text = "".join(p.extract_text() for p in PdfReader(run[1] / "report.pdf").pages)
+    for cid, chart in (("str_pitch_rate", "Control anticipation parameter"),
+                       ("str_attitude_bandwidth", "Bandwidth criterion")):
+        assert f"Comparison {cid}, baseline against candidate. {chart}" in text
+    assert "md11 (baseline)" in text and "md10 (candidate)" in text  # the chart legends
