@@ -175,6 +175,7 @@ def _comparison(c: Comparison) -> dict[str, Any]:
         "verdict": c.verdict,
         "reasons": list(c.reasons),
         "inside_muad": c.inside_muad,
+        "details": jsonable(dict(sorted(c.details.items()))),
         "param_differences": [
             {
                 "name": d.name,
