@@ -11,6 +11,7 @@ import pytest
 
 from fqcheck import cli
 from fqcheck.loes import fitting
+from tests.reliability.model_spec import model_spec
 
 # lag: q/F = 1/(s + 1), so theta/F = 1/(s (s + 1)) has phase -90 - atan(w) deg: it never
 # reaches -180 deg, and the phase bandwidth (phase -135 deg) is exactly w = 1 rad/s.
@@ -43,21 +44,7 @@ comparisons:
   - {kind: redesign_transparency, baseline: lo, candidate: hi}
 """
 
-SMOKE = """\
-fqcheck: 1
-title: Optimizer failure
-datasets:
-  col:
-    model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}
-    condition: {config: cruise, V_tas_mps: 230}
-responses:
-  col: {dataset: col}
-fits:
-  col: {response: col, form: second_order, range: [0.3, 30]}
-checks:
-  - {criterion: muad, fit: col}
-  - {criterion: equivalent_time_delay, fit: col}
-"""
+SMOKE = model_spec("Optimizer failure")
 
 
 def _run(tmp_path: Path, text: str, capsys: pytest.CaptureFixture[str]) -> tuple[int, dict]:

@@ -16,23 +16,10 @@ from pathlib import Path
 import pytest
 
 from fqcheck import cli
+from tests.reliability.model_spec import model_spec
 
 KILLABLE = Path(__file__).with_name("killable_run.py")
-SPEC = """\
-fqcheck: 1
-title: Killed-run test
-datasets:
-  col:
-    model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}
-    condition: {config: cruise, V_tas_mps: 230}
-responses:
-  col: {dataset: col}
-fits:
-  col: {response: col, form: second_order, range: [0.3, 30]}
-checks:
-  - {criterion: muad, fit: col}
-  - {criterion: equivalent_time_delay, fit: col}
-"""
+SPEC = model_spec("Killed-run test")
 NAMES = ("report.pdf", "report.html", "results.json")
 
 
