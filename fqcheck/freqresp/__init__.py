@@ -23,8 +23,10 @@ from fqcheck.freqresp.miso import ConditionedResponses, conditioned
 from fqcheck.freqresp.quality import findings
 from fqcheck.freqresp.records import (
     DigitalFilter,
+    TimeOffset,
     estimate_time_offset,
     filtered,
+    fit_time_offset,
     lowpass,
     remove_delay,
     resample_to,
@@ -37,6 +39,7 @@ __all__ = [
     "DigitalFilter",
     "FrequencyResponse",
     "Spectra",
+    "TimeOffset",
     "composite",
     "conditioned",
     "default_band",
@@ -46,6 +49,7 @@ __all__ = [
     "estimate_time_offset",
     "filtered",
     "findings",
+    "fit_time_offset",
     "identify",
     "log_grid",
     "lowpass",

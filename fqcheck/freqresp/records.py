@@ -4,7 +4,8 @@
 * :func:`lowpass` / :class:`DigitalFilter` describe a causal digital filter applied to a
   channel; :func:`filtered` divides its exact response out of an identified response.
 * :func:`resample_to` brings a channel recorded at another rate onto a new time base.
-* :func:`estimate_time_offset` finds a relative time offset from a phase slope.
+* :func:`fit_time_offset` finds a relative time offset from a phase slope, with its
+  standard error (:class:`TimeOffset`); :func:`estimate_time_offset` gives the offset alone.
 """
 
 from __future__ import annotations
@@ -142,6 +143,107 @@ def resample_to(time_s: np.ndarray, values: np.ndarray, new_time_s: np.ndarray) 
     return np.asarray(spline(np.clip(tn, t[0], t[-1])))
 
 
+@dataclass(frozen=True)
+class TimeOffset:
+    """A relative time offset from a phase-slope fit (:func:`fit_time_offset`).
+
+    ``offset_s`` tau (positive: the response lags the reference), ``stderr_s`` its 1-sigma
+    standard error, ``phase0_deg`` the fitted intercept phi_0, ``omega`` (rad/s) and
+    ``phase_deg`` the points used (phase of H / H_ref, unwrapped), ``chi2_reduced`` the
+    weighted residual sum of squares over n - 2, ``n_effective`` the number of independent
+    points after the residuals' lag-1 autocorrelation, ``gain_ratio`` the geometric mean
+    of |H / H_ref| over the points used.
+    """
+
+    offset_s: float
+    stderr_s: float
+    phase0_deg: float
+    band: tuple[float, float]
+    coherence_threshold: float
+    omega: np.ndarray
+    phase_deg: np.ndarray
+    chi2_reduced: float
+    n_effective: float
+    gain_ratio: float
+
+    @property
+    def n_points(self) -> int:
+        return len(self.omega)
+
+
+def fit_time_offset(
+    fr: FrequencyResponse,
+    reference_fr: FrequencyResponse,
+    omega_band: tuple[float, float],
+    coherence_threshold: float = 0.6,
+) -> TimeOffset:
+    """Relative time offset tau (s) of ``fr`` against ``reference_fr``, with its standard error.
+
+    The phase of H / H_ref, unwrapped along omega, is fitted over ``omega_band``
+    (points with coherence >= ``coherence_threshold``) by the line
+    phi(omega) = -omega tau + phi_0 in weighted least squares, weights
+    1 / sigma_phi^2 with sigma_phi = eps_r rad (Bendat & Piersol, *Random Data*, Sec. 9.2),
+    eps_r floored at 1e-3.  Positive tau: ``fr`` lags the reference (e.g. an unremoved sensor
+    delay).  ``reference_fr`` (a model or a known response) is interpolated to ``fr.omega``.
+    The intercept phi_0 is free, so neither a gain nor its sign enters tau.
+
+    Standard error: sigma_tau = sqrt(C_00 * max(1, chi2_r) * n / n_eff), C = (A^T W A)^-1
+    the weighted normal-equations covariance, chi2_r the reduced chi-square (a scatter
+    larger than eps_r predicts widens it, as lmfit's ``scale_covar``), and
+    n_eff = n (1 - r1) / (1 + r1) for lag-1 autocorrelation r1 > 0 of the weighted residuals
+    along omega (neighbouring grid points finer than a window's resolution are not
+    independent; the AR(1) effective sample size, Bretherton et al., J. Climate 12, 1999).
+    """
+    lo, hi = omega_band
+    if not 0 <= lo < hi:
+        raise DataError(
+            f"omega_band must be (low, high) with low < high, got {omega_band}", key="omega_band"
+        )
+    if not 0 <= coherence_threshold < 1:
+        raise DataError(
+            f"coherence_threshold must be in [0, 1), got {coherence_threshold}",
+            key="coherence_threshold",
+        )
+    sel = (fr.omega >= lo) & (fr.omega <= hi) & (fr.coherence >= coherence_threshold)
+    if sel.sum() < 3:
+        raise DataError(
+            f"fewer than 3 points with coherence >= {coherence_threshold} in {lo:g}-{hi:g} rad/s",
+            key="omega_band",
+        )
+    w = fr.omega[sel]
+    ref = reference_fr.H
+    ref_i = np.interp(w, reference_fr.omega, ref.real) + 1j * np.interp(
+        w, reference_fr.omega, ref.imag
+    )
+    ratio = fr.H[sel] / ref_i
+    phi = np.unwrap(np.angle(ratio))
+    sig = np.maximum(np.nan_to_num(fr.random_error[sel], nan=1.0, posinf=1e3), 1e-3)
+    A = np.column_stack([-w, np.ones_like(w)]) / sig[:, None]
+    b = phi / sig
+    coef, *_ = np.linalg.lstsq(A, b, rcond=None)
+    n = len(w)
+    resid = b - A @ coef
+    chi2_r = float(resid @ resid / (n - 2)) if n > 2 else 1.0
+    r1 = 0.0
+    if n > 3 and resid @ resid > 0:
+        r1 = float(np.clip(resid[:-1] @ resid[1:] / (resid @ resid), 0.0, 0.99))
+    n_eff = n * (1.0 - r1) / (1.0 + r1)
+    cov = np.linalg.inv(A.T @ A)
+    stderr = float(np.sqrt(cov[0, 0] * max(1.0, chi2_r) * n / max(n_eff, 1.0)))
+    return TimeOffset(
+        offset_s=float(coef[0]),
+        stderr_s=stderr,
+        phase0_deg=float(np.degrees(coef[1])),
+        band=(float(lo), float(hi)),
+        coherence_threshold=float(coherence_threshold),
+        omega=np.asarray(w),
+        phase_deg=np.degrees(phi),
+        chi2_reduced=chi2_r,
+        n_effective=float(n_eff),
+        gain_ratio=float(np.exp(np.mean(np.log(np.abs(ratio))))),
+    )
+
+
 def estimate_time_offset(
     fr: FrequencyResponse,
     reference_fr: FrequencyResponse,
@@ -150,31 +252,7 @@ def estimate_time_offset(
 ) -> float:
     """Relative time offset tau (s) of ``fr`` against ``reference_fr`` from the phase slope.
 
-    The phase of H / H_ref, unwrapped along omega, is fitted over ``omega_band``
-    (points with coherence >= ``coherence_threshold``) by the line
-    phi(omega) = -omega tau + phi_0 in weighted least squares, weights
-    1 / sigma_phi^2 with sigma_phi = eps_r (Bendat & Piersol) and eps_r floored at 1e-3.
-    Positive tau: ``fr`` lags the reference (e.g. an unremoved sensor delay).
-    ``reference_fr`` (a model or a known response) is interpolated to ``fr.omega``.
+    ``fit_time_offset(...).offset_s``; see :func:`fit_time_offset` (which also gives the
+    standard error).  Positive tau: ``fr`` lags the reference.
     """
-    lo, hi = omega_band
-    if not 0 <= lo < hi:
-        raise DataError(
-            f"omega_band must be (low, high) with low < high, got {omega_band}", key="omega_band"
-        )
-    sel = (fr.omega >= lo) & (fr.omega <= hi) & (fr.coherence >= coherence_threshold)
-    if sel.sum() < 3:
-        raise DataError(
-            f"fewer than 3 points with coherence >= {coherence_threshold} in {lo}-{hi} rad/s",
-            key="omega_band",
-        )
-    w = fr.omega[sel]
-    ref = reference_fr.H
-    ref_i = np.interp(w, reference_fr.omega, ref.real) + 1j * np.interp(
-        w, reference_fr.omega, ref.imag
-    )
-    phi = np.unwrap(np.angle(fr.H[sel] / ref_i))
-    sig = np.maximum(np.nan_to_num(fr.random_error[sel], nan=1.0, posinf=1e3), 1e-3)
-    A = np.column_stack([-w, np.ones_like(w)]) / sig[:, None]
-    coef, *_ = np.linalg.lstsq(A, phi / sig, rcond=None)
-    return float(coef[0])
+    return fit_time_offset(fr, reference_fr, omega_band, coherence_threshold).offset_s
