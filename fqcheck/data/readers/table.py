@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
@@ -9,17 +10,23 @@ from pathlib import Path
 import numpy as np
 
 from fqcheck.data.readers._common import Table, one_line
-from fqcheck.data.readers.csv_reader import CsvTable
-from fqcheck.data.readers.hdf5_reader import Hdf5Table
-from fqcheck.data.readers.mat_reader import MatTable
-from fqcheck.data.readers.parquet_reader import ParquetTable
 from fqcheck.errors import DataError
 
 FORMATS = ("csv", "mat", "hdf5", "parquet")
 EXTENSIONS = {".csv": "csv", ".mat": "mat", ".h5": "hdf5", ".hdf5": "hdf5", ".he5": "hdf5",
               ".parquet": "parquet", ".pq": "parquet"}
-_TABLES: dict[str, Callable[[Path], Table]] = {
-    "csv": CsvTable, "mat": MatTable, "hdf5": Hdf5Table, "parquet": ParquetTable}
+# format -> (module, class); a reader's module is imported when its format is first read,
+# so a CSV campaign never loads h5py or pyarrow (~0.1 s of start-up)
+_TABLES: dict[str, tuple[str, str]] = {
+    "csv": ("csv_reader", "CsvTable"), "mat": ("mat_reader", "MatTable"),
+    "hdf5": ("hdf5_reader", "Hdf5Table"), "parquet": ("parquet_reader", "ParquetTable")}
+
+
+def _table_class(fmt: str) -> Callable[[Path], Table]:
+    module, name = _TABLES[fmt]
+    cls: Callable[[Path], Table] = getattr(
+        importlib.import_module(f"fqcheck.data.readers.{module}"), name)
+    return cls
 
 
 def detect_format(path: str | Path, format: str | None = None) -> str:
@@ -47,7 +54,7 @@ def open_table(path: str | Path, format: str | None = None) -> Iterator[Table]:
     if p.is_dir():
         raise DataError("is a directory, not a data file", file=p, key="file")
     try:
-        table: Table = _TABLES[fmt](p)
+        table: Table = _table_class(fmt)(p)
     except DataError as err:  # the file opened but is not what its format says
         raise err.located(file=p, key="file") from None
     except PermissionError:
