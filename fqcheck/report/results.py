@@ -9,6 +9,7 @@ from types import MappingProxyType
 from fqcheck.compare.comparison import Comparison
 from fqcheck.criteria.verdict import BoundaryRef, Verdict
 from fqcheck.data.findings import Finding
+from fqcheck.freqresp.records import TimeOffset
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.loes.result import CostConvention, FitResult
 
@@ -29,6 +30,27 @@ class DatasetSummary:
     condition: Mapping[str, object]
     duration_s: float | None = None
     sample_rate_hz: float | None = None
+
+
+@dataclass(frozen=True)
+class TimingCheckResult:
+    """A timing check: the offset of ``output`` against ``relation`` applied to ``input``.
+
+    ``exceeds``: |offset| - tolerance_s > 2 sigma (a warning finding);
+    ``output_delay_s``: the ``delay`` declared on the output channel (None when the dataset
+    declares no channels, e.g. a simulation); ``suggested_delay_s`` = output_delay_s + offset.
+    """
+
+    id: str
+    dataset: str
+    input: str
+    output: str
+    relation: str  # "same", "derivative", "integral" or "num/den" text
+    tolerance_s: float
+    offset: TimeOffset
+    exceeds: bool
+    output_delay_s: float | None = None
+    suggested_delay_s: float | None = None
 
 
 @dataclass(frozen=True)
@@ -54,6 +76,7 @@ class Results:
     # every fit's HOS/LOES mismatch against the MUAD envelopes, checked or not:
     # True inside (all its responses), False outside, None not evaluable
     muad_by_fit: Mapping[str, bool | None] = field(default_factory=dict)
+    timing: tuple[TimingCheckResult, ...] = ()  # spec timing_checks, in order
 
     def __post_init__(self) -> None:
         for name in ("datasets", "responses", "fits", "versions", "fit_datasets", "muad_by_fit"):
