@@ -207,6 +207,35 @@ def check(
                         "give one of them an explicit, distinct 'id'")
         seen[cmp.id] = i
 
+    _check_timing(doc, where)
+
+
+def _check_timing(doc: SpecDocument, where: Where) -> None:
+    """Timing checks name a dataset with time histories, two different channels of it,
+    and distinct ids."""
+    seen: dict[str, int] = {}
+    for i, tc in enumerate(doc.timing_checks):
+        key = f"timing_checks[{i}]"
+        _ref("dataset", tc.dataset, doc.datasets, f"{key}.dataset", where)
+        if isinstance(doc.datasets[tc.dataset], ModelDataset):
+            raise where(f"{key}.dataset", f"dataset {tc.dataset!r} is an analytic model; a "
+                        "timing check needs time histories", None)
+        chans = channel_names(doc, tc.dataset)
+        for k in ("input", "output"):
+            name = getattr(tc, k)
+            if name not in chans:
+                raise where(f"{key}.{k}", f"dataset {tc.dataset!r} has no channel {name!r}",
+                            did_you_mean(name, chans))
+        if tc.input == tc.output:
+            raise where(f"{key}.output", f"input and output are the same channel {tc.input!r}",
+                        None)
+        if tc.id in seen:
+            raise where(f"{key}.id" if "id" in tc.model_fields_set else key,
+                        f"timing check id {tc.id!r} is used twice "
+                        f"(also timing_checks[{seen[tc.id]}])",
+                        "give one of them an explicit, distinct 'id'")
+        seen[tc.id] = i
+
 
 def _check_own_times(ds: FileDataset, key: str, where: Where) -> None:
     """Channels with their own ``time`` column: not the column itself, and at least one

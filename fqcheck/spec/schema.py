@@ -561,6 +561,64 @@ class Comparison(_Model):
         return v
 
 
+# --- timing checks --------------------------------------------------------------------
+
+RELATIONS = ("same", "derivative", "integral")
+
+
+def _relation_kind(v: Any) -> str:
+    if isinstance(v, dict | TransferFunctionSpec):
+        return "<reference transfer function>"
+    return "<relation name>"
+
+
+RelationSpec = Annotated[
+    Annotated[Literal["same", "derivative", "integral"], Tag("<relation name>")]
+    | Annotated[TransferFunctionSpec, Tag("<reference transfer function>")],
+    Discriminator(_relation_kind),
+]
+
+
+class TimingCheck(_Model):
+    """A relative time offset between two channels whose relation is known: ``output`` =
+    H_ref(s) ``input`` with H_ref from ``relation`` (``same``: 1, ``derivative``: s,
+    ``integral``: 1/s, or ``{num, den, delay}`` in s).  The response output/input is
+    identified over ``band`` (rad/s) and the phase of H / H_ref fitted by a line
+    (``freqresp.fit_time_offset``).  ``id`` defaults to ``timing:<dataset>:<input>:<output>``."""
+
+    dataset: Id
+    input: Id
+    output: Id
+    relation: RelationSpec = "same"
+    band: Annotated[Pair, Field(description="[lo, hi] in rad/s, 0 < lo < hi")] | None = None
+    coherence_threshold: Annotated[float, Strict(), Field(gt=0, lt=1)] | None = None
+    tolerance_s: NonNegativeNumber = 0.0
+    windows: Annotated[list[PositiveNumber], Field(min_length=1)] | None = None
+    id: NonEmpty  # last, like Check.id
+
+    @model_validator(mode="before")
+    @classmethod
+    def _auto_id(cls, v: Any) -> Any:
+        if isinstance(v, dict) and v.get("id") is None:
+            parts = (v.get(k, "?") for k in ("dataset", "input", "output"))
+            return {**v, "id": "timing:" + ":".join(str(p) for p in parts)}
+        return v
+
+    @field_validator("band")
+    @classmethod
+    def _band(cls, v: tuple[float, float] | None) -> tuple[float, float] | None:
+        return None if v is None else _positive_pair(_increasing_pair(v))
+
+    @property
+    def reference(self) -> TransferFunctionModel:
+        """H_ref(s) as a transfer function."""
+        if isinstance(self.relation, TransferFunctionSpec):
+            return self.relation.transfer_function()
+        num, den = {"same": ((1.0,), (1.0,)), "derivative": ((1.0, 0.0), (1.0,)),
+                    "integral": ((1.0,), (1.0, 0.0))}[self.relation]
+        return TransferFunctionModel(num, den)
+
+
 # --- the document ---------------------------------------------------------------------
 
 
@@ -580,6 +638,7 @@ class SpecDocument(_Model):
     phugoid: dict[Id, Phugoid] = {}
     checks: list[Check] = []
     comparisons: list[Comparison] = []
+    timing_checks: list[TimingCheck] = []
 
     @model_validator(mode="before")
     @classmethod
@@ -587,7 +646,7 @@ class SpecDocument(_Model):
         # "fits:" with nothing under it is an empty section, not an error
         if isinstance(v, dict):
             empty: dict[str, Any] = {"responses": {}, "fits": {}, "phugoid": {}, "checks": [],
-                                     "comparisons": [], "settings": {}}
+                                     "comparisons": [], "timing_checks": [], "settings": {}}
             return {k: (empty[k] if k in empty and val is None else val) for k, val in v.items()}
         return v
 
@@ -606,4 +665,5 @@ UNION_TAGS: dict[str, type[BaseModel] | None] = {
     "<transfer function>": TransferFunctionSpec, "<state space>": StateSpaceSpec,
     "<file dataset>": FileDataset, "<model dataset>": ModelDataset,
     "<simulate dataset>": SimulateDataset,
+    "<relation name>": None, "<reference transfer function>": TransferFunctionSpec,
 }

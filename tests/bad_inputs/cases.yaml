@@ -1266,3 +1266,153 @@
     responses:
       r: {dataset: flt, input: F, output: d}
   expect: {key: datasets.flt.channels.d.time, line: 8, message: "strictly increasing"}
+
+# --- timing checks (timing_checks) ----------------------------------------------------------
+
+- id: spec_timing_unknown_dataset
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A timing check on a dataset that is not there
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    timing_checks:
+      - {dataset: fltt, input: F, output: d}
+  expect: {key: "timing_checks[0].dataset", line: 10, message: "no dataset 'fltt'",
+           hint: "did you mean 'flt'?"}
+
+- id: spec_timing_unknown_channel
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A timing check on a channel that is not declared
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    timing_checks:
+      - dataset: flt
+        input: F
+        output: dd
+  expect: {key: "timing_checks[0].output", line: 12, message: "dataset 'flt' has no channel 'dd'",
+           hint: "did you mean 'd'?"}
+
+- id: spec_timing_same_channel
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A channel against itself
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    timing_checks:
+      - dataset: flt
+        input: d
+        output: d
+  expect: {key: "timing_checks[0].output", line: 12, message: "the same channel 'd'"}
+
+- id: spec_timing_on_a_model_dataset
+  spec: |
+    fqcheck: 1
+    title: An analytic model has no channels to skew
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+    timing_checks:
+      - {dataset: m, input: u, output: y}
+  expect: {key: "timing_checks[0].dataset", line: 6, message: "is an analytic model"}
+
+- id: spec_timing_misspelt_relation
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A relation that is not one
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    timing_checks:
+      - dataset: flt
+        input: F
+        output: d
+        relation: derivitive
+  expect: {key: "timing_checks[0].relation", line: 13, message: "derivative",
+           hint: "did you mean 'derivative'?"}
+
+- id: spec_timing_misspelt_tolerance
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: tolerance for tolerance_s
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    timing_checks:
+      - {dataset: flt, input: F, output: d, tolerance: 0.01}
+  expect: {key: "timing_checks[0].tolerance", line: 10, message: "unknown key 'tolerance'",
+           hint: "did you mean 'tolerance_s'?"}
+
+- id: spec_timing_band_reversed
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A band from high to low
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    timing_checks:
+      - dataset: flt
+        input: F
+        output: d
+        band: [10, 0.5]
+  expect: {key: "timing_checks[0].band", line: 13, message: "needs lo < hi"}
+
+- id: spec_timing_band_outside_the_data
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A band above what 50 Hz and settings.omega support
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    timing_checks:
+      - dataset: flt
+        input: F
+        output: d
+        band: [60, 80]
+  expect: {key: "timing_checks[0].band", line: 13, message: "lies outside what the data support"}
+
+- id: spec_timing_duplicate_id
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Two timing checks of one id
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels:
+          F: {column: force}
+          d: {column: pos}
+    timing_checks:
+      - {dataset: flt, input: F, output: d}
+      - {dataset: flt, input: F, output: d, band: [1, 10]}
+  expect: {key: "timing_checks[1].id", line: 11, message: "timing check id 'timing:flt:F:d' is used twice"}
