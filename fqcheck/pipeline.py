@@ -11,7 +11,7 @@ from __future__ import annotations
 import hashlib
 import os
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -26,10 +26,17 @@ from fqcheck.data import Channel, Finding, TimeHistory, TransferFunctionModel
 from fqcheck.errors import FqcheckError, SpecError
 from fqcheck.loes.phugoid import PhugoidResult
 from fqcheck.report import atomic
-from fqcheck.report.results import DatasetSummary, InputFile, Results
+from fqcheck.report.results import DatasetSummary, InputFile, Results, TimingCheckResult
 from fqcheck.report.writer import write_report
 from fqcheck.spec import Spec, load_spec
-from fqcheck.spec.schema import CustomForm, FileDataset, ModelDataset, SimulateDataset
+from fqcheck.spec.schema import (
+    CustomForm,
+    FileDataset,
+    ModelDataset,
+    SimulateDataset,
+    TimingCheck,
+    TransferFunctionSpec,
+)
 
 PHUGOID_FIELDS = {"omega": "omega_ph", "omega_ph": "omega_ph", "zeta": "zeta_ph",
                   "zeta_ph": "zeta_ph"}
@@ -69,6 +76,7 @@ class _Campaign:
     responses: dict[str, freqresp.FrequencyResponse]
     fits: dict[str, loes.FitResult]
     findings: list[Finding]
+    timing: list[TimingCheckResult] = field(default_factory=list)
 
 
 def run(spec: Spec) -> Results:
@@ -79,6 +87,7 @@ def run(spec: Spec) -> Results:
     _identify_responses(c)
     _fit_all(c)
     _quality_findings(c)
+    _timing_checks(c)
     checks = _check_all(c)
     comparisons = _compare_all(c)
     return _results(c, inputs, checks, comparisons)
@@ -112,6 +121,7 @@ def _results(c: _Campaign, inputs: tuple[InputFile, ...], checks: tuple[criteria
         versions={"fqcheck": __version__},
         fit_datasets=fit_datasets,
         muad_by_fit={fid: _muad_inside(c, fid) for fid in c.fits},
+        timing=tuple(c.timing),
     )
 
 
@@ -351,6 +361,109 @@ def _quality_findings(c: _Campaign) -> None:
         c.findings.extend(freqresp.findings(
             h, c.responses[rid], fit_range=ranges.get(rid),
             coherence_threshold=c.spec.coherence_threshold_for(rid)))
+
+
+# --- timing checks -----------------------------------------------------------------------
+
+
+def _timing_checks(c: _Campaign) -> None:
+    """Each timing check: the offset, its finding (a warning beyond tolerance + 2 sigma)."""
+    for i, tc in enumerate(c.spec.timing_checks):
+        result = _timing_check(c, i)
+        c.timing.append(result)
+        c.findings.append(_timing_finding(tc, result))
+
+
+def _relation_text(tc: TimingCheck) -> str:
+    if isinstance(tc.relation, TransferFunctionSpec):
+        m = tc.reference
+        text = f"num {list(m.num)}, den {list(m.den)}"
+        return text + (f", delay {m.delay_s:g} s" if m.delay_s else "")
+    return tc.relation
+
+
+def _reference_name(tc: TimingCheck) -> str:
+    """How the finding names the reference signal built from the input."""
+    if tc.relation == "same":
+        return tc.input
+    if tc.relation == "derivative":
+        return f"d({tc.input})/dt"
+    if tc.relation == "integral":
+        return f"the integral of {tc.input}"
+    return f"{tc.input} through the reference relation"
+
+
+def _timing_check(c: _Campaign, index: int) -> TimingCheckResult:
+    spec = c.spec
+    tc = spec.timing_checks[index]
+    key = f"timing_checks[{index}]"
+    h = c.histories[tc.dataset]
+    g = spec.settings.omega
+    longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
+    threshold = (tc.coherence_threshold if tc.coherence_threshold is not None
+                 else spec.settings.coherence_threshold)
+    try:
+        lo, hi = freqresp.default_band(h.sample_rate_hz, h.duration_s, longest)
+    except FqcheckError as err:
+        raise spec.error(err.message, f"{key}.dataset", err.hint, type(err)) from err
+    lo, hi = max(lo, g.min), min(hi, g.max)
+    if tc.band is not None:
+        if not (tc.band[0] < hi and tc.band[1] > lo):
+            raise spec.error(f"band {tc.band[0]:g}-{tc.band[1]:g} rad/s lies outside what the "
+                             f"data support ({lo:.3g}-{hi:.3g} rad/s)", f"{key}.band")
+        lo, hi = max(lo, tc.band[0]), min(hi, tc.band[1])
+    n = int(np.ceil(g.points_per_decade * np.log10(hi / lo))) + 1
+    omega = freqresp.log_grid(lo, hi, max(n, 3))
+    try:
+        fr = freqresp.identify(h, tc.input, tc.output, omega=omega, windows_s=tc.windows,
+                               name=tc.id)
+        ref = freqresp.model_response(tc.reference, omega, input=tc.input, output=tc.output)
+        offset = freqresp.fit_time_offset(fr, ref, (lo, hi), threshold)
+    except FqcheckError as err:
+        if err.file is not None and err.line is not None:
+            raise
+        where = {"omega_band": "band", "omega": "band", "model": "relation"}.get(
+            err.key or "", err.key)
+        raise spec.error(err.message, f"{key}.{where}" if where else key, err.hint,
+                         type(err)) from err
+    ds = spec.datasets[tc.dataset]
+    delay = ds.channels[tc.output].delay if isinstance(ds, FileDataset) else None
+    excess = abs(offset.offset_s) - tc.tolerance_s
+    return TimingCheckResult(
+        id=tc.id, dataset=tc.dataset, input=tc.input, output=tc.output,
+        relation=_relation_text(tc), tolerance_s=tc.tolerance_s, offset=offset,
+        exceeds=bool(excess > 2.0 * offset.stderr_s),
+        output_delay_s=delay,
+        suggested_delay_s=None if delay is None else delay + offset.offset_s)
+
+
+def _seconds(x: float, decimals: int) -> str:
+    return f"{x:.{decimals}f}"
+
+
+def _timing_finding(tc: TimingCheck, r: TimingCheckResult) -> Finding:
+    """One sentence: who lags whom, by how much, over which band, and what to declare."""
+    o = r.offset
+    # as many decimals as the standard error needs (at least ms)
+    dec = max(3, min(6, 1 - int(np.floor(np.log10(o.stderr_s)))) if o.stderr_s > 0 else 3)
+    verb = "lags" if o.offset_s >= 0 else "leads"
+    band = f"{o.band[0]:.3g}-{o.band[1]:.3g} rad/s"
+    text = (f"{tc.output} {verb} {_reference_name(tc)} by {_seconds(abs(o.offset_s), dec)} "
+            f"+- {_seconds(o.stderr_s, dec)} s over {band} ({o.n_points} points with "
+            f"coherence >= {o.coherence_threshold:g})")
+    if not r.exceeds:
+        text += (f"; within the tolerance {tc.tolerance_s:g} s (2 sigma)" if tc.tolerance_s
+                 else "; consistent with no offset (within 2 sigma)")
+        return Finding(tc.id, "time_offset", "info", text)
+    text += (f", beyond the tolerance {tc.tolerance_s:g} s by more than 2 sigma"
+             if tc.tolerance_s else ", more than 2 sigma from zero")
+    if r.suggested_delay_s is not None:
+        now = f" (now {r.output_delay_s:g})" if r.output_delay_s else ""
+        text += (f": declare `delay: {_seconds(r.suggested_delay_s, dec)}` on channel "
+                 f"{tc.output}{now}, or find the skew between {tc.input} and {tc.output}")
+    else:
+        text += f": find the skew between {tc.input} and {tc.output}"
+    return Finding(tc.id, "time_offset", "warning", text)
 
 
 # --- LOES fits ---------------------------------------------------------------------------

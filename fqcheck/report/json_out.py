@@ -21,7 +21,7 @@ from fqcheck.compare.comparison import Comparison
 from fqcheck.criteria.verdict import BoundaryRef, Verdict
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.loes.result import CostConvention, FitResult
-from fqcheck.report.results import RESULTS_SCHEMA_VERSION, Results
+from fqcheck.report.results import RESULTS_SCHEMA_VERSION, Results, TimingCheckResult
 from fqcheck.report.versions import software_versions
 
 SIGNIFICANT_DIGITS = 10
@@ -195,6 +195,33 @@ def _comparison(c: Comparison) -> dict[str, Any]:
     }
 
 
+def _timing(t: TimingCheckResult) -> dict[str, Any]:
+    o = t.offset
+    return {
+        "id": t.id,
+        "dataset": t.dataset,
+        "input": t.input,
+        "output": t.output,
+        "relation": t.relation,
+        "band": [round_sig(o.band[0]), round_sig(o.band[1])],
+        "coherence_threshold": round_sig(o.coherence_threshold),
+        "offset_s": round_sig(o.offset_s),
+        "stderr_s": round_sig(o.stderr_s),
+        "tolerance_s": round_sig(t.tolerance_s),
+        "exceeds": bool(t.exceeds),
+        "output_delay_s": None if t.output_delay_s is None else round_sig(t.output_delay_s),
+        "suggested_delay_s": (None if t.suggested_delay_s is None
+                              else round_sig(t.suggested_delay_s)),
+        "phase0_deg": round_sig(o.phase0_deg),
+        "gain_ratio": round_sig(o.gain_ratio),
+        "n_points": o.n_points,
+        "n_effective": round_sig(o.n_effective),
+        "chi2_reduced": round_sig(o.chi2_reduced),
+        "omega": jsonable(o.omega),
+        "phase_deg": jsonable(o.phase_deg),
+    }
+
+
 def _convention(c: CostConvention) -> dict[str, Any]:
     return {
         "name": c.name,
@@ -250,6 +277,7 @@ def results_to_json(results: Results) -> dict[str, Any]:
             {"subject": f.subject, "code": f.code, "severity": f.severity, "message": f.message}
             for f in results.findings
         ],
+        "timing_checks": [_timing(t) for t in results.timing],
         "convention": _convention(results.convention),
         "boundaries": [_boundary(b) for b in all_boundaries(results)],
         "versions": software_versions(results),
