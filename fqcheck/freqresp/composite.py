@@ -187,6 +187,36 @@ def combine(
     return G, n_c, weights, valid, H
 
 
+def record_windows(
+    n_samples: int,
+    sample_rate_hz: float,
+    omega: np.ndarray,
+    windows_s: Sequence[float] | None,
+    segments: Sequence[tuple[int, int]] | None,
+) -> tuple[list[tuple[int, int]], list[float]]:
+    """(segments, sorted windows in s) of a record of ``n_samples`` for a composite on ``omega``.
+
+    ``windows_s`` defaults to :func:`default_windows` of min(2 x longest segment, total
+    length) and the grid's band; windows longer than the longest segment are dropped.
+    """
+    segs = [(0, n_samples)] if segments is None else [(int(a), int(b)) for a, b in segments]
+    longest_s = max(b - a for a, b in segs) / sample_rate_hz
+    total_s = sum(b - a for a, b in segs) / sample_rate_hz
+    if windows_s is None:
+        record = min(2.0 * longest_s, total_s)
+        windows_s = default_windows(record, max(omega[0], 1e-3), omega[-1])
+    wins = sorted(
+        float(w) for w in windows_s if w * sample_rate_hz <= longest_s * sample_rate_hz + 0.5
+    )
+    if not wins:
+        raise DataError(
+            f"every window in {list(windows_s)} s is longer than the longest segment "
+            f"({longest_s:.1f} s)",
+            key="windows_s",
+        )
+    return segs, wins
+
+
 def composite(
     u: np.ndarray,
     y: np.ndarray,
@@ -212,22 +242,8 @@ def composite(
     dropped (a window never straddles a join). See the module docstring for the rule.
     """
     omega = np.asarray(omega, dtype=float)
-    n = len(np.asarray(u).ravel())
-    segs = [(0, n)] if segments is None else [(int(a), int(b)) for a, b in segments]
-    longest_s = max(b - a for a, b in segs) / sample_rate_hz
-    total_s = sum(b - a for a, b in segs) / sample_rate_hz
-    if windows_s is None:
-        record = min(2.0 * longest_s, total_s)
-        windows_s = default_windows(record, max(omega[0], 1e-3), omega[-1])
-    wins = sorted(
-        float(w) for w in windows_s if w * sample_rate_hz <= longest_s * sample_rate_hz + 0.5
-    )
-    if not wins:
-        raise DataError(
-            f"every window in {list(windows_s)} s is longer than the longest segment "
-            f"({longest_s:.1f} s)",
-            key="windows_s",
-        )
+    segs, wins = record_windows(len(np.asarray(u).ravel()), sample_rate_hz, omega, windows_s,
+                                segments)
     per = [
         spectra(
             [u, y],

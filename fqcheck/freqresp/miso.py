@@ -15,15 +15,26 @@ Random error of each conditioned response: the single-input formula with the par
 coherence and n_d reduced by the one conditioning input,
 eps_i = sqrt(1 - gamma^2_iy.j) / (|gamma_iy.j| sqrt(2 (n_d - 1))) (Bendat & Piersol, Ch. 9,
 random errors of conditioned estimates).
+
+Several windows (CIFER's MISOSA per window, then COMPOSITE; Tischler & Remple, *Aircraft
+and Rotorcraft System Identification*, 2nd ed., Ch. 8-9): for each window T_i the
+conditioned 2x2 spectra [[G_ii.j, G_iy.j], [G_yi.j, G_yy.j]] with n_d,i - 1 averages are
+combined by :func:`fqcheck.freqresp.composite.combine`, the same rule and weights as the
+single-input composite (bias-aware 1 / (var + b^2) by default, with the partial coherence
+in place of the ordinary one), so H^c = G_iy.j^c / G_ii.j^c, the partial coherence
+|G_iy.j^c|^2 / (G_ii.j^c G_yy.j^c), n_c = sum w_k (n_d,k - 1) and eps_c from them as above.
+The multiple coherence and the input correlation come from the full 3x3 spectra averaged
+with the weights of ``first``. One window gives exactly the single-window estimate.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
+from fqcheck.freqresp.composite import combine, record_windows
 from fqcheck.freqresp.estimate import random_error
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.freqresp.spectra import spectra
@@ -44,16 +55,28 @@ class ConditionedResponses:
     input_correlation: np.ndarray
 
 
-def _conditioned_pair(G: np.ndarray, a: int, b: int, y: int) -> tuple[np.ndarray, np.ndarray]:
-    """H of y to input b conditioned on input a, and its partial coherence."""
-    gaa = G[a, a].real
-    gbb_a = G[b, b].real - np.abs(G[a, b]) ** 2 / gaa
-    gby_a = G[b, y] - G[b, a] * G[a, y] / gaa
-    gyy_a = G[y, y].real - np.abs(G[a, y]) ** 2 / gaa
+def _ratio(num: np.ndarray, den: np.ndarray) -> np.ndarray:
+    """num / den, 0 where den is 0 (nothing to remove when the conditioning input is 0)."""
     with np.errstate(divide="ignore", invalid="ignore"):
-        H = gby_a / gbb_a
-        g2 = np.abs(gby_a) ** 2 / (gbb_a * gyy_a)
-    return H, np.nan_to_num(np.clip(g2, 0.0, 1.0), nan=0.0)
+        return np.asarray(np.where(den > 0, num / np.where(den > 0, den, 1.0), 0.0))
+
+
+def conditioned_spectra(G: np.ndarray, a: int, b: int, y: int) -> np.ndarray:
+    """2x2 spectra of input ``b`` and output ``y`` conditioned on input ``a`` (module formulas).
+
+    ``G`` is an (m, m, n_omega) spectral matrix; returns [[G_bb.a, G_by.a], [G_yb.a, G_yy.a]].
+    """
+    gaa = G[a, a].real
+    gbb = G[b, b].real - _ratio(np.abs(G[a, b]) ** 2, gaa).real
+    gby = G[b, y] - _ratio(G[b, a] * G[a, y], gaa)
+    gyy = G[y, y].real - _ratio(np.abs(G[a, y]) ** 2, gaa).real
+    return np.array([[gbb + 0j, gby], [np.conj(gby), gyy + 0j]])
+
+
+def _coherence(C: np.ndarray) -> np.ndarray:
+    with np.errstate(divide="ignore", invalid="ignore"):
+        g2 = np.abs(C[0, 1]) ** 2 / (C[0, 0].real * C[1, 1].real)
+    return np.asarray(np.nan_to_num(np.clip(g2, 0.0, 1.0), nan=0.0))
 
 
 def conditioned(
@@ -62,65 +85,95 @@ def conditioned(
     y: np.ndarray,
     sample_rate_hz: float,
     omega: np.ndarray,
-    window_s: float,
+    windows_s: float | Sequence[float] | None = None,
     overlap: float = 0.8,
     *,
     taper: str = "hann",
     detrend: str = "constant",
     segments: Sequence[tuple[int, int]] | None = None,
+    min_periods: float = 1.0,
+    weighting: str = "bias",
     band_average: bool = True,
     names: tuple[str, str, str] = ("u1", "u2", "y"),
 ) -> ConditionedResponses:
-    """Conditioned responses y/u1 and y/u2 of a two-input record, one window ``window_s`` (s)."""
-    sp = spectra(
-        [u1, u2, y],
-        sample_rate_hz,
-        omega,
-        window_s,
-        overlap,
-        taper=taper,
-        detrend=detrend,
-        segments=segments,
-        band_average=band_average,
+    """Conditioned responses y/u1 and y/u2 of a two-input record, composite over ``windows_s`` (s).
+
+    ``windows_s``: one length (a single-window estimate), several (the composite of the
+    module docstring) or None (:func:`fqcheck.freqresp.composite.default_windows`, as for
+    :func:`fqcheck.freqresp.composite.composite`; windows longer than the longest segment
+    are dropped). ``min_periods`` and ``weighting`` as for the composite.
+    """
+    omega = np.asarray(omega, dtype=float)
+    if windows_s is not None and np.ndim(windows_s) == 0:
+        windows_s = [float(windows_s)]  # type: ignore[arg-type]
+    segs, wins = record_windows(
+        len(np.asarray(u1).ravel()), sample_rate_hz, omega,
+        windows_s,  # type: ignore[arg-type]
+        segments,
     )
-    G = sp.G
-    H1, g1 = _conditioned_pair(G, 1, 0, 2)
-    H2, g2 = _conditioned_pair(G, 0, 1, 2)
+    per = [
+        spectra(
+            [u1, u2, y],
+            sample_rate_hz,
+            omega,
+            w,
+            overlap,
+            taper=taper,
+            detrend=detrend,
+            segments=segs,
+            band_average=band_average,
+        )
+        for w in wins
+    ]
+    pairs = {}
+    for key, a, b in (("first", 1, 0), ("second", 0, 1)):
+        cond = [
+            replace(sp, G=conditioned_spectra(sp.G, a, b, 2), n_d=np.maximum(sp.n_d - 1.0, 1.0))
+            for sp in per
+        ]
+        pairs[key] = combine(cond, 0, 1, min_periods, weighting)
+    weights = pairs["first"][2]
+    G = np.asarray(sum(weights[i][None, None, :] * sp.G for i, sp in enumerate(per)))
     g11, g22, gyy = G[0, 0].real, G[1, 1].real, G[2, 2].real
-    gbb = g22 - np.abs(G[0, 1]) ** 2 / g11
-    gby = G[1, 2] - G[1, 0] * G[0, 2] / g11
-    gyy_1 = gyy - np.abs(G[0, 2]) ** 2 / g11
-    gyy_12 = gyy_1 - np.abs(gby) ** 2 / gbb
-    multiple = np.clip(1.0 - gyy_12 / gyy, 0.0, 1.0)
-    corr = np.clip(np.abs(G[0, 1]) ** 2 / (g11 * g22), 0.0, 1.0)
-    n_eff = np.maximum(sp.n_d - 1.0, 1.0)
+    C = conditioned_spectra(G, 0, 1, 2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        gyy_12 = C[1, 1].real - np.abs(C[0, 1]) ** 2 / C[0, 0].real
+        multiple = np.nan_to_num(np.clip(1.0 - gyy_12 / gyy, 0.0, 1.0), nan=0.0)
+        corr = np.nan_to_num(np.clip(np.abs(G[0, 1]) ** 2 / (g11 * g22), 0.0, 1.0), nan=0.0)
+    t_longest = max(wins)
     method = {
-        "estimator": "conditioned (two inputs)",
-        "windows_s": [sp.window_s],
+        "estimator": "conditioned composite (two inputs)" if len(per) > 1
+        else "conditioned (two inputs)",
+        "windows_s": [sp.window_s for sp in per],
         "overlap": overlap,
         "taper": taper,
         "detrend": detrend,
         "band_average": band_average,
-        "n_windows": [sp.n_windows],
-        "n_d": sp.n_d.tolist(),
+        "min_periods": min_periods,
+        "weighting": weighting,
+        "n_windows": [sp.n_windows for sp in per],
+        "omega_supported_min": 2.0 * np.pi * min_periods / t_longest,
     }
     u1n, u2n, yn = names
 
-    def fr(H: np.ndarray, g: np.ndarray, inp: str, other: str) -> FrequencyResponse:
+    def fr(key: str, inp: str, other: str) -> FrequencyResponse:
+        Gc, n_c, w, _valid, H = pairs[key]
+        g2 = _coherence(Gc)
         return FrequencyResponse(
             name=f"{yn}/{inp} | {other}",
             input=inp,
             output=yn,
-            omega=sp.omega,
+            omega=omega,
             H=H,
-            coherence=g,
-            random_error=random_error(g, n_eff),
-            method={**method, "conditioned_on": other},
+            coherence=g2,
+            random_error=random_error(g2, n_c),
+            method={**method, "n_d": n_c.tolist(), "weights": w.tolist(),
+                    "conditioned_on": other},
         )
 
     return ConditionedResponses(
-        first=fr(H1, g1, u1n, u2n),
-        second=fr(H2, g2, u2n, u1n),
+        first=fr("first", u1n, u2n),
+        second=fr("second", u2n, u1n),
         multiple_coherence=multiple,
         input_correlation=corr,
     )
