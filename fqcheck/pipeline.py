@@ -299,7 +299,7 @@ def _identify_responses(c: _Campaign) -> None:
                 fr = freqresp.identify(h, r.input, r.output, omega=_grid(c, rid, band),
                                        windows_s=r.windows, overlap=r.overlap, name=rid)
             else:
-                fr = _conditioned(c, rid, h, _grid(c, rid, band), band)
+                fr = _conditioned(c, rid, h, _grid(c, rid, band))
             c.responses[rid] = _filter_removed(c, rid, h, fr)
         except FqcheckError as err:
             if err.file is not None and err.line is not None:
@@ -308,20 +308,14 @@ def _identify_responses(c: _Campaign) -> None:
                              type(err)) from err
 
 
-def _conditioned(c: _Campaign, rid: str, h: TimeHistory, omega: np.ndarray,
-                 band: tuple[float, float]) -> freqresp.FrequencyResponse:
+def _conditioned(c: _Campaign, rid: str, h: TimeHistory,
+                 omega: np.ndarray) -> freqresp.FrequencyResponse:
     """Output/input conditioned on the second input ``conditioned_on`` (partial coherence
-    as its coherence), one window: the given one or the middle default window."""
+    as its coherence), composite over ``windows`` (default: the composite's windows)."""
     r = c.spec.responses[rid]
     assert r.input is not None and r.output is not None and r.conditioned_on is not None
-    if r.windows is not None:
-        window_s = r.windows[0]
-    else:
-        longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
-        defaults = freqresp.default_windows(min(h.duration_s, 2 * longest), *band)
-        window_s = defaults[len(defaults) // 2]
     cr = freqresp.conditioned(
-        h[r.input], h[r.conditioned_on], h[r.output], h.sample_rate_hz, omega, window_s,
+        h[r.input], h[r.conditioned_on], h[r.output], h.sample_rate_hz, omega, r.windows,
         r.overlap, segments=h.segments, names=(r.input, r.conditioned_on, r.output))
     fr = cr.first
     return freqresp.FrequencyResponse(

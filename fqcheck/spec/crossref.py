@@ -156,9 +156,6 @@ def check(
             if r.conditioned_on in (r.input, r.output):
                 raise where(k, f"conditioned_on {r.conditioned_on!r} must be a second input, "
                             "not the response's input or output", None)
-            if r.windows is not None and len(r.windows) != 1:
-                raise where(f"{key}.windows", f"a conditioned response uses one window, got "
-                            f"{len(r.windows)}", "give one window length, e.g. 'windows: [20]'")
 
     for pid, ph in doc.phugoid.items():
         key = f"phugoid.{pid}"

@@ -1124,22 +1124,6 @@
       r: {dataset: flt, input: F, output: d, conditioned_on: d}
   expect: {key: responses.r.conditioned_on, line: 10, message: "must be a second input"}
 
-- id: spec_conditioned_two_windows
-  files: {data/good.csv: {csv: {}}}
-  spec: |
-    fqcheck: 1
-    title: Conditioning takes one window
-    datasets:
-      flt:
-        file: ../data/good.csv
-        channels:
-          F: {column: force}
-          d: {column: pos}
-          F2: {column: force, scale: 2}
-    responses:
-      r: {dataset: flt, input: F, output: d, conditioned_on: F2, windows: [10, 20]}
-  expect: {key: responses.r.windows, line: 11, message: "uses one window, got 2"}
-
 - id: spec_conditioned_on_model_dataset
   spec: |
     fqcheck: 1
