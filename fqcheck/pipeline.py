@@ -422,17 +422,24 @@ def _timing_check(c: _Campaign, index: int) -> TimingCheckResult:
                          type(err)) from err
     ds = spec.datasets[tc.dataset]
     delay = ds.channels[tc.output].delay if isinstance(ds, FileDataset) else None
+    in_delay = ds.channels[tc.input].delay if isinstance(ds, FileDataset) else None
     excess = abs(offset.offset_s) - tc.tolerance_s
     return TimingCheckResult(
         id=tc.id, dataset=tc.dataset, input=tc.input, output=tc.output,
         relation=_relation_text(tc), tolerance_s=tc.tolerance_s, offset=offset,
         exceeds=bool(excess > 2.0 * offset.stderr_s),
         output_delay_s=delay,
-        suggested_delay_s=None if delay is None else delay + offset.offset_s)
+        suggested_delay_s=None if delay is None else delay + offset.offset_s,
+        input_delay_s=in_delay,
+        suggested_input_delay_s=None if in_delay is None else in_delay - offset.offset_s)
 
 
 def _seconds(x: float, decimals: int) -> str:
     return f"{x:.{decimals}f}"
+
+
+def _now(delay_s: float | None) -> str:
+    return f" (now {delay_s:g})" if delay_s else ""
 
 
 def _timing_finding(tc: TimingCheck, r: TimingCheckResult) -> Finding:
@@ -451,10 +458,11 @@ def _timing_finding(tc: TimingCheck, r: TimingCheckResult) -> Finding:
         return Finding(tc.id, "time_offset", "info", text)
     text += (f", beyond the tolerance {tc.tolerance_s:g} s by more than 2 sigma"
              if tc.tolerance_s else ", more than 2 sigma from zero")
-    if r.suggested_delay_s is not None:
-        now = f" (now {r.output_delay_s:g})" if r.output_delay_s else ""
+    if r.suggested_delay_s is not None and r.suggested_input_delay_s is not None:
         text += (f": declare `delay: {_seconds(r.suggested_delay_s, dec)}` on channel "
-                 f"{tc.output}{now}, or find the skew between {tc.input} and {tc.output}")
+                 f"{tc.output}{_now(r.output_delay_s)} or `delay: "
+                 f"{_seconds(r.suggested_input_delay_s, dec)}` on channel "
+                 f"{tc.input}{_now(r.input_delay_s)}, whichever channel is mistimed")
     else:
         text += f": find the skew between {tc.input} and {tc.output}"
     return Finding(tc.id, "time_offset", "warning", text)

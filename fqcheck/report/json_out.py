@@ -212,6 +212,9 @@ def _timing(t: TimingCheckResult) -> dict[str, Any]:
         "output_delay_s": None if t.output_delay_s is None else round_sig(t.output_delay_s),
         "suggested_delay_s": (None if t.suggested_delay_s is None
                               else round_sig(t.suggested_delay_s)),
+        "input_delay_s": None if t.input_delay_s is None else round_sig(t.input_delay_s),
+        "suggested_input_delay_s": (None if t.suggested_input_delay_s is None
+                                    else round_sig(t.suggested_input_delay_s)),
         "phase0_deg": round_sig(o.phase0_deg),
         "gain_ratio": round_sig(o.gain_ratio),
         "n_points": o.n_points,

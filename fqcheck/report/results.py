@@ -38,7 +38,8 @@ class TimingCheckResult:
 
     ``exceeds``: |offset| - tolerance_s > 2 sigma (a warning finding);
     ``output_delay_s``: the ``delay`` declared on the output channel (None when the dataset
-    declares no channels, e.g. a simulation); ``suggested_delay_s`` = output_delay_s + offset.
+    declares no channels, e.g. a simulation); ``suggested_delay_s`` = output_delay_s + offset;
+    the alternative on the input channel: ``suggested_input_delay_s`` = input_delay_s - offset.
     """
 
     id: str
@@ -51,6 +52,8 @@ class TimingCheckResult:
     exceeds: bool
     output_delay_s: float | None = None
     suggested_delay_s: float | None = None
+    input_delay_s: float | None = None
+    suggested_input_delay_s: float | None = None
 
 
 @dataclass(frozen=True)

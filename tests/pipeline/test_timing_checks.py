@@ -112,7 +112,11 @@ def test_a_delayed_copy(skewed: tuple[dict, dict]) -> None:
     assert f["severity"] == "warning"
     assert f["message"].startswith(f"y lags u by {y['offset_s']:.4f} +- {y['stderr_s']:.4f} s")
     assert "over 0.5-10 rad/s" in f["message"]
-    assert f"declare `delay: {y['suggested_delay_s']:.4f}` on channel y" in f["message"]
+    assert (f"declare `delay: {y['suggested_delay_s']:.4f}` on channel y or "
+            f"`delay: {-y['offset_s']:.4f}` on channel u, whichever channel is mistimed"
+            in f["message"])
+    assert y["input_delay_s"] == 0.0
+    assert y["suggested_input_delay_s"] == pytest.approx(-y["offset_s"])
 
 
 def test_a_derivative_relation(skewed: tuple[dict, dict]) -> None:
@@ -153,4 +157,4 @@ def test_declaring_the_suggested_delay_removes_the_warning(tmp_path: Path,
     assert q["offset_s"] == pytest.approx(0.03, abs=0.004)
     assert q["suggested_delay_s"] == pytest.approx(0.02 + q["offset_s"])
     assert q["suggested_delay_s"] == pytest.approx(before["q_theta"]["offset_s"], abs=1e-3)
-    assert "on channel q (now 0.02)" in findings["q_theta"]["message"]
+    assert "on channel q (now 0.02) or" in findings["q_theta"]["message"]
