@@ -2,6 +2,9 @@
 # with a column-force transducer that clips. Example data: examples/717_quick_look
 # (generated; truth in its README.md and truth.yaml). The report's data-quality
 # section says what is wrong with the record and why the fit is not to be trusted.
+# theta is declared without its sensor delay (truth.yaml: q and theta are both logged
+# 0.02 s late; only q's delay is declared): the timing check of q against d(theta)/dt
+# finds the 0.02 s skew between them and names the delay to declare.
 fqcheck: 1
 title: Boeing 717 quick look, cruise test point
 aircraft: Boeing 717-200 (example data)
@@ -20,6 +23,7 @@ datasets:
       Fcc: {column: col_force, units: lb}
       dcc: {column: col_pos, units: in}
       q:   {column: q, units: deg/s, delay: 0.02}
+      theta: {column: theta, units: deg}
     segments: [[1.0, 62.9]]
     condition: {config: cruise, altitude_ft: 31000, V_tas_mps: 230.0}
 responses:
@@ -33,3 +37,6 @@ fits:
 checks:
   - {criterion: muad, fit: q_cruise}
   - {criterion: equivalent_time_delay, fit: q_cruise}
+timing_checks:
+  - {dataset: cruise, input: theta, output: q, relation: derivative, band: [0.5, 10],
+     tolerance_s: 0.005}

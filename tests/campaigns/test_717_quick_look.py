@@ -4,7 +4,8 @@ Truth (examples/717_quick_look/README.md, truth.yaml): one 58 s sweep, so by the
 seed's Eq. 1 the record identifies down to 10 pi / T ~ 0.5 rad/s, not the 0.1 rad/s
 the fit range asks for; the col_force transducer clips at +/- 16 lb; the Dryden
 gust (sigma_w 1.8 m/s) lowers the coherence. Each defect must be a finding in the
-report, and the fit must not be rated good.
+report, and the fit must not be rated good. q and theta are both logged 0.02 s late but
+the spec declares q's delay only: the timing check q vs d(theta)/dt finds the skew.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import pytest
 from fqcheck import pipeline
 from fqcheck.report import render_html
 from fqcheck.report.results import Results
+from tests.campaigns.campaign_helpers import truth
 
 ROOT = Path(__file__).resolve().parents[2]
 SPEC = ROOT / "specs" / "717_quick_look.yaml"
@@ -70,3 +72,23 @@ def test_low_coherence_band(results: Results, report_text: str) -> None:
 
 def test_the_fit_is_not_rated_good(results: Results) -> None:
     assert results.fits["q_cruise"].rating != "good"
+
+
+def test_undeclared_theta_delay_is_found(results: Results, report_text: str) -> None:
+    sensors = truth("717_quick_look")["records"]["cruise_short"]["sensors"]
+    declared = {"q": 0.02, "theta": 0.0}  # as in the spec
+    # q - d(theta)/dt: each channel's remaining lag after its declared delay
+    skew = (sensors["q"]["delay_s"] - declared["q"]) - (
+        sensors["theta"]["delay_s"] - declared["theta"])
+    assert skew == pytest.approx(-0.02)
+    (t,) = results.timing
+    o = t.offset
+    assert o.offset_s == pytest.approx(skew, abs=max(3 * o.stderr_s, 0.002))
+    assert 5e-4 < o.stderr_s < 0.008
+    assert t.exceeds
+    msg = _finding(results, "time_offset")
+    assert msg.startswith("q leads d(theta)/dt by 0.0")
+    assert f"`delay: {t.suggested_input_delay_s:.4f}` on channel theta" in msg
+    assert t.suggested_input_delay_s == pytest.approx(sensors["theta"]["delay_s"],
+                                                      abs=max(3 * o.stderr_s, 0.002))
+    assert msg in report_text
