@@ -170,7 +170,12 @@ def test_conditioned_on_a_correlated_input(tmp_path: Path) -> None:
     spec = {
         "datasets": {"flt": {"file": "../data/rec.csv", "channels": {
             "u1": {"column": "u1"}, "u2": {"column": "u2"}, "y": {"column": "y"}}}},
-        "responses": {"cond": {**base, "conditioned_on": "u2"}, "plain": base},
+        "responses": {"cond": {**base, "conditioned_on": "u2"}, "plain": base,
+                      # the composite conditioning: default windows, and two given ones
+                      "cond_default": {"dataset": "flt", "input": "u1", "output": "y",
+                                       "conditioned_on": "u2"},
+                      "plain_default": {"dataset": "flt", "input": "u1", "output": "y"},
+                      "cond_two": {**base, "windows": [10.0, 20.0], "conditioned_on": "u2"}},
     }
     path = write_campaign(tmp_path, {"time": t, "u1": u1, "u2": u2, "y": y}, spec)
     frs = run(path)
@@ -191,3 +196,17 @@ def test_conditioned_on_a_correlated_input(tmp_path: Path) -> None:
     # output noise, so the ordinary coherence is below 1
     assert cond.coherence[sel].min() > 0.99
     assert plain.coherence[psel].min() < 0.98
+    # composite conditioning: the composite's default windows, the same accuracy
+    comp, two = frs["cond_default"], frs["cond_two"]
+    assert comp.method["windows_s"] == frs["plain_default"].method["windows_s"]
+    assert len(comp.method["windows_s"]) >= 3  # type: ignore[arg-type]
+    assert two.method["windows_s"] == [10.0, 20.0]
+    for fr in (comp, two):
+        s = in_band(fr, 0.8)
+        assert s.sum() > 30
+        truth = 1.5 * np.exp(-1j * fr.omega[s] * 0.05)
+        print(f"\n{fr.name} {fr.method['windows_s']}: {gain_err_db(fr.H[s], truth).max():.3f} dB, "
+              f"{phase_err_deg(fr.H[s], truth).max():.3f} deg")
+        assert gain_err_db(fr.H[s], truth).max() < 0.5
+        assert phase_err_deg(fr.H[s], truth).max() < 3.0
+        assert fr.coherence[s].min() > 0.99
