@@ -199,7 +199,7 @@ def test_conditioned_on_a_correlated_input(tmp_path: Path) -> None:
     # composite conditioning: the composite's default windows, the same accuracy
     comp, two = frs["cond_default"], frs["cond_two"]
     assert comp.method["windows_s"] == frs["plain_default"].method["windows_s"]
-    assert len(comp.method["windows_s"]) >= 3  # type: ignore[arg-type]
+    assert len(comp.method["windows_s"]) >= 3
     assert two.method["windows_s"] == [10.0, 20.0]
     for fr in (comp, two):
         s = in_band(fr, 0.8)
