@@ -6,7 +6,9 @@ phase), so a delayed copy and a derivative are exact at any time stamp:
 * y = u(t - 0.07) + noise, relation ``same``: offset 0.07 s;
 * q = d(theta)/dt at t - 0.05 + noise, relation ``derivative``, and the same with a
   reference transfer function s e^{-0.05 s}: offsets 0.05 s and 0;
+* theta against the integral of that q (relation ``integral``): offset -0.05 s;
 * y0 = u + noise: offset 0 (no warning);
+* a ``simulate`` dataset, u through 1 e^{-0.04 s}: offset 0.04 s, no channel to declare on;
 * declaring the suggested ``delay`` on the output takes the warning away.
 """
 
@@ -66,7 +68,11 @@ def campaign(tmp_path: Path, timing_checks: list[dict], delays: dict[str, float]
                delimiter=",", header=",".join(names), comments="", fmt="%.12g")
     channels = {n: {"column": n, "delay": (delays or {}).get(n, 0.0)} for n in names[1:]}
     spec = {"fqcheck": 1, "title": "timing checks",
-            "datasets": {"rec": {"file": "../data/rec.csv", "channels": channels}},
+            "datasets": {
+                "rec": {"file": "../data/rec.csv", "channels": channels},
+                "sim": {"simulate": {"model": {"num": [1.0], "den": [1.0], "delay": 0.04},
+                                     "input": {"dataset": "rec", "channel": "u"},
+                                     "output": "ysim"}}},
             "timing_checks": timing_checks}
     path = tmp_path / "specs" / "campaign.yaml"
     path.write_text(yaml.safe_dump(spec, sort_keys=False))
@@ -88,6 +94,9 @@ CHECKS = [
     {"id": "q_theta_tf", "dataset": "rec", "input": "theta", "output": "q",
      "relation": {"num": [1.0, 0.0], "den": [1.0], "delay": 0.05}, "band": BAND},
     {"id": "y0_u", "dataset": "rec", "input": "u", "output": "y0", "band": BAND},
+    {"id": "theta_q", "dataset": "rec", "input": "q", "output": "theta", "relation": "integral",
+     "band": BAND},
+    {"id": "sim", "dataset": "sim", "input": "u", "output": "ysim", "band": BAND},
 ]
 
 
@@ -132,6 +141,22 @@ def test_a_derivative_relation(skewed: tuple[dict, dict]) -> None:
     assert tf["offset_s"] == pytest.approx(q["offset_s"] - 0.05, abs=1e-9)
     assert abs(tf["offset_s"]) < 2 * tf["stderr_s"]
     assert findings["q_theta_tf"]["severity"] == "info"
+
+
+def test_an_integral_relation(skewed: tuple[dict, dict]) -> None:
+    timing, findings = skewed
+    th = timing["theta_q"]
+    assert th["offset_s"] == pytest.approx(-0.05, abs=0.004)
+    assert abs(th["offset_s"] + 0.05) < 3 * th["stderr_s"] + 1e-3
+    assert findings["theta_q"]["message"].startswith("theta leads the integral of q by 0.0")
+
+
+def test_a_simulated_dataset(skewed: tuple[dict, dict]) -> None:
+    timing, findings = skewed
+    sim = timing["sim"]
+    assert sim["offset_s"] == pytest.approx(0.04, abs=0.002)  # noise-free: the window bias
+    assert sim["output_delay_s"] is None and sim["suggested_delay_s"] is None
+    assert findings["sim"]["message"].endswith(": find the skew between u and ysim")
 
 
 def test_no_offset_gives_no_warning(skewed: tuple[dict, dict]) -> None:
