@@ -164,7 +164,7 @@ def test_noisy_composite_against_its_single_windows_delay(delay_mc: dict) -> Non
     # window used before), 0.318. A pure delay has nothing to resolve, so the shortest
     # window is best everywhere; inverse-variance weights of strongly correlated windows
     # give it about half the weight, so the composite does NOT reach the best here
-    # (the single-input composite behaves the same on this record).
+    # (the single-input composite of G1 u1 + noise: 0.074 vs best 0.056, the same pattern).
     assert delay_mc["band"].sum() >= 45
     assert rms["composite"] < 0.5 * max(singles)
     assert rms["composite"] < rms[delay_mc["windows"][len(singles) // 2]]  # the old default
