@@ -1,6 +1,6 @@
 """Accuracy benchmark of the frequency-response stage against known systems.
 
-Run: ``python benchmarks/freqresp_accuracy.py`` (about 10 s).
+Run: ``python benchmarks/freqresp_accuracy.py [--seeds N]``.
 
 For three known systems (a short-period pitch-rate response, a 20 rad/s column
 with zeta 0.41, a pure delay), each at three noise-and-turbulence levels, two
@@ -21,6 +21,24 @@ and the ratio estimate / best single window, the best chosen per case and per me
 ratio (composite coherence alone picks the points, scipy windows across the join) is
 printed too. The sweep generator is written here (no dependency on
 ``examples/``); every random draw comes from a fixed seed.
+
+Also printed (added for issue 3; the table above and its protocol are unchanged):
+
+* the composite ratio on the subset omega >= 2 pi / 10 s, where every welch window
+  holds one period or more (below it scipy's 10 s estimate is an interpolation
+  between its DC and first bins: harmless for a response flat at low frequency --
+  the column, the delay -- and wrong for one that is not; the composite refuses
+  windows there, ``min_periods``);
+* ORACLES that use the analytic truth (``freqresp_oracles.py``): the per-frequency best
+  window chosen with the truth, convex / affine combinations of the windows fitted to
+  the truth (smooth in log omega), and per-frequency convex / affine weights fitted on
+  other realisations of the same case (``--seeds N``, default 6). If an oracle cannot
+  reach 0.7 on a case, no combination of those windowed H1 estimates can;
+* a MONTE CARLO check on the same other realisations: composite / best welch window
+  with the errors pooled over the seeds, and the range of the per-seed ratios (one
+  realisation of ~20-30 correlated points is a noisy basis for a ratio).
+
+Run time about 25 s with the default 6 seeds (``--seeds 1``: about 8 s).
 """
 
 from __future__ import annotations
@@ -34,8 +52,10 @@ from scipy import signal
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+import freqresp_oracles as orc
+
 from fqcheck.data.models import TransferFunctionModel
-from fqcheck.freqresp import composite, log_grid, lpm
+from fqcheck.freqresp import composite, estimate, log_grid, lpm
 
 FS = 50.0
 SWEEP_S = 100.0
@@ -144,7 +164,32 @@ def rms_errors(H: np.ndarray, H_true: np.ndarray, mask: np.ndarray) -> tuple[flo
     return float(np.sqrt(np.mean(gain**2))), float(np.sqrt(np.mean(phase**2)))
 
 
+def case(model: TransferFunctionModel, band: tuple[float, float], level: str, seed: int) -> dict:
+    """Every estimate of one simulated record and the protocol's mask."""
+    u, y, segs = record(model, band, level, seed)
+    omega = log_grid(band[0], band[1], 30)
+    est = {
+        "composite": composite(u, y, FS, omega, None, 0.8, segments=segs),
+        "lpm": lpm(u, y, FS, omega, segments=segs),
+    }
+    singles = [welch_h1(u, y, w, omega, segs) for w in WELCH_WINDOWS_S]
+    mask = np.logical_and.reduce(
+        [fr.coherence >= 0.6 for fr in est.values()] + [g2 >= 0.6 for _, g2 in singles]
+    )
+    wins = est["composite"].method["windows_s"]
+    own = [estimate(u, y, FS, omega, w, 0.8, segments=segs).H for w in wins]  # type: ignore[union-attr]
+    return {
+        "omega": omega,
+        "H_true": model.evaluate(omega),
+        "est": est,
+        "singles": singles,
+        "own": own,
+        "mask": mask,
+    }
+
+
 def main() -> int:
+    n_seeds = int(sys.argv[sys.argv.index("--seeds") + 1]) if "--seeds" in sys.argv else 6
     t0 = time.time()
     names = ("composite", "lpm")
     header = (
@@ -163,26 +208,28 @@ def main() -> int:
     print("-" * len(header))
     worst = dict.fromkeys(names, 0.0)
     worst_old = 0.0
+    held_ratios: list[tuple[int, float, float]] = []
     seed = 1
+    cases = []
     for sys_name, (model, band) in SYSTEMS.items():
         for level in LEVELS:
-            u, y, segs = record(model, band, level, seed)
-            seed += 1
-            omega = log_grid(band[0], band[1], 30)
-            H_true = model.evaluate(omega)
-            est = {
-                "composite": composite(u, y, FS, omega, None, 0.8, segments=segs),
-                "lpm": lpm(u, y, FS, omega, segments=segs),
-            }
-            singles = [welch_h1(u, y, w, omega, segs) for w in WELCH_WINDOWS_S]
-            mask = np.logical_and.reduce(
-                [fr.coherence >= 0.6 for fr in est.values()] + [g2 >= 0.6 for _, g2 in singles]
+            c = case(model, band, level, seed)
+            c["name"], c["level"], c["model"], c["band"], c["seed"] = (
+                sys_name,
+                level,
+                model,
+                band,
+                seed,
             )
+            cases.append(c)
+            seed += 1
+            est, singles, mask, H_true = c["est"], c["singles"], c["mask"], c["H_true"]
             errs = {n: rms_errors(fr.H, H_true, mask) for n, fr in est.items()}
             s_err = [rms_errors(H, H_true, mask) for H, _ in singles]
             best_g = min(e[0] for e in s_err)
             best_p = min(e[1] for e in s_err)
             ratios = {n: (e[0] / best_g, e[1] / best_p) for n, e in errs.items()}
+            c["best"] = (best_g, best_p)
             for n in names:
                 worst[n] = max(worst[n], *ratios[n])
             # the former protocol: composite coherence alone chooses the points
@@ -193,6 +240,17 @@ def main() -> int:
                 worst_old,
                 c_old[0] / min(e[0] for e in s_old),
                 c_old[1] / min(e[1] for e in s_old),
+            )
+            # a variant: only where every welch window holds one period or more
+            held = mask & (c["omega"] >= 2.0 * np.pi / min(WELCH_WINDOWS_S))
+            c_held = rms_errors(est["composite"].H, H_true, held)
+            s_held = [rms_errors(H, H_true, held) for H, _ in singles]
+            held_ratios.append(
+                (
+                    int(held.sum()),
+                    c_held[0] / min(e[0] for e in s_held),
+                    c_held[1] / min(e[1] for e in s_held),
+                )
             )
             print(
                 f"{sys_name:17s} {level:7s} {int(mask.sum()):4d} | "
@@ -205,8 +263,160 @@ def main() -> int:
     for n in names:
         print(f"worst ratio {n} / best single window: {worst[n]:.2f} (goal <= 0.70)")
     print(f"(composite, former protocol -- its own coherence picks the points: {worst_old:.2f})")
+    print(
+        "(composite ratio where every welch window holds >= 1 period, omega >= 2 pi / 10 s;"
+        " points, gain / phase per case: "
+        + ", ".join(f"{k} {g:.2f}/{p:.2f}" for k, g, p in held_ratios)
+        + ")"
+    )
     print(f"windows: default_windows of the record; elapsed {time.time() - t0:.1f} s")
+    oracles(cases, n_seeds)
+    print(f"elapsed {time.time() - t0:.1f} s")
     return 0
+
+
+def _sets(c: dict) -> dict[str, list[np.ndarray]]:
+    m = c["mask"]
+    own = [H[m] for H in c["own"]]
+    welch = [H[m] for H, _ in c["singles"]]
+    return {"F": own, "W": welch, "FW": own + welch}
+
+
+ORACLE_COLUMNS = (
+    ("composite", "fqcheck's composite (the table above)"),
+    ("best F", "best single fqcheck window of the composite's set (F), chosen per metric"),
+    ("select F", "per-frequency best of F (in sample)"),
+    ("select W", "per-frequency best of the welch windows W (in sample)"),
+    ("select FW", "per-frequency best of F and W (in sample)"),
+    ("convex4 FW", "convex weights, 4 hat functions of log omega, F and W (in sample)"),
+    ("affine4 F", "affine weights (any sign, sum 1), 4 hats, F (in sample; overfits)"),
+    ("trained cvx", "per-frequency convex weights of F and W fitted on other seeds"),
+    ("trained aff", "per-frequency affine weights of F and W fitted on other seeds"),
+)
+
+
+def oracles(cases: list[dict], n_seeds: int) -> None:
+    """Oracle table (ratios to the best welch window per case and metric) and the
+    Monte Carlo check of how much one realisation's ratio can be trusted."""
+    print()
+    print("ORACLES (they use the analytic truth; bounds on what a composite of windowed H1")
+    print("estimates could reach, not methods). Ratio to the best welch window, gain / phase,")
+    print("on the same points as the table above. F = fqcheck single windows of the")
+    print("composite's set (estimate(), band-averaged), W = welch 10/20/40 s.")
+    for key, text in ORACLE_COLUMNS:
+        print(f"  {key:12s} {text}")
+    print(f"  trained: fitted on {n_seeds} other seeds of the same system and level")
+    header = f"{'system':17s} {'level':7s} | " + " | ".join(f"{k:>13s}" for k, _ in ORACLE_COLUMNS)
+    print(header)
+    print("-" * len(header))
+    worst = dict.fromkeys([k for k, _ in ORACLE_COLUMNS], 0.0)
+    mc_rows = []
+    for c in cases:
+        m = c["mask"]
+        H = c["H_true"][m]
+        om = c["omega"][m]
+        sets = _sets(c)
+        bg, bp = c["best"]
+        res: dict[str, tuple[float, float]] = {}
+        res["composite"] = orc.rms_db_deg(orc.log_error(c["est"]["composite"].H[m], H))
+        own_errs = [orc.rms_db_deg(orc.log_error(E, H)) for E in sets["F"]]
+        res["best F"] = (min(e[0] for e in own_errs), min(e[1] for e in own_errs))
+        for s in ("F", "W", "FW"):
+            res[f"select {s}"] = orc.select_rms(sets[s], H)
+        wts = tuple(orc.smooth_weights(sets["FW"], H, om, 4, True, m_) for m_ in ("gain", "phase"))
+        res["convex4 FW"] = orc.weighted_rms(sets["FW"], H, wts)  # type: ignore[arg-type]
+        wts = tuple(orc.smooth_weights(sets["F"], H, om, 4, False, m_) for m_ in ("gain", "phase"))
+        res["affine4 F"] = orc.weighted_rms(sets["F"], H, wts)  # type: ignore[arg-type]
+        # other realisations of the same case
+        train = []
+        for s in range(n_seeds):
+            t = case(c["model"], c["band"], c["level"], 1000 * c["seed"] + s)
+            full = t["own"] + [Hs for Hs, _ in t["singles"]]
+            train.append((full, t["H_true"], t["mask"]))
+            mc_rows.append((c["name"], c["level"], t))
+        n = len(c["omega"])
+        full = [*c["own"], *(Hs for Hs, _ in c["singles"])]
+        for label, convex in (("trained cvx", True), ("trained aff", False)):
+            wts = tuple(orc.pointwise_weights(train, n, convex, m_) for m_ in ("gain", "phase"))
+            res[label] = orc.weighted_rms([E[m] for E in full], H, (wts[0][:, m], wts[1][:, m]))
+        ratios = {k: (v[0] / bg, v[1] / bp) for k, v in res.items()}
+        for k, r in ratios.items():
+            worst[k] = max(worst[k], *r)
+        print(
+            f"{c['name']:17s} {c['level']:7s} | "
+            + " | ".join(f"{ratios[k][0]:5.2f} / {ratios[k][1]:5.2f}" for k, _ in ORACLE_COLUMNS)
+        )
+    print(
+        f"{'worst ratio':25s} | "
+        + " | ".join(f"{worst[k]:13.2f}" for k, _ in ORACLE_COLUMNS)
+        + "   (goal <= 0.70)"
+    )
+    monte_carlo(cases, mc_rows, n_seeds)
+
+
+def _full(t: dict) -> list[np.ndarray]:
+    return [*t["own"], *(Hs for Hs, _ in t["singles"])]
+
+
+def monte_carlo(cases: list[dict], rows: list, n_seeds: int) -> None:
+    """Ratios to the best welch window over n_seeds other realisations of every case,
+    the errors pooled over the seeds (the best window is the one with the least pooled
+    error), for the composite and two oracles: the per-frequency best of F and W (in
+    sample) and per-frequency convex weights of F and W fitted on the other seeds
+    (leave one out). Also the range of the composite's per-seed ratios (how far one
+    realisation -- the table above -- can be from the expected ratio)."""
+    print()
+    print(
+        f"MONTE CARLO over {n_seeds} other seeds per case (same protocol per seed): ratio "
+        "to the best welch window, errors pooled over the seeds"
+    )
+    header = (
+        f"{'system':17s} {'level':7s} | {'composite':>13s} | {'select FW':>13s} | "
+        f"{'trained cvx':>13s} | {'comp. per-seed gain':>19s} | {'per-seed phase':>14s} | "
+        "pooled best window (g / p)"
+    )
+    print(header)
+    print("-" * len(header))
+    worst = np.zeros(3)
+    for c in cases:
+        mine = [t for name, level, t in rows if name == c["name"] and level == c["level"]]
+        sq = np.zeros((3, 2))  # composite, select FW, trained convex (leave one out)
+        sq_w = np.zeros((len(WELCH_WINDOWS_S), 2))
+        npts = 0
+        per_seed = []
+        for i, t in enumerate(mine):
+            m, H = t["mask"], t["H_true"][t["mask"]]
+            full = [E[m] for E in _full(t)]
+            others = [(_full(o), o["H_true"], o["mask"]) for j, o in enumerate(mine) if j != i]
+            n = len(t["omega"])
+            wts = tuple(orc.pointwise_weights(others, n, True, m_) for m_ in ("gain", "phase"))
+            e = np.array(
+                [
+                    orc.rms_db_deg(orc.log_error(t["est"]["composite"].H[m], H)),
+                    orc.select_rms(full, H),
+                    orc.weighted_rms(full, H, (wts[0][:, m], wts[1][:, m])),
+                ]
+            )
+            e_w = np.array([orc.rms_db_deg(orc.log_error(Hs[m], H)) for Hs, _ in t["singles"]])
+            k = int(m.sum())
+            sq += k * e**2
+            sq_w += k * e_w**2
+            npts += k
+            per_seed.append(e[0] / e_w.min(axis=0))
+        pooled_w = np.sqrt(sq_w / npts)
+        best = pooled_w.min(axis=0)
+        ratio = np.sqrt(sq / npts) / best[None, :]
+        worst = np.maximum(worst, ratio.max(axis=1))
+        ps = np.array(per_seed)
+        wins = [f"{WELCH_WINDOWS_S[i]:.0f} s" for i in pooled_w.argmin(axis=0)]
+        print(
+            f"{c['name']:17s} {c['level']:7s} | "
+            + " | ".join(f"{r[0]:5.2f} / {r[1]:5.2f}" for r in ratio)
+            + f" | {ps[:, 0].min():11.2f} - {ps[:, 0].max():5.2f} | "
+            f"{ps[:, 1].min():6.2f} - {ps[:, 1].max():5.2f} | "
+            f"{best[0]:.2f} ({wins[0]}) / {best[1]:.2f} ({wins[1]})"
+        )
+    print(f"{'worst ratio':25s} | " + " | ".join(f"{w:13.2f}" for w in worst) + "   (goal <= 0.70)")
 
 
 if __name__ == "__main__":
