@@ -134,13 +134,27 @@ class Counter:
         return Numbered(self.kind, self.n, f"{self.prefix}{self.n}", caption)
 
 
+#: URL of a figure whose SVG is still being drawn (the PDF renderer takes it from its image
+#: cache, ``pdf.DeferredSVG``; it never reaches a URL fetcher or the HTML file).
+FIGURE_SCHEME = "fqcheck-figure:"
+
+
 class Figures(Counter):
     """Numbered figures whose drawing is deferred: ``render`` draws them all at once
-    (in parallel, ``fqcheck.report.parallel``) and fills in their ``src``."""
+    (in parallel, ``fqcheck.report.parallel``) and fills in their ``src``.
 
-    def __init__(self) -> None:
+    ``deferred=True``: ``render`` only starts the drawing and gives every figure the URL
+    ``FIGURE_SCHEME + anchor``, numbered as if every figure will draw; ``finish`` waits,
+    and fills in the data URIs if they all drew (else the caller renders again, serially:
+    a dropped figure renumbers the rest).
+    """
+
+    def __init__(self, deferred: bool = False) -> None:
         super().__init__("Figure", "fig")
         self.jobs: list[tuple[Numbered, Callable[[], Any], bool]] = []
+        self.deferred = deferred
+        self.pending: parallel.PendingSVGs | None = None
+        self.items: list[Numbered] = []  # the deferred figures, in job order
 
     def add(self, caption: str, make: Callable[[], Any], optional: bool = False) -> Numbered:
         """A figure drawn by ``make()``; an ``optional`` one that fails to draw is dropped
@@ -151,6 +165,14 @@ class Figures(Counter):
 
     def render(self) -> list[tuple[Numbered, BaseException]]:
         """Draw every figure, drop the optional ones that failed, number the rest in order."""
+        if self.deferred:
+            self.pending = parallel.start_svgs([(item.anchor, make) for item, make, _ in self.jobs])
+            self.items = [item for item, _, _ in self.jobs]
+            for number, item in enumerate(self.items, 1):
+                item.number = number
+                item.src = FIGURE_SCHEME + item.anchor
+            self.jobs = []
+            return []
         outcomes = parallel.render_svgs([(item.anchor, make) for item, make, _ in self.jobs])
         failed: list[tuple[Numbered, BaseException]] = []
         number = 0
@@ -166,6 +188,30 @@ class Figures(Counter):
             item.src = plots.to_data_uri(out)
         self.jobs = []
         return failed
+
+    def svg(self, anchor: str) -> str | None:
+        """A deferred figure's SVG (waits for it); None if it failed to draw."""
+        assert self.pending is not None, "svg() is for deferred figures after render()"
+        for i, item in enumerate(self.items):
+            if item.anchor == anchor:
+                out = self.pending.get(i)
+                return None if isinstance(out, BaseException) else out
+        raise KeyError(anchor)
+
+    def finish(self) -> bool:
+        """Wait for every deferred figure; True (and data URIs filled in) if all drew."""
+        assert self.pending is not None, "finish() is for deferred figures after render()"
+        outcomes = self.pending.all()
+        if any(isinstance(out, BaseException) for out in outcomes):
+            return False
+        for item, out in zip(self.items, outcomes, strict=True):
+            assert isinstance(out, str)
+            item.src = plots.to_data_uri(out)
+        return True
+
+    def close(self) -> None:
+        if self.pending is not None:
+            self.pending.close()
 
 
 def _figure(counter: Figures, caption: str, make: Callable[[], Any]) -> Numbered:
@@ -465,10 +511,13 @@ def _criteria_chart_views(results: Results, figures: Figures) -> list[tuple[str,
     return out
 
 
-def view_model(results: Results, envelopes: plots.Envelopes | None = None) -> dict[str, Any]:
-    """Everything the template shows, numbered, as plain values."""
+def view_model(results: Results, envelopes: plots.Envelopes | None = None,
+               figures: Figures | None = None) -> dict[str, Any]:
+    """Everything the template shows, numbered, as plain values (``figures``: a
+    ``Figures(deferred=True)`` to draw them while the caller goes on)."""
     env_fn = envelopes if envelopes is not None else plots.default_envelopes()
-    figures, tables = Figures(), Counter("Table", "tab")
+    figures = figures if figures is not None else Figures()
+    tables = Counter("Table", "tab")
     rows = [_check_row(i, v, env_fn) for i, v in enumerate(results.checks, 1)]
     by_subject: dict[str, list[dict[str, Any]]] = {}
     for v, row in zip(results.checks, rows, strict=True):
@@ -571,10 +620,14 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None) -> di
     }
 
 
-def render_html(results: Results, envelopes: plots.Envelopes | None = None) -> str:
-    """The stand-alone report: one HTML file, CSS and SVG figures inline, no external link."""
+def render_template(model: Mapping[str, Any]) -> str:
+    """The report template filled with a view model."""
     try:
-        template = environment().get_template(TEMPLATE)
-        return template.render(**view_model(results, envelopes))
+        return environment().get_template(TEMPLATE).render(**model)
     except jinja2.TemplateError as exc:
         raise RenderingBugError(f"report template {TEMPLATE} failed: {exc}") from exc
+
+
+def render_html(results: Results, envelopes: plots.Envelopes | None = None) -> str:
+    """The stand-alone report: one HTML file, CSS and SVG figures inline, no external link."""
+    return render_template(view_model(results, envelopes))

@@ -7,6 +7,10 @@ without pickling; only the job index goes out and only the SVG string comes
 back. A figure's SVG depends on nothing but its job (fixed hash salt, ids from
 ``fig_id``), so the parallel render is byte-identical to the serial one.
 
+``render_svgs`` waits for every figure; ``start_svgs`` returns at once and hands out
+each figure when it is asked for (``PendingSVGs.get``), so the PDF layout can run in
+this process while the figures are drawn in the others.
+
 ``FQCHECK_JOBS`` sets the number of processes (1 = serial, in this process);
 default: the CPUs this process may use. Without ``fork`` (Windows, macOS
 spawn) the figures are drawn serially.
@@ -17,6 +21,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 from collections.abc import Callable, Sequence
+from multiprocessing.pool import AsyncResult, Pool
 from typing import Any
 
 from fqcheck.errors import ReportError
@@ -88,3 +93,60 @@ def render_svgs(jobs: Sequence[Job], processes: int | None = None) -> list[Outco
             return list(pool.map(_run_pickled, range(len(jobs)), chunksize=1))
     finally:
         _JOBS = ()
+
+
+class PendingSVGs:
+    """Figures being drawn: ``get(i)`` waits for job ``i`` (drawn here if serial)."""
+
+    def __init__(self, jobs: Sequence[Job], processes: int | None = None) -> None:
+        global _JOBS
+        self._jobs = list(jobs)
+        self._done: dict[int, Outcome] = {}
+        self._pool: Pool | None = None
+        self._async: list[AsyncResult[Outcome]] = []
+        n = processes_wanted(len(jobs)) if processes is None else max(1, min(processes, len(jobs)))
+        if n > 1 and "fork" in multiprocessing.get_all_start_methods():
+            _JOBS = self._jobs
+            try:
+                self._pool = multiprocessing.get_context("fork").Pool(n)
+            finally:
+                _JOBS = ()  # the children hold their own copy from the fork
+            # submitted in document order: the layout asks for them in that order
+            self._async = [self._pool.apply_async(_run_pickled, (i,))
+                           for i in range(len(self._jobs))]
+
+    def __len__(self) -> int:
+        return len(self._jobs)
+
+    def get(self, index: int) -> Outcome:
+        """The SVG of job ``index``, or the exception it raised."""
+        if index not in self._done:
+            if self._pool is None:
+                global _JOBS
+                _JOBS = self._jobs
+                try:
+                    self._done[index] = _run(index)
+                finally:
+                    _JOBS = ()
+            else:
+                self._done[index] = self._async[index].get()
+        return self._done[index]
+
+    def all(self) -> list[Outcome]:
+        """Every outcome in job order (waits for the rest); the processes are ended."""
+        out = [self.get(i) for i in range(len(self._jobs))]
+        self.close()
+        return out
+
+    def close(self) -> None:
+        """End the processes (unfinished jobs are abandoned)."""
+        if self._pool is not None:
+            self._pool.terminate()
+            self._pool.join()
+            self._pool = None
+            self._async = []
+
+
+def start_svgs(jobs: Sequence[Job], processes: int | None = None) -> PendingSVGs:
+    """Start drawing every job; the outcomes are collected with ``PendingSVGs.get``."""
+    return PendingSVGs(jobs, processes)

@@ -10,6 +10,12 @@ Reproducible: the PDF's dates come from the HTML's ``dcterms.created`` /
 else the data date, else 1980-01-01), the file identifier is derived from the
 HTML, and WeasyPrint 70 names font subsets by a hash of their content; the
 XMP packet (the one place WeasyPrint draws a random uuid) is not written.
+
+Figures drawn elsewhere: ``render_pdf(html, images=...)`` puts image objects into
+WeasyPrint's image cache by URL (its ``cache`` option), so a figure can still be
+being drawn while the page is laid out (``DeferredSVG``: the first use waits for its
+SVG and then acts as the image WeasyPrint makes of the same SVG as a ``data:`` URI;
+the bytes are those of the plain render, tested).
 fontTools stamps every font subset's ``head.modified`` with the current time
 unless SOURCE_DATE_EPOCH is set, so it is set to the document date while
 the PDF is written (and restored afterwards).
@@ -22,14 +28,18 @@ import hashlib
 import logging
 import os
 import re
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator, Mapping
 from datetime import UTC, datetime
 from typing import Any
+from xml.etree import ElementTree
 
 from weasyprint import HTML
+from weasyprint.images import SVGImage
+from weasyprint.text.fonts import FontConfiguration
 from weasyprint.urls import URLFetcher, URLFetcherResponse
 
 from fqcheck.errors import ReportError
+from fqcheck.report import svg
 
 TEMPLATE_SCHEME = "fqcheck-template:"
 
@@ -86,15 +96,82 @@ def _source_date_epoch(epoch: int) -> Iterator[None]:
             os.environ["SOURCE_DATE_EPOCH"] = previous
 
 
-def render_pdf(html: str) -> bytes:
-    """The PDF of a report HTML page, identical bytes for identical HTML."""
-    identifier = hashlib.sha256(html.encode("utf-8")).hexdigest()[:32].encode("ascii")
+class FigureUnavailableError(Exception):
+    """A deferred figure did not draw: the caller renders again without deferral."""
+
+
+class _SVGContext:
+    """What an SVG image's text asks of WeasyPrint's layout context: the fonts, the
+    hyphenation dictionaries; a report figure embeds no other image."""
+
+    def __init__(self, font_config: FontConfiguration) -> None:
+        self.font_config = font_config
+        self.dictionaries: dict[Any, Any] = {}
+
+    def get_image_from_uri(self, **_: Any) -> None:
+        return None
+
+
+class DeferredSVG:
+    """An SVG figure for WeasyPrint's image cache whose text arrives later.
+
+    ``svg_text()`` waits for the SVG (None: it failed to draw). The image is then the
+    one WeasyPrint builds for ``<img src="data:image/svg+xml;base64,...">``: the same
+    tree, base URL and fetcher, and the document's font configuration (the one thing
+    its SVG text takes from the layout context).
+    """
+
+    def __init__(self, svg_text: Callable[[], str | None], url_fetcher: URLFetcher,
+                 font_config: FontConfiguration) -> None:
+        self._svg_text = svg_text
+        self._url_fetcher = url_fetcher
+        self._context = _SVGContext(font_config)
+        self._image: SVGImage | None = None
+
+    def _loaded(self) -> SVGImage:
+        if self._image is None:
+            text = self._svg_text()
+            if text is None:
+                raise FigureUnavailableError
+            tree = ElementTree.fromstring(text.encode("utf-8"))
+            self._image = SVGImage(tree, svg.to_data_uri(text), self._url_fetcher,
+                                   self._context)
+        return self._image
+
+    def get_intrinsic_size(self, image_resolution: float, font_size: float) -> Any:
+        return self._loaded().get_intrinsic_size(image_resolution, font_size)
+
+    def draw(self, stream: Any, concrete_width: float, concrete_height: float,
+             style: Any) -> None:
+        self._loaded().draw(stream, concrete_width, concrete_height, style)
+
+
+def render_pdf(
+    html: str,
+    images: Mapping[str, Callable[[], str | None]] | None = None,
+    identify: Callable[[], str] | None = None,
+) -> bytes:
+    """The PDF of a report HTML page, identical bytes for identical HTML.
+
+    ``images``: URL -> a function that waits for that figure's SVG text (``DeferredSVG``).
+    ``identify``: called after layout, returns the HTML whose hash names the PDF and
+    whose date dates it (default ``html``): the stand-alone page, when ``html`` itself
+    refers to deferred figures by URL.
+    """
     logger = logging.getLogger("weasyprint")
+    fetcher = SafeURLFetcher()
+    fonts = FontConfiguration()
+    cache: dict[str, Any] = {url: DeferredSVG(get, fetcher, fonts)
+                             for url, get in (images or {}).items()}
     try:
-        doc = HTML(string=html, base_url=None, url_fetcher=SafeURLFetcher())
+        doc = HTML(string=html, base_url=None, url_fetcher=fetcher)
         with _source_date_epoch(document_epoch(html)):
-            out = doc.write_pdf(pdf_identifier=identifier, uncompressed_pdf=False)
-    except ReportError:
+            document = doc.render(font_config=fonts, uncompressed_pdf=False, cache=cache)
+        final = identify() if identify is not None else html
+        identifier = hashlib.sha256(final.encode("utf-8")).hexdigest()[:32].encode("ascii")
+        with _source_date_epoch(document_epoch(final)):
+            out = document.write_pdf(pdf_identifier=identifier, uncompressed_pdf=False)
+    except (ReportError, FigureUnavailableError):
         raise
     except Exception as exc:  # WeasyPrint raises assorted errors on broken input
         logger.debug("weasyprint failed", exc_info=True)
