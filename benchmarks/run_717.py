@@ -1,7 +1,8 @@
 """Wall time, CPU time and peak memory of the main job, ``fqcheck run specs/717_column.yaml``.
 
 Prints the wall and CPU seconds of each stage (import, load, identification, fitting,
-criteria and comparisons, rendering split into figures and PDF) and, as the baseline
+criteria and comparisons, results.json, and the report: figures drawn in forked
+processes while this one lays out the PDF) and, as the baseline
 measured in the same process, the bare import time of scipy, matplotlib and
 weasyprint (the product goal: the whole run within 3x that baseline). CPU seconds
 include the forked figure processes (``os.times`` children). Peak memory is the
@@ -70,9 +71,9 @@ def main() -> None:
     baseline = bare_import_s()
     c0, t0 = cpu_s(), time.perf_counter()
     from fqcheck import pipeline
-    from fqcheck.report.html import render_html
     from fqcheck.report.json_out import dumps_results
     from fqcheck.report.pdf import render_pdf
+    from fqcheck.report.writer import render_documents
 
     t_import, c_import = time.perf_counter() - t0, cpu_s() - c0
     stages: dict[str, tuple[float, float]] = {}
@@ -94,8 +95,7 @@ def main() -> None:
     comparisons = timed("comparisons", pipeline._compare_all, c)
     results = pipeline._results(c, inputs, checks, comparisons)
     timed("render: results.json", dumps_results, results)
-    html = timed("render: HTML and figures", render_html, results)
-    timed("render: PDF", render_pdf, html)
+    html, _ = timed("render: figures, HTML and PDF", render_documents, results)
     with tempfile.TemporaryDirectory() as out:
         Path(out, "report.html").write_text(html, "utf-8")  # the write itself, for honesty
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
