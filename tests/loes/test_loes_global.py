@@ -10,6 +10,7 @@ from fqcheck.errors import FitError
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.loes import fit, fit_report, mismatch
 from fqcheck.loes import fitting as fit_module
+from fqcheck.loes.forms import get_form
 
 TRUTH4 = {"K": 2.0, "inv_T_theta1": 0.05, "inv_T_theta2": 0.8, "zeta_ph": 0.08,
           "omega_ph": 0.12, "zeta_sp": 0.6, "omega_sp": 1.5, "tau": 0.1}
@@ -20,7 +21,7 @@ def _hos(lo: float, hi: float) -> FrequencyResponse:
     (zeta 0.7, 25 rad/s) x e^(-0.05 s)."""
     w = grid(lo, hi)
     s = 1j * w
-    H = (fit_module.get_form("pitch_rate_4th").response(w, {**TRUTH4, "tau": 0.05})
+    H = (get_form("pitch_rate_4th").response(w, {**TRUTH4, "tau": 0.05})
          * 20 / (s + 20) * 625 / (s * s + 35 * s + 625))
     return FrequencyResponse("q", "dcc", "q", w, H, np.ones_like(w), np.zeros_like(w))
 
