@@ -95,8 +95,8 @@ def _scipy(u: np.ndarray, y: np.ndarray, fs: float, windows: list[float], segs) 
 
 def main() -> int:
     spec = pipeline.load(ROOT / "specs" / "717_column.yaml")
-    c = pipeline._Campaign(spec, {}, {}, {}, {}, {}, [])
-    pipeline._load_datasets(c)
+    c = pipeline.Campaign(spec, {}, {}, {}, {}, {}, [])
+    pipeline.datasets.load_datasets(c)
     base = _baseline()
     print(f"identify on specs/717_column.yaml, min of {REPEATS} runs, s per response")
     print(f"{'response':18s} {'pts':>4s} {'now':>7s} {'lpm':>7s} {'before':>7s} {'scipy':>7s}")
@@ -106,7 +106,7 @@ def main() -> int:
         assert r.input is not None and r.output is not None
         longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
         band = freqresp.default_band(h.sample_rate_hz, h.duration_s, longest)
-        omega = pipeline._grid(c, rid, band)
+        omega = pipeline.responses._grid(c, rid, band)
         inp, out = r.input, r.output
         fr = freqresp.identify(h, inp, out, omega=omega)  # warm-up (imports, caches)
         t_now = _best(lambda h=h, i=inp, o=out, w=omega: freqresp.identify(h, i, o, omega=w))

@@ -25,8 +25,8 @@ TRUTH = yaml.safe_load((ROOT / "examples" / "717_certification" / "truth.yaml").
 @pytest.fixture(scope="module")
 def histories() -> dict:
     spec = pipeline.load(ROOT / "specs" / "717_certification.yaml")
-    c = pipeline._Campaign(spec, {}, {}, {}, {}, {}, [])
-    pipeline._load_datasets(c)
+    c = pipeline.Campaign(spec, {}, {}, {}, {}, {}, [])
+    pipeline.datasets.load_datasets(c)
     return dict(c.histories)
 
 

@@ -1,0 +1,98 @@
+"""Stage 4, check: the flying-qualities criteria on fits and responses."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from fqcheck import criteria, loes
+from fqcheck.criteria.boundaries import DEFAULT_SETS, BoundarySet, load_boundaries
+from fqcheck.criteria.inputs import CriterionInputs, FrequencyData, Mismatch, Options
+from fqcheck.criteria.registry import evaluate as evaluate_criterion
+from fqcheck.errors import FqcheckError
+from fqcheck.pipeline.campaign import Campaign
+from fqcheck.spec import Spec
+
+
+def check_all(c: Campaign) -> tuple[criteria.Verdict, ...]:
+    return tuple(check(c, i) for i in range(len(c.spec.checks)))
+
+
+def _boundaries(spec: Spec, chosen: str | Mapping[str, object] | None, key: str) -> BoundarySet:
+    chosen = spec.settings.boundaries if chosen is None else chosen
+    try:
+        if isinstance(chosen, str):
+            names = list(DEFAULT_SETS) + ([chosen] if chosen not in DEFAULT_SETS else [])
+            return load_boundaries(names)
+        return load_boundaries(DEFAULT_SETS, overrides=chosen)
+    except FqcheckError as err:
+        where = f"{key}.{err.key}" if err.key and not isinstance(chosen, str) else key
+        raise spec.error(err.message, where, err.hint, type(err)) from err
+
+
+def _condition_number(cond: Mapping[str, object], name: str) -> float | None:
+    v = cond.get(name)
+    return float(v) if isinstance(v, int | float) and not isinstance(v, bool) else None
+
+
+def _option_ok(name: str, value: object) -> bool:
+    try:
+        Options.from_mapping({name: value})
+    except (FqcheckError, TypeError, ValueError):
+        return False
+    return True
+
+
+def check(c: Campaign, index: int) -> criteria.Verdict:
+    spec = c.spec
+    chk = spec.checks[index]
+    key = f"checks[{index}]"
+    try:
+        opts = Options.from_mapping({
+            "category": chk.category or spec.settings.category,
+            "aircraft_class": chk.aircraft_class or spec.settings.aircraft_class,
+            "required_level": chk.required_level or spec.settings.required_level,
+            "coherence_threshold": spec.settings.coherence_threshold,
+            **chk.options,
+        })
+    except FqcheckError as err:
+        raise spec.error(err.message, f"{key}.options.{err.key}" if err.key else key,
+                         err.hint) from err
+    except (TypeError, ValueError) as exc:  # e.g. a word where an option wants a number
+        bad = next((k for k, v in chk.options.items() if not _option_ok(k, v)), None)
+        raise spec.error(f"bad value for criterion option {bad!r} ({exc})" if bad else
+                         f"bad criterion options ({exc})",
+                         f"{key}.options.{bad}" if bad else f"{key}.options",
+                         "docs/criteria.md lists the options and their types") from None
+    bset = _boundaries(spec, chk.boundaries, f"{key}.boundaries")
+    fit = c.fits.get(chk.fit) if chk.fit else None
+    rid = fit.responses[0] if fit is not None else str(chk.response)
+    fr = c.responses[rid]
+    dataset = spec.responses[rid].dataset
+    cond = spec.datasets[dataset].condition
+    params = ({n: (p.value, p.stderr) for n, p in fit.params.items()} if fit is not None else {})
+    mismatch = None
+    if fit is not None and chk.criterion == "muad" and fit.converged:
+        w, dg, dp = loes.mismatch(fit, fr, 0)
+        mismatch = Mismatch(w, dg, dp)
+    output = "theta" if (spec.responses[rid].output or "").lower().startswith("theta") else "q"
+    n_alpha = _condition_number(cond, "n_alpha")
+    try:
+        inputs = CriterionInputs(
+            params=params,
+            response=FrequencyData(fr.omega, fr.H, fr.coherence, output=output),
+            V_tas_mps=_condition_number(cond, "V_tas_mps"),
+            n_alpha=n_alpha,
+            mismatch=mismatch,
+            subject=chk.subject,
+            subject_kind="fit" if chk.fit else "response",
+            label=str(cond.get("config", dataset)),
+        )
+    except FqcheckError as err:  # e.g. a negative V_tas_mps in the dataset's condition
+        where = (f"datasets.{dataset}.condition.{err.key}" if err.key in ("V_tas_mps", "n_alpha")
+                 else key)
+        raise spec.error(err.message, where, err.hint, type(err)) from err
+    if fit is not None and not fit.converged:
+        return criteria.Verdict(chk.id, chk.criterion, chk.subject, "fit", {}, passed=False,
+                                evaluated=False,
+                                reason=f"fit {fit.name!r} did not converge: {fit.message}")
+    return evaluate_criterion(chk.criterion, inputs, opts, bset, chk.id)
