@@ -39,12 +39,20 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
 
 
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
+
+
 def _cmd_validate(args: argparse.Namespace) -> int:
     from fqcheck import pipeline
 
     spec = pipeline.load(Path(args.spec))
-    print(f"{args.spec}: valid ({len(spec.datasets)} datasets, {len(spec.responses)} responses, "
-          f"{len(spec.fits)} fits, {len(spec.checks)} checks, {len(spec.comparisons)} comparisons)")
+    counts = [_count(len(spec.datasets), "dataset"), _count(len(spec.responses), "response"),
+              _count(len(spec.fits), "fit"), _count(len(spec.checks), "check"),
+              _count(len(spec.comparisons), "comparison")]
+    if spec.timing_checks:
+        counts.append(_count(len(spec.timing_checks), "timing check"))
+    print(f"{args.spec}: valid ({', '.join(counts)})")
     return EXIT_PASS
 
 
