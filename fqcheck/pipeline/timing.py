@@ -9,19 +9,49 @@ from fqcheck.data import Finding
 from fqcheck.errors import FqcheckError
 from fqcheck.pipeline.campaign import Campaign
 from fqcheck.report.results import TimingCheckResult
-from fqcheck.spec.schema import (
-    FileDataset,
-    TimingCheck,
-    TransferFunctionSpec,
-)
+from fqcheck.spec.schema import FileDataset, TimingCheck, TransferFunctionSpec
+
+#: |phase intercept| (deg) beyond which the declared relation looks wrong; a derivative
+#: or an integral too many is 90 deg, so half of that separates them.
+RELATION_INTERCEPT_DEG = 45.0
 
 
 def check_timing(c: Campaign) -> None:
-    """Each timing check: the offset, its finding (a warning beyond tolerance + 2 sigma)."""
+    """Each timing check: the offset, its finding (a warning beyond tolerance + 2 sigma),
+    and a second finding when the phase intercept says the relation is not the right one."""
     for i, tc in enumerate(c.spec.timing_checks):
         result = _timing_check(c, i)
         c.timing.append(result)
         c.findings.append(_timing_finding(tc, result))
+        relation = _relation_finding(tc, result)
+        if relation is not None:
+            c.findings.append(relation)
+
+
+def wrapped_deg(phase_deg: float) -> float:
+    """A phase in (-180, 180] deg."""
+    w = (phase_deg + 180.0) % 360.0 - 180.0
+    return 180.0 if w == -180.0 else w
+
+
+def _relation_finding(tc: TimingCheck, r: TimingCheckResult) -> Finding | None:
+    """The relation is right when H / H_ref has zero phase at zero frequency: the line
+    phi = phi_0 - omega tau then has phi_0 = 0. A free phi_0 keeps the offset estimate
+    valid whatever the relation, but phi_0 near +-90 deg means a derivative or an
+    integral too many, near 180 deg a sign reversal."""
+    phi0 = wrapped_deg(r.offset.phase0_deg)
+    if abs(phi0) <= RELATION_INTERCEPT_DEG:
+        return None
+    stem = (f"the phase of {tc.output} against {_reference_name(tc)} extrapolates to "
+            f"{phi0:+.0f} deg at zero frequency (relation {r.relation!r})")
+    if abs(phi0) >= 180.0 - RELATION_INTERCEPT_DEG:
+        return Finding(tc.id, "timing_relation", "info",
+                       f"{stem}: the two channels have opposite signs; the offset stands")
+    more = "derivative" if phi0 > 0 else "integral"
+    return Finding(tc.id, "timing_relation", "warning",
+                   f"{stem}: {tc.output} looks like the {more} of what the relation expects; "
+                   "check the relation (same, derivative, integral) and the units before "
+                   "using the offset")
 
 
 def _relation_text(tc: TimingCheck) -> str:

@@ -29,7 +29,7 @@ from fqcheck.errors import RenderingBugError, ReportError
 from fqcheck.loes.result import FitResult
 from fqcheck.report import parallel, plots, summary
 from fqcheck.report.json_out import all_boundaries, jsonable, muad_inside
-from fqcheck.report.results import Results
+from fqcheck.report.results import Results, TimingCheckResult
 from fqcheck.report.summary import level_text, status_of
 from fqcheck.report.versions import software_versions
 
@@ -511,6 +511,16 @@ def _criteria_chart_views(results: Results, figures: Figures) -> list[tuple[str,
     return out
 
 
+def _timing_row(t: TimingCheckResult) -> dict[str, str]:
+    o = t.offset
+    return {"id": t.id, "dataset": t.dataset, "pair": f"{t.output} vs {t.input}",
+            "relation": t.relation, "band": f"{fmt(o.band[0], 3)}-{fmt(o.band[1], 3)}",
+            "offset_ms": f"{1e3 * o.offset_s:+.1f} ± {1e3 * o.stderr_s:.1f}",
+            "tolerance_ms": fmt(1e3 * t.tolerance_s, 3), "points": str(o.n_points),
+            "phase0": f"{o.phase0_deg:+.0f}", "gain_ratio": fmt(o.gain_ratio, 3),
+            "status": "beyond tolerance" if t.exceeds else "within tolerance"}
+
+
 def view_model(results: Results, envelopes: plots.Envelopes | None = None,
                figures: Figures | None = None) -> dict[str, Any]:
     """Everything the template shows, numbered, as plain values (``figures``: a
@@ -570,6 +580,7 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None,
     charts = [item for _, item in chart_items if id(item) not in failed]
     chart_notes = [f"The {crit} chart could not be drawn: {failed[id(item)]!r}."
                    for crit, item in chart_items if id(item) in failed]
+    timing_table = tables.next("Timing checks") if results.timing else None
     boundaries_table = tables.next("Every boundary used, with its source and confidence")
     inputs_table = tables.next("Input files")
     versions_table = tables.next("Software versions")
@@ -608,6 +619,8 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None,
         "comparisons": comparisons,
         "findings": [{"severity": f.severity, "subject": f.subject, "code": f.code,
                       "message": f.message} for f in results.findings],
+        "timing_table": timing_table,
+        "timing": [_timing_row(t) for t in results.timing],
         "boundary_groups": summary.grouped_boundaries(all_boundaries(results)),
         "boundaries_table": boundaries_table,
         "convention": results.convention.describe(),

@@ -9,7 +9,9 @@ phase), so a delayed copy and a derivative are exact at any time stamp:
 * theta against the integral of that q (relation ``integral``): offset -0.05 s;
 * y0 = u + noise: offset 0 (no warning);
 * a ``simulate`` dataset, u through 1 e^{-0.04 s}: offset 0.04 s, no channel to declare on;
-* declaring the suggested ``delay`` on the output takes the warning away.
+* declaring the suggested ``delay`` on the output takes the warning away;
+* the wrong relation (``same`` for q against theta, or for a sign-reversed copy) shows in
+  the phase intercept: +90 deg (a derivative too many), -90 deg, 180 deg.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ import pytest
 import yaml
 
 from fqcheck import pipeline
+from fqcheck.report.html import render_html
 from fqcheck.report.json_out import results_to_json
 
 RATE_HZ = 50.0
@@ -58,6 +61,7 @@ def campaign(tmp_path: Path, timing_checks: list[dict], delays: dict[str, float]
         "time": t, "u": u,
         "y": value(us, t - 0.07) + noise * rng.standard_normal(len(t)),
         "y0": u + noise * rng.standard_normal(len(t)),
+        "yneg": -u + noise * rng.standard_normal(len(t)),
         "theta": value(ths, t),
         "q": rate(ths, t - 0.05) + 0.2 * np.std(rate(ths, t)) * rng.standard_normal(len(t)),
     }
@@ -79,11 +83,21 @@ def campaign(tmp_path: Path, timing_checks: list[dict], delays: dict[str, float]
     return path
 
 
-def run(path: Path) -> tuple[dict, dict]:
-    """(results.json timing_checks by id, findings by subject)."""
-    doc = results_to_json(pipeline.run(pipeline.load(path)))
+def run_all(path: Path) -> tuple[dict, dict, dict, str]:
+    """(results.json timing_checks by id, time_offset findings by subject, timing_relation
+    findings by subject, the report's HTML)."""
+    results = pipeline.run(pipeline.load(path))
+    doc = results_to_json(results)
     return ({t["id"]: t for t in doc["timing_checks"]},
-            {f["subject"]: f for f in doc["findings"] if f["code"] == "time_offset"})
+            {f["subject"]: f for f in doc["findings"] if f["code"] == "time_offset"},
+            {f["subject"]: f for f in doc["findings"] if f["code"] == "timing_relation"},
+            render_html(results))
+
+
+def run(path: Path) -> tuple[dict, dict]:
+    """(results.json timing_checks by id, time_offset findings by subject)."""
+    timing, findings, _, _ = run_all(path)
+    return timing, findings
 
 
 CHECKS = [
@@ -97,12 +111,20 @@ CHECKS = [
     {"id": "theta_q", "dataset": "rec", "input": "q", "output": "theta", "relation": "integral",
      "band": BAND},
     {"id": "sim", "dataset": "sim", "input": "u", "output": "ysim", "band": BAND},
+    {"id": "q_theta_same", "dataset": "rec", "input": "theta", "output": "q", "band": BAND},
+    {"id": "theta_q_same", "dataset": "rec", "input": "q", "output": "theta", "band": BAND},
+    {"id": "yneg_u", "dataset": "rec", "input": "u", "output": "yneg", "band": BAND},
 ]
 
 
 @pytest.fixture(scope="module")
-def skewed(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict, dict]:
-    return run(campaign(tmp_path_factory.mktemp("timing"), CHECKS))
+def skewed_all(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict, dict, dict, str]:
+    return run_all(campaign(tmp_path_factory.mktemp("timing"), CHECKS))
+
+
+@pytest.fixture(scope="module")
+def skewed(skewed_all: tuple[dict, dict, dict, str]) -> tuple[dict, dict]:
+    return skewed_all[0], skewed_all[1]
 
 
 def test_a_delayed_copy(skewed: tuple[dict, dict]) -> None:
@@ -183,3 +205,35 @@ def test_declaring_the_suggested_delay_removes_the_warning(tmp_path: Path,
     assert q["suggested_delay_s"] == pytest.approx(0.02 + q["offset_s"])
     assert q["suggested_delay_s"] == pytest.approx(before["q_theta"]["offset_s"], abs=1e-3)
     assert "on channel q (now 0.02) or" in findings["q_theta"]["message"]
+
+
+def test_the_wrong_relation_shows_in_the_phase_intercept(
+        skewed_all: tuple[dict, dict, dict, str]) -> None:
+    timing, _, relation, _ = skewed_all
+    # q = d(theta)/dt: declared "same", H/H_ref = j omega e^{-0.05 s}: +90 deg
+    assert timing["q_theta_same"]["phase0_deg"] % 360 == pytest.approx(90.0, abs=5.0)
+    assert timing["q_theta_same"]["offset_s"] == pytest.approx(0.05, abs=0.004)
+    f = relation["q_theta_same"]
+    assert f["severity"] == "warning" and "+90 deg" in f["message"]
+    assert "looks like the derivative" in f["message"]
+    f = relation["theta_q_same"]
+    assert f["severity"] == "warning" and "-90 deg" in f["message"]
+    assert "looks like the integral" in f["message"]
+    f = relation["yneg_u"]
+    assert f["severity"] == "info" and "opposite signs" in f["message"]
+    assert abs(timing["yneg_u"]["offset_s"]) < 2 * timing["yneg_u"]["stderr_s"]
+    # the right relations raise nothing
+    for ok in ("y_u", "q_theta", "q_theta_tf", "y0_u", "theta_q", "sim"):
+        assert ok not in relation
+
+
+def test_the_report_tabulates_the_timing_checks(skewed_all: tuple[dict, dict, dict, str]
+                                                ) -> None:
+    timing, _, _, html = skewed_all
+    table = html.split('class="data timing fixed"')[1].split("</table>")[0]
+    assert "Timing checks" in table
+    assert table.count("<tr>") == 1 + len(CHECKS)  # the header row and one per check
+    y = timing["y_u"]
+    row = table.split('<td class="id">y_u</td>')[1].split("</tr>")[0]
+    assert f"{1e3 * y['offset_s']:+.1f} ± {1e3 * y['stderr_s']:.1f}" in row
+    assert "y vs u (rec)" in row and "beyond tolerance" in row
