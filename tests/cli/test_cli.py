@@ -55,9 +55,8 @@ def test_a_failed_check_is_exit_1_with_the_report_written(tmp_path: Path) -> Non
 
 def test_validate_schema_and_criteria(tmp_path: Path, capsys) -> None:
     assert cli.main(["validate", str(_spec(tmp_path, MODEL_SPEC))]) == 0
-    spec = yaml.safe_load(MODEL_SPEC) if isinstance(MODEL_SPEC, str) else MODEL_SPEC
     out = capsys.readouterr().out
-    assert "valid (" in out and f"{len(spec['datasets'])} dataset" in out
+    assert "valid (1 dataset, 1 response, 1 fit" in out
     quick_look = Path(__file__).resolve().parents[2] / "specs" / "717_quick_look.yaml"
     assert cli.main(["validate", str(quick_look)]) == 0
     assert "1 dataset, 1 response, 1 fit, 2 checks, 0 comparisons, 1 timing check)" in (
