@@ -9,15 +9,29 @@ frequencies (many averages, low random error). fqcheck's rule, exactly:
    so they are directly comparable), its coherence gamma_i^2, its effective number
    of averages n_i and its random error eps_i (Bendat & Piersol).
 2. A window contributes at omega only where it holds at least ``min_periods``
-   (default 2) periods: omega >= 2 pi min_periods / T_i. Below the limit of every
+   (default 1) periods: omega >= 2 pi min_periods / T_i. Below the limit of every
    window the longest window is used alone (and ``method["omega_supported_min"]``
    says where the support starts).
-3. Weights are the inverse variances w_i = 1 / eps_i^2 = 2 n_i gamma_i^2 / (1 - gamma_i^2),
-   with gamma_i^2 first corrected for its small-sample bias,
-   gamma_u^2 = max(0, (gamma_i^2 - 1/n_i) / (1 - 1/n_i)) (exact for gamma = 0 and 1;
-   the bias of the coherence estimate is about (1 - gamma^2)^2 / n_d, Carter, Knapp &
-   Nuttall 1973), so windows with few averages are not preferred for a coherence
-   that is high only by chance.
+3. Weights, ``weighting=``:
+
+   * ``"correlated"`` (default): at each omega the convex weights (w_i >= 0,
+     sum w_i = 1) that minimise the mean-square error of sum w_i H_i,
+     w' (R o s s' + b b') w (:func:`min_mse_weights`). s_i^2 = var_i is the random
+     error of H_i from the incoherent output power smoothed along log omega; b_i the
+     resolution bias 2 x |H''| sigma_i^2 / 2 (Bendat & Piersol, *Random Data*, 4th ed.,
+     Sec. 8.5 / 9.1), sigma_i^2 the second moment of window i's spectral kernel (Hann
+     plus the band-averaging cell); R_ij = sqrt(2 sigma_i sigma_j / (sigma_i^2 +
+     sigma_j^2)) the correlation of two Gaussian smoothings of one noisy spectrum: all
+     windows use the same data, so a long window's error contains most of a short
+     one's. |H''| comes from the least-variance composite (b = 0) by a local quadratic
+     whose noise allowance treats that composite's errors as correlated over its
+     kernel width (:func:`curvature` with ``kernel_sd``).
+   * ``"bias"`` (the rule before 2026-12): w_i = 1 / (var_i + b_i^2) (independent
+     windows), |H''| from the coherence-weighted first pass, errors independent.
+   * ``"coherence"``: the inverse variances w_i = 1 / eps_i^2 = 2 n_i gamma_i^2 /
+     (1 - gamma_i^2), with gamma_i^2 first corrected for its small-sample bias,
+     gamma_u^2 = max(0, (gamma_i^2 - 1/n_i) / (1 - 1/n_i)) (Carter, Knapp & Nuttall
+     1973: the bias of the coherence estimate is about (1 - gamma^2)^2 / n_d).
 4. The composite spectra are the weighted means G^c = sum w_i G_i / sum w_i; then
    H^c = G_uy^c / G_uu^c and gamma_c^2 = |G_uy^c|^2 / (G_uu^c G_yy^c) (consistent with
    H^c by construction), n_c = sum w_i n_i / sum w_i and
@@ -29,6 +43,7 @@ frequencies (many averages, low random error). fqcheck's rule, exactly:
 from __future__ import annotations
 
 from collections.abc import Sequence
+from itertools import combinations
 
 import numpy as np
 
@@ -38,6 +53,7 @@ from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.freqresp.spectra import Spectra, _cells, spectra
 
 _G2_CAP = 1.0 - 1e-12
+WEIGHTINGS = ("correlated", "bias", "coherence")
 
 
 def default_windows(record_s: float, omega_min: float, omega_max: float) -> tuple[float, ...]:
@@ -83,13 +99,85 @@ def _coherence_weights(
     return weights
 
 
-def curvature(omega: np.ndarray, H: np.ndarray, sd: np.ndarray, span: float = 0.5) -> np.ndarray:
+def _kernel_correlation(omega: np.ndarray, kernel_sd: np.ndarray) -> np.ndarray:
+    """Correlation of a white spectrum smoothed by Gaussian kernels (sd ``kernel_sd``)
+    centred at ``omega``: sqrt(2 s_a s_b / S) exp(-(w_a - w_b)^2 / (2 S)), S = s_a^2 + s_b^2."""
+    sa, sb = kernel_sd[:, None], kernel_sd[None, :]
+    ss = sa**2 + sb**2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dw2 = (omega[:, None] - omega[None, :]) ** 2
+        rho = np.sqrt(2.0 * sa * sb / ss) * np.exp(-dw2 / (2.0 * ss))
+    return np.asarray(np.nan_to_num(rho, nan=1.0))
+
+
+def min_mse_weights(
+    var: np.ndarray, bias: np.ndarray, kernel_sd: np.ndarray, valid: np.ndarray
+) -> np.ndarray:
+    """Convex weights minimising the mean-square error of sum_i w_i H_i at each frequency.
+
+    MSE(w) = w' (R o s s' + b b') w, s_i = sqrt(var_i), b_i the resolution bias (all of one
+    sign: b_i ~ H'' sigma_i^2 / 2), R_ij = sqrt(2 sigma_i sigma_j / (sigma_i^2 + sigma_j^2))
+    the correlation of two Gaussian smoothings (sd sigma_i, sigma_j = ``kernel_sd``) of
+    the same noisy spectrum: the windows share the data, so a long window's error
+    contains most of a short one's and 1/var weights would over-count it. Solved exactly
+    (w >= 0, sum w = 1, only ``valid`` windows) by trying every support: on a support S
+    the optimum is Q_S^-1 1 / (1' Q_S^-1 1); the constrained optimum is the feasible
+    (all weights > 0) support with the least MSE 1 / (1' Q_S^-1 1). Returns (J, n).
+    """
+    J, n = var.shape
+    sd = np.sqrt(np.where(np.isfinite(var) & (var >= 0), var, np.inf))
+    sa, sb = kernel_sd[:, None, :], kernel_sd[None, :, :]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        R = np.nan_to_num(np.sqrt(2.0 * sa * sb / (sa**2 + sb**2)), nan=1.0)
+        Q = R * sd[:, None, :] * sd[None, :, :] + bias[:, None, :] * bias[None, :, :]
+    Q = np.moveaxis(Q, -1, 0)  # (n, J, J)
+    usable = valid & np.isfinite(sd)
+    best = np.full(n, -np.inf)  # the best 1' Q_S^-1 1 (the inverse of the least MSE)
+    out = np.zeros((J, n))
+    for r in range(1, J + 1):
+        for sub in combinations(range(J), r):
+            idx = list(sub)
+            ok = usable[idx].all(axis=0)
+            if not ok.any():
+                continue
+            q = Q[ok][:, idx][:, :, idx]
+            tiny = 1e-12 * np.trace(q, axis1=1, axis2=2) + 1e-300
+            q = q + tiny[:, None, None] * np.eye(r)
+            try:
+                x = np.linalg.solve(q, np.ones((len(q), r, 1)))[..., 0]
+            except np.linalg.LinAlgError:
+                continue
+            total = x.sum(axis=1)
+            better = np.all(x > 0, axis=1) & np.isfinite(total) & (total > best[ok])
+            cols = np.flatnonzero(ok)[better]
+            best[cols] = total[better]
+            out[:, cols] = 0.0
+            out[np.ix_(idx, cols)] = (x[better] / total[better, None]).T
+    # no usable window (no coherence anywhere): the valid windows equally
+    none = ~np.isfinite(best)
+    out[:, none] = np.where(valid[:, none], 1.0, 0.0) / np.maximum(valid[:, none].sum(axis=0), 1)
+    return out
+
+
+def curvature(
+    omega: np.ndarray,
+    H: np.ndarray,
+    sd: np.ndarray,
+    span: float = 0.5,
+    kernel_sd: np.ndarray | None = None,
+) -> np.ndarray:
     """|H''(omega)| (per (rad/s)^2) from a weighted local quadratic, shrunk by its noise.
 
     At each omega_k: least squares H(w) ~ c0 + c1 (w - omega_k) + c2 (w - omega_k)^2 over
     |w - omega_k| <= span omega_k, weights 1/sd^2 (sd the standard error of |H|), residual
     variance inflation max(1, chi^2/dof); then |H''| = sqrt(max(0, |2 c2|^2 - var(2 c2)))
     so that curvature that is only noise counts as none (a delay or a flat gain).
+
+    ``kernel_sd`` (rad/s, per point): the estimate's errors are then taken as correlated
+    along omega, as those of one spectrum smoothed by Gaussian kernels of that width,
+    rho_ab = sqrt(2 s_a s_b / (s_a^2 + s_b^2)) exp(-(w_a - w_b)^2 / (2 (s_a^2 + s_b^2))),
+    and var(c) is the sandwich A^-1 V'W C W V A^-1 (a long window's error spans several
+    grid points and would otherwise pass for curvature).
     """
     out = np.zeros(len(omega))
     wts = 1.0 / np.maximum(np.nan_to_num(sd, nan=np.inf, posinf=np.inf), 1e-300) ** 2
@@ -108,7 +196,13 @@ def curvature(omega: np.ndarray, H: np.ndarray, sd: np.ndarray, span: float = 0.
             continue
         r = H[s] - V @ c
         chi2 = float(np.sum(wts[s] * np.abs(r) ** 2)) / max(int(s.sum()) - 3, 1)
-        var2 = 4.0 * cov[2, 2] / wts[s].max() * max(chi2, 1.0)
+        if kernel_sd is None:
+            var_c2 = cov[2, 2] / wts[s].max()
+        else:
+            C = _kernel_correlation(omega[s], kernel_sd[s]) * np.outer(sd[s], sd[s])
+            P = cov @ (V.T * W)
+            var_c2 = float((P @ C @ P.T)[2, 2])
+        var2 = 4.0 * var_c2 * max(chi2, 1.0)
         out[k] = np.sqrt(max(abs(2.0 * c[2]) ** 2 - var2, 0.0))
     return out
 
@@ -118,7 +212,7 @@ def combine(
     i_in: int = 0,
     i_out: int = 1,
     min_periods: float = 1.0,
-    weighting: str = "bias",
+    weighting: str = "correlated",
     noise_span: float = 0.1,
     bias_factor: float = 2.0,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -127,9 +221,10 @@ def combine(
     Returns the composite spectral matrix G (m, m, n_omega), n_c, the normalised
     weights (n_windows, n_omega), the validity mask and H^c.
     """
-    if weighting not in ("bias", "coherence"):
+    if weighting not in WEIGHTINGS:
         raise DataError(
-            f"weighting must be 'bias' or 'coherence', got {weighting!r}", key="weighting"
+            f"weighting must be one of {', '.join(map(repr, WEIGHTINGS))}, got {weighting!r}",
+            key="weighting",
         )
     omega = per_window[0].omega
     t = np.array([sp.window_s for sp in per_window])
@@ -151,37 +246,53 @@ def combine(
         with np.errstate(divide="ignore", invalid="ignore"):
             return G, G[i_in, i_out] / G[i_in, i_in].real
 
+    if weighting == "coherence":
+        weights = normalised(_coherence_weights(per_window, valid, i_in, i_out))
+        G, H = mean_h(weights)
+        return G, np.sum(weights * nd, axis=0), weights, valid, H
+
+    guu = np.array([sp.G[i_in, i_in].real for sp in per_window])
+    gyy = np.array([sp.G[i_out, i_out].real for sp in per_window])
+    guy = np.array([sp.G[i_in, i_out] for sp in per_window])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        g2 = np.nan_to_num(np.clip(np.abs(guy) ** 2 / (guu * gyy), 0.0, 1.0), nan=0.0)
+        # random error of H_i from the incoherent output power, smoothed along log omega
+        # so that a window's weight does not follow its own noise at that point
+        gvv = (1.0 - g2) * gyy * nd / np.maximum(nd - 1.0, 1e-9)
+        lw = np.log(np.maximum(omega, 1e-300))
+        kern = np.exp(-0.5 * ((lw[:, None] - lw[None, :]) / noise_span) ** 2)
+        gvv_s = (gvv @ kern.T) / kern.sum(axis=1)[None, :]
+        var = gvv_s / (nd * guu)
+    d = 2.0 * np.pi / t[:, None]
+    m_sub = np.maximum(1.0, np.floor(_cells(omega)[None, :] / d))
+    second_moment = _HANN_BANDWIDTH2 / t[:, None] ** 2 + (m_sub**2 - 1.0) * d**2 / 12.0
+    kernel_sd = np.sqrt(second_moment)
+
+    # first pass: the composite that H'' is taken from
     if weighting == "bias":
-        # first pass: the coherence-weighted composite of windows holding >= 2 periods
+        # the coherence-weighted composite of windows holding >= 2 periods
         first = omega[None, :] >= (4.0 * np.pi / t)[:, None]
         first[longest, ~first.any(axis=0)] = True
         weights = normalised(_coherence_weights(per_window, first & valid, i_in, i_out))
-        G, H = mean_h(weights)
-        guu = np.array([sp.G[i_in, i_in].real for sp in per_window])
-        gyy = np.array([sp.G[i_out, i_out].real for sp in per_window])
-        guy = np.array([sp.G[i_in, i_out] for sp in per_window])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            g2 = np.nan_to_num(np.clip(np.abs(guy) ** 2 / (guu * gyy), 0.0, 1.0), nan=0.0)
-            n1 = np.sum(weights * nd, axis=0)
-            g21 = np.abs(G[i_in, i_out]) ** 2 / (G[i_in, i_in].real * G[i_out, i_out].real)
-            sd1 = np.abs(H) * random_error(np.nan_to_num(np.clip(g21, 0, 1), nan=0.0), n1)
-            # random error of H_i from the incoherent output power, smoothed along log omega
-            # so that a window's weight does not follow its own noise at that point
-            gvv = (1.0 - g2) * gyy * nd / np.maximum(nd - 1.0, 1e-9)
-            lw = np.log(np.maximum(omega, 1e-300))
-            kern = np.exp(-0.5 * ((lw[:, None] - lw[None, :]) / noise_span) ** 2)
-            gvv_s = (gvv @ kern.T) / kern.sum(axis=1)[None, :]
-            var = gvv_s / (nd * guu)
+    else:
+        # the least-variance composite (no bias term)
+        weights = min_mse_weights(var, np.zeros_like(var), kernel_sd, valid)
+    G, H = mean_h(weights)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        n1 = np.sum(weights * nd, axis=0)
+        g21 = np.abs(G[i_in, i_out]) ** 2 / (G[i_in, i_in].real * G[i_out, i_out].real)
+        sd1 = np.abs(H) * random_error(np.nan_to_num(np.clip(g21, 0, 1), nan=0.0), n1)
+    if weighting == "bias":
         h2 = curvature(omega, H, sd1)
-        d = 2.0 * np.pi / t[:, None]
-        m_sub = np.maximum(1.0, np.floor(_cells(omega)[None, :] / d))
-        second_moment = _HANN_BANDWIDTH2 / t[:, None] ** 2 + (m_sub**2 - 1.0) * d**2 / 12.0
-        bias = bias_factor * 0.5 * h2[None, :] * second_moment
+    else:
+        h2 = curvature(omega, H, sd1, kernel_sd=np.sqrt(np.sum(weights * second_moment, axis=0)))
+    bias = bias_factor * 0.5 * h2[None, :] * second_moment
+    if weighting == "bias":
         with np.errstate(divide="ignore", invalid="ignore"):
             w = np.where(valid, 1.0 / (var + bias**2), 0.0)
         weights = normalised(np.nan_to_num(w, nan=0.0, posinf=0.0))
     else:
-        weights = normalised(_coherence_weights(per_window, valid, i_in, i_out))
+        weights = min_mse_weights(var, bias, kernel_sd, valid)
     G, H = mean_h(weights)
     n_c = np.sum(weights * nd, axis=0)
     return G, n_c, weights, valid, H
@@ -229,7 +340,7 @@ def composite(
     detrend: str = "constant",
     segments: Sequence[tuple[int, int]] | None = None,
     min_periods: float = 1.0,
-    weighting: str = "bias",
+    weighting: str = "correlated",
     band_average: bool = True,
     name: str = "",
     input: str = "u",
