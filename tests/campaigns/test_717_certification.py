@@ -147,12 +147,14 @@ def test_run_level_equals_truth_level(run: tuple[Results, dict, Path], condition
 def test_the_near_boundary_cases_are_the_cruise_damping_only(
         run: tuple[Results, dict, Path]) -> None:
     """Documented outcome: cruise zeta_sp is 0.27 (Level 2, 0.03 below the Cat B Level 1
-    limit 0.30); the record's fit is 0.31 +/- 0.008, Level 1 with level_uncertain. Every
-    other Level equals the truth's."""
+    limit 0.30). The record's fit reads Level 2 (0.290 with the correlated composite;
+    0.295 with level_uncertain under the former 1/(var + b^2) weights), or Level 1 only
+    with level_uncertain. Every other Level equals the truth's."""
     differ = {cid for cid, c in _checks(run[1]).items()
               if c["evaluated"] and c["level"] != truth_verdict(*_split(cid)).level}
     assert differ <= {"cap_cruise", "zeta_sp_cruise"}
-    assert _checks(run[1])["zeta_sp_cruise"]["level_uncertain"] is True
+    cruise = _checks(run[1])["zeta_sp_cruise"]
+    assert cruise["level"] == 2 or cruise["level_uncertain"] is True
 
 
 def _pdf_section(pdf: Path, title: str) -> str:
