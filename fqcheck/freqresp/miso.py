@@ -101,7 +101,11 @@ def conditioned(
     ``windows_s``: one length (a single-window estimate), several (the composite of the
     module docstring) or None (:func:`fqcheck.freqresp.composite.default_windows`, as for
     :func:`fqcheck.freqresp.composite.composite`; windows longer than the longest segment
-    are dropped). ``min_periods`` and ``weighting`` as for the composite.
+    are dropped). ``min_periods`` and ``weighting`` as for the composite, but the default
+    stays ``"bias"``: on the two-input test system (tests/freqresp/test_miso_composite.py)
+    the single-input default ``"correlated"`` was worse on the conditioned responses
+    (noise-free G2 0.32 dB against 0.25 dB at the lowest frequency; with noise, 0.199
+    against 0.191 RMS on the damped mode), its error model being that of one input.
     """
     omega = np.asarray(omega, dtype=float)
     if windows_s is not None and np.ndim(windows_s) == 0:
