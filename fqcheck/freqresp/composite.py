@@ -328,6 +328,25 @@ def record_windows(
     return segs, wins
 
 
+
+def window_spectra(
+    signals: Sequence[np.ndarray],
+    sample_rate_hz: float,
+    omega: np.ndarray,
+    windows_s: Sequence[float],
+    overlap: float,
+    *,
+    taper: str,
+    detrend: str,
+    segments: Sequence[tuple[int, int]],
+    band_average: bool,
+) -> list[Spectra]:
+    """The spectral matrices of ``signals`` for each window length (``spectra``), the
+    inputs of ``combine``."""
+    return [spectra(signals, sample_rate_hz, omega, w, overlap, taper=taper, detrend=detrend,
+                    segments=segments, band_average=band_average) for w in windows_s]
+
+
 def composite(
     u: np.ndarray,
     y: np.ndarray,
@@ -355,20 +374,8 @@ def composite(
     omega = np.asarray(omega, dtype=float)
     segs, wins = record_windows(len(np.asarray(u).ravel()), sample_rate_hz, omega, windows_s,
                                 segments)
-    per = [
-        spectra(
-            [u, y],
-            sample_rate_hz,
-            omega,
-            w,
-            overlap,
-            taper=taper,
-            detrend=detrend,
-            segments=segs,
-            band_average=band_average,
-        )
-        for w in wins
-    ]
+    per = window_spectra([u, y], sample_rate_hz, omega, wins, overlap, taper=taper,
+                         detrend=detrend, segments=segs, band_average=band_average)
     G, n_c, weights, _valid, H = combine(per, 0, 1, min_periods, weighting)
     guu, gyy = G[0, 0].real, G[1, 1].real
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -34,10 +34,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from fqcheck.freqresp.composite import combine, record_windows
+from fqcheck.freqresp.composite import combine, record_windows, window_spectra
 from fqcheck.freqresp.estimate import random_error
 from fqcheck.freqresp.response import FrequencyResponse
-from fqcheck.freqresp.spectra import spectra
 
 
 @dataclass(frozen=True)
@@ -115,20 +114,8 @@ def conditioned(
         windows_s,  # type: ignore[arg-type]
         segments,
     )
-    per = [
-        spectra(
-            [u1, u2, y],
-            sample_rate_hz,
-            omega,
-            w,
-            overlap,
-            taper=taper,
-            detrend=detrend,
-            segments=segs,
-            band_average=band_average,
-        )
-        for w in wins
-    ]
+    per = window_spectra([u1, u2, y], sample_rate_hz, omega, wins, overlap, taper=taper,
+                         detrend=detrend, segments=segs, band_average=band_average)
     pairs = {}
     for key, a, b in (("first", 1, 0), ("second", 0, 1)):
         cond = [
