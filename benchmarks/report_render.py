@@ -5,8 +5,10 @@
 A number: the synthetic campaign of tests/report (3 fits per condition; default 4).
 A spec: that campaign run through the pipeline first (e.g. specs/717_column.yaml).
 Prints, best of R renders, the CPU seconds (this process and the figure processes it
-forked) and wall seconds of results.json, HTML (figures) and PDF, the figure and page
-count, and the SVG node count that the PDF renderer walks. ``FQCHECK_JOBS=1`` draws the
+forked) and wall seconds of results.json, HTML (figures) and PDF one after the other,
+then of ``render_documents`` (figures drawn while the PDF is laid out: what a run does)
+with its ratio to the plain HTML + PDF in the same process, the figure and page count,
+and the SVG node count that the PDF renderer walks. ``FQCHECK_JOBS=1`` draws the
 figures serially.
 """
 
@@ -30,6 +32,7 @@ from fqcheck.report.html import render_html
 from fqcheck.report.json_out import dumps_results
 from fqcheck.report.pdf import render_pdf
 from fqcheck.report.results import Results
+from fqcheck.report.writer import render_documents
 
 
 def _clock() -> tuple[float, float]:
@@ -68,14 +71,19 @@ def main() -> None:
         stamps.append(_clock())
         pdf = render_pdf(html)
         stamps.append(_clock())
-        for name, a, b in zip(("json", "html", "pdf"), stamps, stamps[1:], strict=False):
+        render_documents(results)
+        stamps.append(_clock())
+        for name, a, b in zip(("json", "html", "pdf", "overlapped"), stamps, stamps[1:],
+                              strict=False):
             cpu, wall = b[0] - a[0], b[1] - a[1]
             old = best.get(name, (float("inf"), float("inf")))
             best[name] = (min(old[0], cpu), min(old[1], wall))
     for name, (cpu, wall) in best.items():
-        print(f"{name:5s} cpu {cpu:6.2f} s  wall {wall:6.2f} s")
-    cpu = sum(c for c, _ in best.values())
-    wall = sum(w for _, w in best.values())
+        print(f"{name:10s} cpu {cpu:6.2f} s  wall {wall:6.2f} s")
+    plain = best["html"][1] + best["pdf"][1]
+    print(f"overlapped / plain (html + pdf) wall: {best['overlapped'][1] / plain:.2f}")
+    cpu = sum(c for n, (c, _) in best.items() if n != "overlapped")
+    wall = sum(w for n, (_, w) in best.items() if n != "overlapped")
     n_fig = html.count("data:image/svg+xml;base64,")
     n_pages = len(pypdf.PdfReader(io.BytesIO(pdf)).pages)
     print(f"total cpu {cpu:.2f} s, wall {wall:.2f} s (best of {repeat}): {len(results.fits)} fits, "

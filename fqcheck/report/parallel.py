@@ -96,7 +96,13 @@ def render_svgs(jobs: Sequence[Job], processes: int | None = None) -> list[Outco
 
 
 class PendingSVGs:
-    """Figures being drawn: ``get(i)`` waits for job ``i`` (drawn here if serial)."""
+    """Figures being drawn: ``get(i)`` waits for job ``i`` (drawn here if serial).
+
+    ``processes`` counts this one, which lays out the PDF meanwhile: the figures get
+    ``processes - 1`` workers (default: the usable CPUs, ``FQCHECK_JOBS``). On two cores
+    one worker beside the layout beat two (8.2-8.7 s against 8.6-9.1 s for the 717
+    report, three renders each), which made three processes share two cores.
+    """
 
     def __init__(self, jobs: Sequence[Job], processes: int | None = None) -> None:
         global _JOBS
@@ -104,11 +110,12 @@ class PendingSVGs:
         self._done: dict[int, Outcome] = {}
         self._pool: Pool | None = None
         self._async: list[AsyncResult[Outcome]] = []
-        n = processes_wanted(len(jobs)) if processes is None else max(1, min(processes, len(jobs)))
-        if n > 1 and "fork" in multiprocessing.get_all_start_methods():
+        total = processes_wanted(len(jobs) + 1) if processes is None else max(1, processes)
+        workers = min(total - 1, len(jobs))
+        if workers >= 1 and "fork" in multiprocessing.get_all_start_methods():
             _JOBS = self._jobs
             try:
-                self._pool = multiprocessing.get_context("fork").Pool(n)
+                self._pool = multiprocessing.get_context("fork").Pool(workers)
             finally:
                 _JOBS = ()  # the children hold their own copy from the fork
             # submitted in document order: the layout asks for them in that order

@@ -31,7 +31,7 @@ def test_pending_svgs_in_any_order_equal_render_svgs(results: Results) -> None:
     ]
     jobs.append(("figbad", functools.partial(divmod, 1, 0)))
     expected = parallel.render_svgs(jobs, processes=1)
-    pending = parallel.start_svgs(jobs, processes=2)
+    pending = parallel.start_svgs(jobs, processes=3)  # two workers beside this process
     try:
         got = [pending.get(i) for i in (2, 1, 0)][::-1]
     finally:
