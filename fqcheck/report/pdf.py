@@ -6,7 +6,7 @@ in the document is refused (WeasyPrint then logs a warning and leaves the
 resource out), so neither the network nor the local file system is reached.
 
 Reproducible: the PDF's dates come from the HTML's ``dcterms.created`` /
-``dcterms.modified`` metadata (``html.document_datetime``: SOURCE_DATE_EPOCH,
+``dcterms.modified`` metadata (``view.document_datetime``: SOURCE_DATE_EPOCH,
 else the data date, else 1980-01-01), the file identifier is derived from the
 HTML, and WeasyPrint 70 names font subsets by a hash of their content; the
 XMP packet (the one place WeasyPrint draws a random uuid) is not written.
@@ -52,7 +52,7 @@ class SafeURLFetcher(URLFetcher):
 
     def fetch(self, url: str, headers: Any = None) -> URLFetcherResponse:
         if url.startswith(TEMPLATE_SCHEME):
-            from fqcheck.report.html import template_text
+            from fqcheck.report.templating import template_text
 
             name = url[len(TEMPLATE_SCHEME) :]
             if "/" in name or "\\" in name or name.startswith("."):

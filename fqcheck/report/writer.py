@@ -1,7 +1,7 @@
 """write_report: results.json, report.html and report.pdf into one directory.
 
 The figures are drawn in forked processes while this process lays out the PDF
-(``html.Figures(deferred=True)``, ``pdf.DeferredSVG``): the layout asks for each figure
+(``numbering.Figures(deferred=True)``, ``pdf.DeferredSVG``): the layout asks for each figure
 when it reaches it. If a figure fails to draw, the report is rendered again without
 deferral, which drops an optional figure and renumbers the rest, or raises for any
 other. Either way the bytes are those of ``render_pdf(render_html(results))``.
@@ -13,10 +13,12 @@ import functools
 from pathlib import Path
 
 from fqcheck.errors import ReportError
-from fqcheck.report.html import FIGURE_SCHEME, Figures, render_html, render_template, view_model
+from fqcheck.report.html import render_html, render_template
 from fqcheck.report.json_out import dumps_results
+from fqcheck.report.numbering import FIGURE_SCHEME, Figures
 from fqcheck.report.pdf import FigureUnavailableError, render_pdf
 from fqcheck.report.results import Results
+from fqcheck.report.view import view_model
 
 
 def render_documents(results: Results) -> tuple[str, bytes]:

@@ -17,11 +17,13 @@ from synthetic import muad_envelopes
 
 from fqcheck.errors import ReportError
 from fqcheck.report import write_report
-from fqcheck.report.html import document_datetime, render_html, template_text
+from fqcheck.report.html import render_html
 from fqcheck.report.json_out import dumps_results
 from fqcheck.report.pdf import SafeURLFetcher, render_pdf
 from fqcheck.report.results import Results
 from fqcheck.report.summary import criterion_title
+from fqcheck.report.templating import template_text
+from fqcheck.report.view import document_datetime
 
 
 def _pdf_text(pdf: bytes) -> tuple[pypdf.PdfReader, str]:
