@@ -1,0 +1,121 @@
+"""The spec's schema: frozen pydantic models, one per YAML mapping.
+
+Every model forbids unknown keys and is immutable.  ``docs/spec.md`` documents
+each key; the names here are the contract the pipeline codes against.
+Cross-references between sections (a response naming a dataset, a fixed value
+naming another fit ...) are checked after this schema, in ``crossref``.
+"""
+
+from fqcheck.spec.schema.analysis import (
+    CustomForm,
+    FilterRemoved,
+    Fit,
+    FormSpec,
+    Phugoid,
+    Polynomial,
+    Response,
+)
+from fqcheck.spec.schema.base import (
+    COMPARISON_KINDS,
+    COST_CONVENTIONS,
+    FORMATS,
+    ID_PATTERN,
+    SCHEMA_VERSION,
+    Id,
+    NonEmpty,
+    NonNegativeNumber,
+    Number,
+    Pair,
+    PositiveNumber,
+    StrictModel,
+    Text,
+)
+from fqcheck.spec.schema.checks import (
+    RELATIONS,
+    Check,
+    Comparison,
+    RelationSpec,
+    TimingCheck,
+)
+from fqcheck.spec.schema.datasets import (
+    DATASET_KINDS,
+    ChannelSpec,
+    Condition,
+    Dataset,
+    FileDataset,
+    Matrix,
+    ModelDataset,
+    ModelSpec,
+    Segment,
+    SimulateDataset,
+    Simulation,
+    SimulationInput,
+    StateSpaceSpec,
+    TransferFunctionSpec,
+)
+from fqcheck.spec.schema.document import (
+    UNION_TAGS,
+    SpecDocument,
+)
+from fqcheck.spec.schema.settings import (
+    AircraftClass,
+    Category,
+    CostOverride,
+    CostSettings,
+    Level,
+    OmegaGrid,
+    OmegaOverride,
+    Settings,
+)
+
+__all__ = [
+    "COMPARISON_KINDS",
+    "COST_CONVENTIONS",
+    "DATASET_KINDS",
+    "FORMATS",
+    "ID_PATTERN",
+    "RELATIONS",
+    "SCHEMA_VERSION",
+    "UNION_TAGS",
+    "AircraftClass",
+    "Category",
+    "ChannelSpec",
+    "Check",
+    "Comparison",
+    "Condition",
+    "CostOverride",
+    "CostSettings",
+    "CustomForm",
+    "Dataset",
+    "FileDataset",
+    "FilterRemoved",
+    "Fit",
+    "FormSpec",
+    "Id",
+    "Level",
+    "Matrix",
+    "ModelDataset",
+    "ModelSpec",
+    "NonEmpty",
+    "NonNegativeNumber",
+    "Number",
+    "OmegaGrid",
+    "OmegaOverride",
+    "Pair",
+    "Phugoid",
+    "Polynomial",
+    "PositiveNumber",
+    "RelationSpec",
+    "Response",
+    "Segment",
+    "Settings",
+    "SimulateDataset",
+    "Simulation",
+    "SimulationInput",
+    "SpecDocument",
+    "StateSpaceSpec",
+    "StrictModel",
+    "Text",
+    "TimingCheck",
+    "TransferFunctionSpec",
+]

@@ -1,0 +1,140 @@
+"""``checks:``, ``comparisons:`` and ``timing_checks:``: criteria, A-vs-B and channel timing."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import (
+    Discriminator,
+    Field,
+    Strict,
+    Tag,
+    field_validator,
+    model_validator,
+)
+
+from fqcheck.data.models import TransferFunctionModel
+from fqcheck.spec.schema.base import (
+    Id,
+    NonEmpty,
+    NonNegativeNumber,
+    Pair,
+    PositiveNumber,
+    StrictModel,
+    Text,
+    increasing_pair,
+    positive_pair,
+)
+from fqcheck.spec.schema.datasets import TransferFunctionSpec
+from fqcheck.spec.schema.settings import AircraftClass, Category, Level
+
+
+class Check(StrictModel):
+    """A criterion evaluated on a fit or a response.  ``id`` defaults to
+    ``<criterion>:<fit or response>``."""
+
+    criterion: NonEmpty
+    fit: Id | None = None
+    response: Id | None = None
+    boundaries: NonEmpty | dict[Text, Any] | None = None
+    category: Category | None = None
+    aircraft_class: AircraftClass | None = None
+    required_level: Level | None = None
+    options: dict[Text, Any] = {}
+    id: NonEmpty  # last, so a missing criterion/subject is reported before the auto id
+
+    @model_validator(mode="before")
+    @classmethod
+    def _auto_id(cls, v: Any) -> Any:
+        # a placeholder "?" part only survives when another error is raised anyway
+        if isinstance(v, dict) and v.get("id") is None:
+            subject = v.get("fit", v.get("response"))
+            return {**v, "id": f"{v.get('criterion', '?')}:{subject or '?'}"}
+        return v
+
+    @model_validator(mode="after")
+    def _one_subject(self) -> Check:
+        if (self.fit is None) == (self.response is None):
+            raise ValueError("give exactly one of 'fit' or 'response'")
+        return self
+
+    @property
+    def subject(self) -> str:
+        return self.fit if self.fit is not None else str(self.response)
+
+
+class Comparison(StrictModel):
+    """A-vs-B.  ``baseline``/``candidate`` name fits (or responses; a fit wins if both
+    have that id).  ``id`` defaults to ``<kind>:<baseline>:<candidate>``."""
+
+    kind: Literal["redesign_transparency", "same_type_rating", "model_validation",
+                  "model_following"]
+    baseline: Id
+    candidate: Id
+    spread: list[Id] | None = None
+    tolerances: dict[Text, Any] = {}
+    id: NonEmpty  # last, like Check.id
+
+    @model_validator(mode="before")
+    @classmethod
+    def _auto_id(cls, v: Any) -> Any:
+        if isinstance(v, dict) and v.get("id") is None:
+            parts = (v.get(k, "?") for k in ("kind", "baseline", "candidate"))
+            return {**v, "id": ":".join(str(p) for p in parts)}
+        return v
+
+
+RELATIONS = ("same", "derivative", "integral")
+
+
+def _relation_kind(v: Any) -> str:
+    if isinstance(v, dict | TransferFunctionSpec):
+        return "<reference transfer function>"
+    return "<relation name>"
+
+
+RelationSpec = Annotated[
+    Annotated[Literal["same", "derivative", "integral"], Tag("<relation name>")]
+    | Annotated[TransferFunctionSpec, Tag("<reference transfer function>")],
+    Discriminator(_relation_kind),
+]
+
+
+class TimingCheck(StrictModel):
+    """A relative time offset between two channels whose relation is known: ``output`` =
+    H_ref(s) ``input`` with H_ref from ``relation`` (``same``: 1, ``derivative``: s,
+    ``integral``: 1/s, or ``{num, den, delay}`` in s).  The response output/input is
+    identified over ``band`` (rad/s) and the phase of H / H_ref fitted by a line
+    (``freqresp.fit_time_offset``).  ``id`` defaults to ``timing:<dataset>:<input>:<output>``."""
+
+    dataset: Id
+    input: Id
+    output: Id
+    relation: RelationSpec = "same"
+    band: Annotated[Pair, Field(description="[lo, hi] in rad/s, 0 < lo < hi")] | None = None
+    coherence_threshold: Annotated[float, Strict(), Field(gt=0, lt=1)] | None = None
+    tolerance_s: NonNegativeNumber = 0.0
+    windows: Annotated[list[PositiveNumber], Field(min_length=1)] | None = None
+    id: NonEmpty  # last, like Check.id
+
+    @model_validator(mode="before")
+    @classmethod
+    def _auto_id(cls, v: Any) -> Any:
+        if isinstance(v, dict) and v.get("id") is None:
+            parts = (v.get(k, "?") for k in ("dataset", "input", "output"))
+            return {**v, "id": "timing:" + ":".join(str(p) for p in parts)}
+        return v
+
+    @field_validator("band")
+    @classmethod
+    def _band(cls, v: tuple[float, float] | None) -> tuple[float, float] | None:
+        return None if v is None else positive_pair(increasing_pair(v))
+
+    @property
+    def reference(self) -> TransferFunctionModel:
+        """H_ref(s) as a transfer function."""
+        if isinstance(self.relation, TransferFunctionSpec):
+            return self.relation.transfer_function()
+        num, den = {"same": ((1.0,), (1.0,)), "derivative": ((1.0, 0.0), (1.0,)),
+                    "integral": ((1.0,), (1.0, 0.0))}[self.relation]
+        return TransferFunctionModel(num, den)

@@ -1,0 +1,74 @@
+"""The whole YAML document, and the tags of its tagged unions."""
+
+from __future__ import annotations
+
+from typing import Annotated, Any
+
+from pydantic import (
+    BaseModel,
+    Field,
+    StrictBool,
+    StrictInt,
+    field_validator,
+    model_validator,
+)
+
+from fqcheck.spec.schema.analysis import CustomForm, Fit, Phugoid, Response
+from fqcheck.spec.schema.base import SCHEMA_VERSION, Id, NonEmpty, StrictModel, Text
+from fqcheck.spec.schema.checks import Check, Comparison, TimingCheck
+from fqcheck.spec.schema.datasets import (
+    Dataset,
+    FileDataset,
+    ModelDataset,
+    SimulateDataset,
+    StateSpaceSpec,
+    TransferFunctionSpec,
+)
+from fqcheck.spec.schema.settings import Settings
+
+
+class SpecDocument(StrictModel):
+    """The whole YAML document."""
+
+    fqcheck: StrictInt
+    title: NonEmpty
+    aircraft: Text = ""
+    purpose: Text = ""
+    data_date: Text = ""
+    allow_outside_paths: StrictBool = False
+    settings: Settings = Settings()
+    datasets: Annotated[dict[Id, Dataset], Field(min_length=1)]
+    responses: dict[Id, Response] = {}
+    fits: dict[Id, Fit] = {}
+    phugoid: dict[Id, Phugoid] = {}
+    checks: list[Check] = []
+    comparisons: list[Comparison] = []
+    timing_checks: list[TimingCheck] = []
+
+    @model_validator(mode="before")
+    @classmethod
+    def _empty_sections(cls, v: Any) -> Any:
+        # "fits:" with nothing under it is an empty section, not an error
+        if isinstance(v, dict):
+            empty: dict[str, Any] = {"responses": {}, "fits": {}, "phugoid": {}, "checks": [],
+                                     "comparisons": [], "timing_checks": [], "settings": {}}
+            return {k: (empty[k] if k in empty and val is None else val) for k, val in v.items()}
+        return v
+
+    @field_validator("fqcheck")
+    @classmethod
+    def _version(cls, v: int) -> int:
+        if v != SCHEMA_VERSION:
+            raise ValueError(f"schema version {v} is not supported; this fqcheck reads "
+                             f"version {SCHEMA_VERSION}")
+        return v
+
+
+# loc elements pydantic inserts for tagged unions (they are not keys of the YAML).
+UNION_TAGS: dict[str, type[BaseModel] | None] = {
+    "<form name>": None, "<form list>": None, "<custom form>": CustomForm,
+    "<transfer function>": TransferFunctionSpec, "<state space>": StateSpaceSpec,
+    "<file dataset>": FileDataset, "<model dataset>": ModelDataset,
+    "<simulate dataset>": SimulateDataset,
+    "<relation name>": None, "<reference transfer function>": TransferFunctionSpec,
+}
