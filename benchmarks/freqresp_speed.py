@@ -11,6 +11,10 @@ machine is shared; the minimum is the least disturbed run):
 * ``lpm``: ``identify(method="lpm")``,
 * ``before``: the composite of commit ``BASELINE`` (direct DFT by einsum), loaded from
   git into this process (skipped when git or the commit is not available),
+* ``nufft``: ``identify`` with the off-grid transform done by a type-2 NUFFT (FINUFFT,
+  the project's transform until it was dropped as a dependency) at a tolerance every
+  FINUFFT release accepts for these lengths (1e-11); skipped when finufft is not
+  installed. This is the figure that decided whether FINUFFT earns its place,
 * ``scipy``: ``scipy.signal.csd`` + two ``welch`` calls per window length (same windows,
   80 % overlap, FFT bins only: no exact grid, no band averaging) -- a reference floor.
 
@@ -82,6 +86,23 @@ def _best(fn, repeats: int = REPEATS) -> float:
     return float(best)
 
 
+def _nufft_transform() -> object | None:
+    """A drop-in for the off-grid branch of ``spectra.dft`` by FINUFFT, or None."""
+    try:
+        import finufft  # type: ignore[import-not-found]
+    except ImportError:
+        return None
+
+    def transform(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
+        n = x.shape[-1]
+        xj = np.mod(omega * dt + np.pi, 2.0 * np.pi) - np.pi
+        c = np.ascontiguousarray(x, dtype=complex)
+        f = finufft.nufft1d2(xj, c, isign=-1, eps=1e-11, modeord=0, nthreads=1)
+        return np.asarray(f * np.exp(-1j * (n // 2) * xj))
+
+    return transform
+
+
 def _scipy(u: np.ndarray, y: np.ndarray, fs: float, windows: list[float], segs) -> None:
     for w in windows:
         n = round(w * fs)
@@ -98,8 +119,14 @@ def main() -> int:
     c = pipeline.Campaign(spec, {}, {}, {}, {}, {}, [])
     pipeline.datasets.load_datasets(c)
     base = _baseline()
+    spectra_module = importlib.import_module("fqcheck.freqresp.spectra")
+    exact = spectra_module._direct
+    nufft = _nufft_transform()
     print(f"identify on specs/717_column.yaml, min of {REPEATS} runs, s per response")
-    print(f"{'response':18s} {'pts':>4s} {'now':>7s} {'lpm':>7s} {'before':>7s} {'scipy':>7s}")
+    print(
+        f"{'response':18s} {'pts':>4s} {'now':>7s} {'lpm':>7s} {'before':>7s} "
+        f"{'nufft':>7s} {'scipy':>7s}"
+    )
     rows = []
     for rid, r in spec.responses.items():
         h = c.histories[r.dataset]
@@ -120,12 +147,32 @@ def main() -> int:
             if base is not None
             else float("nan")
         )
+        t_nufft = float("nan")
+        if nufft is not None:
+            spectra_module._direct = nufft
+            try:
+                fr_nufft = freqresp.identify(h, inp, out, omega=omega)
+                gap = float(np.max(np.abs(fr_nufft.H - fr.H) / np.abs(fr.H)))
+                assert gap < 1e-8, f"NUFFT and exact transform differ by {gap:.1e}"
+                t_nufft = _best(
+                    lambda h=h, i=inp, o=out, w=omega: freqresp.identify(h, i, o, omega=w)
+                )
+            finally:
+                spectra_module._direct = exact
         t_scipy = _best(partial(_scipy, u, y, fs, windows, segs))
-        rows.append((t_now, t_lpm, t_before, t_scipy))
-        print(f"{rid:18s} {len(omega):4d} {t_now:7.3f} {t_lpm:7.3f} {t_before:7.3f} {t_scipy:7.3f}")
+        rows.append((t_now, t_lpm, t_before, t_nufft, t_scipy))
+        print(
+            f"{rid:18s} {len(omega):4d} {t_now:7.3f} {t_lpm:7.3f} {t_before:7.3f} "
+            f"{t_nufft:7.3f} {t_scipy:7.3f}"
+        )
     med = np.median(np.array(rows), axis=0)
-    print(f"{'median':18s} {'':4s} {med[0]:7.3f} {med[1]:7.3f} {med[2]:7.3f} {med[3]:7.3f}")
+    print(
+        f"{'median':18s} {'':4s} {med[0]:7.3f} {med[1]:7.3f} {med[2]:7.3f} "
+        f"{med[3]:7.3f} {med[4]:7.3f}"
+    )
     print(f"target: <= 0.100 s per identify; speed-up now vs before: {med[2] / med[0]:.1f}x")
+    if nufft is not None:
+        print(f"now / nufft: {med[0] / med[3]:.2f} (FINUFFT's advantage on the shipped campaign)")
     return 0
 
 

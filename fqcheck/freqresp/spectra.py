@@ -6,7 +6,7 @@ frequencies (rad/s), never interpolated from FFT bins::
     X_w(omega) = sum_n w[n] (x[n] - trend) exp(-j omega n dt)
 
 by the chirp-z transform (``scipy.signal.czt``) when the frequencies are uniformly
-spaced and by a direct DFT (a matrix product) otherwise. One-sided spectral
+spaced and by the exact sum, evaluated as a factorised matrix product, otherwise. One-sided spectral
 densities per rad/s (so that the integral over omega from 0 to infinity is the
 variance), averaged over the K windows::
 
@@ -31,7 +31,6 @@ and the actual overlap is at least the nominal one.
 
 from __future__ import annotations
 
-from collections import OrderedDict
 from collections.abc import Sequence
 from contextlib import AbstractContextManager
 from dataclasses import dataclass
@@ -168,74 +167,59 @@ def _one_blas_thread() -> AbstractContextManager[object]:
     return limiter
 
 
-_KERNEL_BUDGET_BYTES = 64 * 2**20
-_kernels: OrderedDict[tuple[int, float, bytes], np.ndarray] = OrderedDict()
+# Working memory of one block of the factorised product (rows x A x 2F doubles), and the
+# inner length B: 128 keeps the product's inner dimension long enough for BLAS to run at
+# speed (B ~ sqrt(N) makes it skinny and 2-4x slower at the campaigns' window lengths).
+_BLOCK_BYTES = 32 * 2**20
+_INNER = 128
 
 
-def dft_kernel(n: int, dt: float, omega: np.ndarray) -> np.ndarray:
-    """[Re E | Im E] with E[n, f] = exp(-j omega_f n dt): (n, 2 len(omega)), read-only, cached.
+def _direct(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
+    """sum_n x[r, n] exp(-j omega_f n dt) for real or complex rows x (R, N), exactly.
 
-    Built as exp(-j omega a B dt) exp(-j omega b dt) with n = a B + b, B ~ sqrt(n) (two
-    small tables of exponentials and one product, a few times faster than exp of the
-    whole table; error ~1e-12 at 10^4 rad of phase). The most recently used kernels are
-    kept (64 MB in all), keyed on (n, dt, omega): the input channel's transforms for the
-    next response of the same record and grid reuse them.
+    With n = a B + b (a = 0 .. A - 1, b = 0 .. B - 1)::
+
+        X_r(omega) = sum_a exp(-j omega a B dt) sum_b x_r[a B + b] exp(-j omega b dt)
+
+    The inner sums of every row and block a are one real matrix product with the table
+    [cos | -sin](omega b dt) (B x 2F); the outer sum weights them with the A x F table of
+    exp(-j omega a B dt). R N F multiply-adds as the plain DFT, but no N x F kernel is
+    built; both tables are exact to rounding (relative error ~1e-13 at 10^4 rad of
+    phase, tested against the defining sum). Rows go in blocks that keep the
+    intermediate within 32 MB, so memory does not grow with the number of windows.
     """
-    omega = np.ascontiguousarray(omega, dtype=float)
-    key = (int(n), float(dt), omega.tobytes())
-    hit = _kernels.get(key)
-    if hit is not None:
-        _kernels.move_to_end(key)
-        return hit
-    b = max(1, int(np.sqrt(n)))
+    if np.iscomplexobj(x):
+        return _direct(np.ascontiguousarray(x.real), dt, omega) + 1j * _direct(
+            np.ascontiguousarray(x.imag), dt, omega
+        )
+    r, n = x.shape
+    f = len(omega)
+    b = min(n, _INNER)
     a = -(-n // b)
-    lo = np.exp(-1j * np.outer(np.arange(b) * dt, omega))
-    hi = np.exp(-1j * np.outer(np.arange(a) * (b * dt), omega))
-    e = (hi[:, None, :] * lo[None, :, :]).reshape(a * b, len(omega))[:n]
-    e = np.ascontiguousarray(np.hstack([e.real, e.imag]))
-    e.setflags(write=False)
-    if e.nbytes <= _KERNEL_BUDGET_BYTES:
-        _kernels[key] = e
-        total = sum(v.nbytes for v in _kernels.values())
-        while total > _KERNEL_BUDGET_BYTES:
-            total -= _kernels.popitem(last=False)[1].nbytes
-    return e
+    pad = a * b - n
+    lo_phase = np.outer(np.arange(b) * dt, omega)
+    lo = np.hstack([np.cos(lo_phase), -np.sin(lo_phase)])  # (B, 2F)
+    hi = np.exp(-1j * np.outer(np.arange(a) * (b * dt), omega))  # (A, F)
+    rows_per_block = max(1, _BLOCK_BYTES // (8 * a * 2 * f))
+    out = np.empty((r, f), dtype=complex)
+    with _one_blas_thread():
+        for r0 in range(0, r, rows_per_block):
+            blk = np.asarray(x[r0 : r0 + rows_per_block], dtype=float)
+            if pad:
+                blk = np.concatenate([blk, np.zeros((blk.shape[0], pad))], axis=1)
+            p = (blk.reshape(-1, b) @ lo).reshape(blk.shape[0], a, 2 * f)
+            out[r0 : r0 + rows_per_block] = np.einsum(
+                "raf,af->rf", p[:, :, :f], hi
+            ) + 1j * np.einsum("raf,af->rf", p[:, :, f:], hi)
+    return out
 
 
-def _nufft(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
-    """sum_n x[k, n] exp(-j omega n dt) for rows x (K, N) by a type-2 NUFFT (FINUFFT).
-
-    Barnett, Magland & af Klinteberg, SIAM J. Sci. Comput. 41 (2019) C479: the sum
-    f(x_j) = sum_k c_k exp(-i k x_j), k = -N/2 .. N/2 - 1, at x_j = omega_j dt (mod 2 pi)
-    to a requested relative accuracy (1e-13 here: exact to rounding, not an
-    interpolation of FFT bins). c_k = x[k + N/2], so X = f exp(-i x_j N/2)^-1.
-    """
-    import finufft  # imported here: loading it costs ~50 ms
-
-    n = x.shape[-1]
-    k0 = -(n // 2)
-    xj = np.mod(omega * dt + np.pi, 2.0 * np.pi) - np.pi
-    c = np.ascontiguousarray(x, dtype=complex)
-    f = finufft.nufft1d2(xj, c, isign=-1, eps=1e-13, modeord=0, nthreads=1)
-    return np.asarray(f * np.exp(1j * k0 * xj))
-
-
-def _direct_is_cheaper(rows: int, n: int, f: int, cached: bool) -> bool:
-    """Rough cost model (measured on a 2-core x86 machine): the product costs ~0.4 ns per
-    row x sample x frequency plus ~40 ns per kernel entry to build it; the NUFFT about
-    40 us + 0.1 us per sample for each row."""
-    direct = 0.4e-9 * rows * n * f + (0.0 if cached else 40e-9 * n * f)
-    nufft = rows * (40e-6 + 0.1e-6 * n)
-    return direct < nufft and 16 * n * f <= _KERNEL_BUDGET_BYTES
-
-
-def dft(x: np.ndarray, dt: float, omega: np.ndarray, method: str = "auto") -> np.ndarray:
+def dft(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
     """X(omega) = sum_n x[..., n] exp(-j omega n dt) along the last axis, omega in rad/s.
 
-    Chirp-z transform (``scipy.signal.czt``) on a uniform grid; otherwise a type-2
-    non-uniform FFT to 1e-13 (``method="nufft"``, FINUFFT) or the matrix product with
-    the exact kernel :func:`dft_kernel` (``method="direct"``); ``"auto"`` takes the
-    cheaper. All are the transform at the given frequencies, not FFT bins interpolated.
+    Chirp-z transform (``scipy.signal.czt``) on a uniform grid; otherwise the exact sum
+    evaluated as a factorised matrix product (:func:`_direct`). Both are the transform at
+    the given frequencies, not FFT bins interpolated.
     """
     x = np.asarray(x)
     omega = np.asarray(omega, dtype=float)
@@ -249,26 +233,7 @@ def dft(x: np.ndarray, dt: float, omega: np.ndarray, method: str = "auto") -> np
         ww = np.exp(-1j * dw * dt)
         return np.asarray(signal.czt(x, m=f, w=ww, a=a, axis=-1))
     flat = x.reshape(-1, n)
-    if method == "auto":
-        key = (int(n), float(dt), np.ascontiguousarray(omega).tobytes())
-        cheaper = _direct_is_cheaper(flat.shape[0], n, f, key in _kernels)
-        method = "direct" if cheaper else "nufft"
-    if method == "nufft":
-        return _nufft(flat, dt, omega).reshape(*x.shape[:-1], f)
-    if method != "direct":
-        raise DataError(
-            f"method must be 'auto', 'nufft' or 'direct', got {method!r}", key="method"
-        )
-    e = dft_kernel(n, dt, omega)
-    with _one_blas_thread():
-        if np.iscomplexobj(flat):
-            p, q = flat.real @ e, flat.imag @ e
-            out = (p[:, :f] - q[:, f:]) + 1j * (p[:, f:] + q[:, :f])
-        else:
-            # real data: one real product, not x promoted to complex
-            p = flat @ e
-            out = p[:, :f] + 1j * p[:, f:]
-    return np.asarray(out).reshape(*x.shape[:-1], f)
+    return _direct(flat, dt, omega).reshape(*x.shape[:-1], f)
 
 
 def _band_transform(

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import importlib
+
 import numpy as np
 import pytest
 from freqresp_signals import random_input
@@ -105,17 +107,23 @@ def test_bad_arguments_raise_data_errors_naming_the_key() -> None:
     assert e.value.key == "overlap"
 
 
-def test_nufft_and_direct_kernel_agree_with_the_defining_sum_off_the_bins() -> None:
-    # many windows, log-spaced (non-uniform) frequencies well between the FFT bins
+def test_the_exact_sum_off_the_bins_matches_the_definition(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # many windows, log-spaced (non-uniform) frequencies well between the FFT bins;
+    # 3001 samples is not a multiple of the factorisation's block, and complex rows too
     rng = np.random.default_rng(7)
     x = rng.standard_normal((2, 5, 3001))
     dt = 0.02
     omega = np.geomspace(0.05, 150.0, 97)
     t = np.arange(3001) * dt
-    ref = x @ np.exp(-1j * np.outer(t, omega))  # the definition, term by term
+    kernel = np.exp(-1j * np.outer(t, omega))
+    ref = x @ kernel  # the definition, term by term
     scale = np.abs(ref).max()
-    for method in ("nufft", "direct", "auto"):
-        np.testing.assert_allclose(dft(x, dt, omega, method=method), ref, atol=1e-10 * scale)
-    with pytest.raises(DataError) as e:
-        dft(x, dt, omega, method="fast")
-    assert e.value.key == "method"
+    np.testing.assert_allclose(dft(x, dt, omega), ref, atol=1e-11 * scale)
+    z = x[0] + 1j * x[1]
+    np.testing.assert_allclose(dft(z, dt, omega), z @ kernel, atol=1e-11 * scale)
+    # the same when the rows are processed a few at a time
+    module = importlib.import_module("fqcheck.freqresp.spectra")  # the name is the function
+    monkeypatch.setattr(module, "_BLOCK_BYTES", 200_000)
+    np.testing.assert_allclose(dft(x, dt, omega), ref, atol=1e-11 * scale)
