@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import h5py
@@ -142,3 +143,26 @@ def test_missing_file_and_unknown_format(tmp_path: Path) -> None:
     with pytest.raises(DataError, match="extension") as exc:
         read_table(tmp_path / "d.xlsx", variables=["q"])
     assert exc.value.key == "format"
+
+
+def test_a_missing_extra_is_named(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Without h5py / pyarrow (``pip install fqcheck`` has neither) the formats that need
+    them say which extra to install; MATLAB v5 still reads with scipy alone."""
+    h5 = tmp_path / "d.h5"
+    with h5py.File(h5, "w") as f:
+        f["t"] = T
+    v73 = tmp_path / "d73.mat"
+    with h5py.File(v73, "w", userblock_size=512) as f:
+        f["t"] = T.reshape(1, -1)
+    pqt = tmp_path / "d.parquet"
+    pq.write_table(pa.table({"t": T}), pqt)
+    v5 = tmp_path / "d5.mat"
+    scipy.io.savemat(v5, {"t": T})
+    for name in ("h5py", "pyarrow", "pyarrow.parquet"):
+        monkeypatch.setitem(sys.modules, name, None)  # import raises ImportError
+    for path, extra in ((h5, "hdf5"), (v73, "hdf5"), (pqt, "parquet")):
+        with pytest.raises(DataError, match="not installed") as exc:
+            read_table(path, variables=["t"])
+        assert exc.value.hint == f"pip install 'fqcheck[{extra}]'"
+        assert exc.value.key == "file" and exc.value.file == str(path)
+    np.testing.assert_array_equal(read_table(v5, variables=["t"])["t"], T)

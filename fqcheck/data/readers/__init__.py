@@ -6,7 +6,13 @@
 ``docs/data.md`` documents the formats, the addressing syntax and the checks.
 """
 
-from fqcheck.data.readers.table import FORMATS, detect_format, open_table, read_table
+from fqcheck.data.readers.table import (
+    FORMATS,
+    detect_format,
+    open_table,
+    read_table,
+    reader_libraries,
+)
 from fqcheck.data.readers.timebase import (
     RATE_TOLERANCE,
     STEP_TOLERANCE,
@@ -15,4 +21,4 @@ from fqcheck.data.readers.timebase import (
 )
 
 __all__ = ["FORMATS", "RATE_TOLERANCE", "STEP_TOLERANCE", "ChannelSpec", "detect_format",
-           "load_time_history", "open_table", "read_table"]
+           "load_time_history", "open_table", "read_table", "reader_libraries"]

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import difflib
+import importlib
 import re
 from collections.abc import Iterable
 from pathlib import Path
+from types import ModuleType
 from typing import Protocol
 
 import numpy as np
@@ -26,6 +28,20 @@ class Table(Protocol):
     def get(self, variable: str) -> np.ndarray: ...
 
     def close(self) -> None: ...
+
+
+def optional_module(name: str, extra: str, path: Path, what: str) -> ModuleType:
+    """Import the optional dependency ``name`` (installed by ``pip install 'fqcheck[extra]'``)
+    or raise a DataError naming the extra to install."""
+    try:
+        return importlib.import_module(name)
+    except ImportError:
+        raise DataError(
+            f"reading {what} needs the optional package {name}, which is not installed",
+            file=path,
+            key="file",
+            hint=f"pip install 'fqcheck[{extra}]'",
+        ) from None
 
 
 def one_line(text: object) -> str:

@@ -11,21 +11,44 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import h5py
 import numpy as np
 
-from fqcheck.data.readers._common import missing, one_line, split_address, to_vector
+from fqcheck.data.readers._common import (
+    missing,
+    one_line,
+    optional_module,
+    split_address,
+    to_vector,
+)
 from fqcheck.errors import DataError
+
+_HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
+
+
+def is_hdf5(path: Path) -> bool:
+    """The HDF5 signature at offset 0, 512, 1024, ... (HDF5 File Format Specification,
+    superblock; MATLAB v7.3 files put it at 512, after their text header)."""
+    with open(path, "rb") as f:
+        offset = 0
+        while True:
+            f.seek(offset)
+            head = f.read(8)
+            if len(head) < 8:
+                return False
+            if head == _HDF5_SIGNATURE:
+                return True
+            offset = 512 if offset == 0 else 2 * offset
 
 
 class MatTable:
     def __init__(self, path: Path) -> None:
         self.path = path
-        self._h5: h5py.File | None = None
+        self._h5: Any = None
         self._vars: dict[str, Any] = {}
-        if h5py.is_hdf5(str(path)):
+        if is_hdf5(path):
+            self._h5py: Any = optional_module("h5py", "hdf5", path, "MATLAB v7.3 files")
             try:
-                self._h5 = h5py.File(path, "r")
+                self._h5 = self._h5py.File(path, "r")
             except OSError as exc:
                 raise DataError(f"cannot open the MATLAB v7.3 file: {one_line(exc)}",
                                 file=path) from None
@@ -44,7 +67,7 @@ class MatTable:
             out: list[str] = []
 
             def add(n: str, obj: object) -> None:
-                if isinstance(obj, h5py.Dataset) and not n.startswith("#"):
+                if isinstance(obj, self._h5py.Dataset) and not n.startswith("#"):
                     out.append(n.replace("/", "."))
 
             self._h5.visititems(add)
@@ -56,7 +79,7 @@ class MatTable:
         if self._h5 is not None:
             key = name.replace(".", "/")
             obj = self._h5.get(key)
-            if not isinstance(obj, h5py.Dataset):
+            if not isinstance(obj, self._h5py.Dataset):
                 raise missing(self.path, "variable", name, self.names())
             arr = np.asarray(obj[()])
             if arr.ndim >= 2:

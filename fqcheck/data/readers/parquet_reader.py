@@ -3,18 +3,20 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
-import pyarrow as pa
-import pyarrow.parquet as pq
 
-from fqcheck.data.readers._common import missing, one_line
+from fqcheck.data.readers._common import missing, one_line, optional_module
 from fqcheck.errors import DataError
 
 
 class ParquetTable:
     def __init__(self, path: Path) -> None:
         self.path = path
+        pa: Any = optional_module("pyarrow", "parquet", path, "Parquet files")
+        pq: Any = optional_module("pyarrow.parquet", "parquet", path, "Parquet files")
+        self._pa = pa
         try:
             self._file = pq.ParquetFile(path)
         except (pa.ArrowException, OSError) as exc:
@@ -25,6 +27,7 @@ class ParquetTable:
         return list(self._names)
 
     def get(self, variable: str) -> np.ndarray:
+        pa = self._pa
         if variable not in self._names:
             raise missing(self.path, "column", variable, self._names)
         try:

@@ -44,6 +44,21 @@ def detect_format(path: str | Path, format: str | None = None) -> str:
     return fmt
 
 
+def reader_libraries(path: str | Path, format: str | None = None) -> tuple[str, ...]:
+    """The distributions that read ``path`` (provenance): h5py for HDF5 and MATLAB v7.3,
+    pyarrow for Parquet, scipy for MATLAB v4-v7, none beyond numpy for CSV."""
+    fmt = detect_format(path, format)
+    if fmt == "hdf5":
+        return ("h5py",)
+    if fmt == "parquet":
+        return ("pyarrow",)
+    if fmt == "mat":
+        from fqcheck.data.readers.mat_reader import is_hdf5
+
+        return ("h5py",) if Path(path).is_file() and is_hdf5(Path(path)) else ("scipy",)
+    return ()
+
+
 @contextmanager
 def open_table(path: str | Path, format: str | None = None) -> Iterator[Table]:
     """Open a data file for reading variables one by one (``table.get(name)``)."""
