@@ -11,8 +11,10 @@ from fqcheck import __version__, compare, criteria, freqresp, loes
 from fqcheck.criteria.inputs import CriterionInputs, Mismatch, Options
 from fqcheck.criteria.registry import evaluate as evaluate_criterion
 from fqcheck.data import Finding, TimeHistory, TransferFunctionModel
+from fqcheck.data.readers import reader_libraries
 from fqcheck.loes.phugoid import PhugoidResult
 from fqcheck.report.results import DatasetSummary, InputFile, Results, TimingCheckResult
+from fqcheck.report.versions import distribution_version
 from fqcheck.spec import Spec
 from fqcheck.spec.schema import (
     FileDataset,
@@ -67,11 +69,22 @@ def freeze(c: Campaign, inputs: tuple[InputFile, ...], checks: tuple[criteria.Ve
         datasets=_summaries(c), responses=c.responses, fits=c.fits, checks=checks,
         comparisons=comparisons, findings=tuple(c.findings),
         convention=convention(spec, None), boundaries=tuple(seen.values()),
-        versions={"fqcheck": __version__},
+        versions=_versions(spec),
         fit_datasets=fit_datasets,
         muad_by_fit={fid: _muad_inside(c, fid) for fid in c.fits},
         timing=tuple(c.timing),
     )
+
+
+def _versions(spec: Spec) -> dict[str, str]:
+    """fqcheck's version and those of the readers the campaign's data files needed."""
+    libraries = sorted({
+        lib
+        for ds_id, ds in spec.datasets.items()
+        if isinstance(ds, FileDataset)
+        for lib in reader_libraries(spec.data_path(ds_id), spec.data_format(ds_id))
+    })
+    return {"fqcheck": __version__} | {lib: distribution_version(lib) for lib in libraries}
 
 
 def _muad_inside(c: Campaign, fid: str) -> bool | None:
