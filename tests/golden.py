@@ -8,8 +8,12 @@ longer than ``max_list`` (responses' omega/gain arrays and the like) are left ou
 golden file is ``tests/golden/<name>.json``. A number matches when
 ``|a - g| <= max(abs, rel * |g|)`` with the (rel, abs) of the first glob in ``tolerances``
 that matches its key (fnmatch; insertion order), else ``default``; anything else must be
-equal. Missing or extra keys fail. The file is (re)written only when the environment
-variable FQCHECK_UPDATE_GOLDEN=1 is set; then the check passes and says so.
+equal. Missing or extra keys fail.
+
+The file is (re)written only when the environment variable FQCHECK_UPDATE_GOLDEN=1 is
+set, and a rewrite always fails the test, naming the file: a new golden is reviewed
+(``git diff tests/golden``) and committed on purpose, never accepted by a green run. A
+golden that would be written unchanged passes.
 """
 
 from __future__ import annotations
@@ -90,9 +94,13 @@ def check_golden(
     flat = flatten(actual, drop=drop, max_list=max_list)
     path = directory / f"{name}.json"
     if os.environ.get(ENV) == "1":
+        text = json.dumps(flat, indent=1, sort_keys=True, allow_nan=True) + "\n"
+        if path.exists() and path.read_text() == text:
+            return
         directory.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps(flat, indent=1, sort_keys=True, allow_nan=True) + "\n")
-        return
+        path.write_text(text)
+        raise AssertionError(f"golden file {path} rewritten ({ENV}=1): review it with "
+                             f"'git diff {path}', then run the tests again without {ENV}")
     if not path.exists():
         raise AssertionError(f"no golden file {path}; run with {ENV}=1 to create it")
     golden = json.loads(path.read_text())

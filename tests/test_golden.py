@@ -13,7 +13,14 @@ def test_flatten_drops_big_arrays_and_globs():
 
 def test_tolerances_missing_and_update(tmp_path, monkeypatch):
     monkeypatch.setenv("FQCHECK_UPDATE_GOLDEN", "1")
-    check_golden({"fit": {"omega": 20.4, "name": "col"}, "n": 3}, "g", directory=tmp_path)
+    golden = {"fit": {"omega": 20.4, "name": "col"}, "n": 3}
+    with pytest.raises(AssertionError, match=r"golden file .*g\.json rewritten"):
+        check_golden(golden, "g", directory=tmp_path)  # a rewrite fails, naming the file
+    check_golden(golden, "g", directory=tmp_path)  # unchanged: nothing rewritten, passes
+    with pytest.raises(AssertionError, match="rewritten"):
+        check_golden({**golden, "n": 4}, "g", directory=tmp_path)  # changed: fails again
+    with pytest.raises(AssertionError, match="rewritten"):
+        check_golden(golden, "g", directory=tmp_path)  # and back
     monkeypatch.delenv("FQCHECK_UPDATE_GOLDEN")
     check_golden({"fit": {"omega": 20.41, "name": "col"}, "n": 3}, "g",
                  {"fit.omega": (1e-3, 0.0)}, directory=tmp_path)

@@ -18,14 +18,27 @@ GOLDEN_DROP = (
     "versions", "spec", "purpose", "boundaries", "checks.*.boundaries", "checks.*.reason",
     "fits.*.message", "fits.*.warnings", "findings.*.message", "convention.description",
 )
+# (rel, abs) per key, first match wins. Set from what the supported stack can move: the
+# campaigns run with the lowest releases of constraints-min.txt (numpy 1.26, scipy 1.11)
+# and the newest (numpy 2.4, scipy 1.17) differ by at most 4e-8 relative in a fitted
+# value, 5e-9 in a standard error, 2e-9 absolute in a correlation and 1.3e-7 deg / 2e-8 dB
+# on a LOES curve. Each tolerance is 10-100x that, in the metric that suits the quantity:
+# relative for values that are never near zero, absolute for correlations (in [-1, 1]),
+# differences, margins and curves in dB and degrees, which are near zero as often as not.
 GOLDEN_TOLERANCES = {
-    "fits.*.params.*.stderr": (1e-3, 1e-9),
-    "fits.*.params.*.value": (1e-5, 1e-9),
-    "fits.*.cost": (1e-4, 1e-9),
-    "fits.*.muad.*": (1e-4, 1e-6),
-    "checks.*.values.*": (1e-5, 1e-9),
-    "checks.*.margin": (1e-5, 1e-9),
-    "comparisons.*.param_differences.*": (1e-4, 1e-9),
+    "fits.*.params.*.stderr": (1e-5, 1e-12),
+    "fits.*.params.*": (1e-6, 1e-10),
+    "fits.*.correlation.*": (0.0, 1e-6),
+    "fits.*.cost": (1e-6, 1e-9),
+    "fits.*.per_response.*.cost": (1e-6, 1e-9),
+    "fits.*.per_response.*_db": (0.0, 1e-5),
+    "fits.*.per_response.*_deg": (0.0, 1e-5),
+    "fits.*.muad.*": (1e-6, 1e-6),
+    "checks.*.margin": (0.0, 1e-6),
+    "checks.*.values.*": (1e-6, 1e-7),
+    "comparisons.*.param_differences.*.difference": (0.0, 1e-5),
+    "comparisons.*.param_differences.*": (1e-6, 1e-9),
+    "comparisons.*.details.*": (1e-6, 1e-6),
     "*": (1e-6, 1e-9),
 }
 
