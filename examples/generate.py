@@ -6,8 +6,10 @@
 writes, for each campaign, ``DIR/<campaign>/*.csv`` (the flight-test records),
 ``truth.yaml`` (the generating truth, machine-readable) and ``README.md`` (the
 same truth as tables). ``DIR`` defaults to this folder; with no campaign named,
-all are written. The output is reproducible byte for byte (fixed seed per
-record, fixed number formats).
+all are written. The records are reproducible byte for byte (fixed seed per
+record, fixed number formats); the truth to 8 significant figures across the
+supported numpy/scipy releases, and byte for byte with ``constraints.txt``
+(docs/examples.md).
 
 The simulator itself is the package ``examples/sweepgen/`` (method in its
 docstring, layout in ``docs/examples.md``); this file is its command line.

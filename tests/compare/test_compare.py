@@ -1,6 +1,7 @@
 """compare: ratios, MUAD bands, tolerances, criteria side by side, against analytic answers."""
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -116,7 +117,9 @@ def test_identical_sides_pass_and_a_delay_fails_model_following():
                 tolerances=Tolerances(required_band=(0.1, 1.0)))
     # phase -5.73 w deg against the lower phase envelope: inside at low frequency only
     assert c.verdict == "pass" and not c.inside_muad
-    assert "following is accurate from 0.10 to" in c.reasons[1]
+    # from the bottom of the coherent band, 0.10 or 0.11 rad/s as the release's
+    # spectral estimate happens to round (numpy 1.26 / scipy 1.11 give 0.11)
+    assert re.search(r"following is accurate from 0\.1[01] to", c.reasons[1])
     assert "lower phase envelope" in c.reasons[1]
     strict = compare(id="f", kind="model_following", baseline=Side("m", a),
                      candidate=Side("s", lag))

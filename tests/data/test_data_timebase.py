@@ -9,8 +9,7 @@ import pytest
 
 from fqcheck.data.readers import ChannelSpec, load_time_history
 from fqcheck.errors import DataError
-
-SIDPAC = Path("/work/shared/data/sidpac")
+from tests.sidpac import sidpac_file
 
 
 def write_csv(path: Path, t: np.ndarray, **cols: np.ndarray) -> Path:
@@ -133,9 +132,8 @@ def test_time_from_rate(tmp_path: Path) -> None:
     assert th.time_s[-1] == pytest.approx(100 / 25.0)
 
 
-@pytest.mark.skipif(not (SIDPAC / "fdoe_example.mat").exists(), reason="SIDPAC data absent")
 def test_sidpac_fdoe() -> None:
-    th = load_time_history(SIDPAC / "fdoe_example.mat", name="fdoe", time="t",
+    th = load_time_history(sidpac_file("fdoe_example.mat"), name="fdoe", time="t",
                            channels={"u": {"column": "u", "units": "cm"},
                                      "q": {"column": "z", "units": "deg/s"}})
     # README: 32 Hz, 163.75 s, 5241 samples
@@ -144,10 +142,8 @@ def test_sidpac_fdoe() -> None:
     assert th.time_s[-1] - th.time_s[0] == pytest.approx(163.75)
 
 
-@pytest.mark.skipif(not (SIDPAC / "totter_lon_020213f1_018.mat").exists(),
-                    reason="SIDPAC data absent")
 def test_sidpac_twin_otter_fdata_columns() -> None:
-    th = load_time_history(SIDPAC / "totter_lon_020213f1_018.mat", name="totter",
+    th = load_time_history(sidpac_file("totter_lon_020213f1_018.mat"), name="totter",
                            time="t", channels={"q": {"column": "fdata[:, 5]"},
                                                "de": {"column": "fdata[:, 13]"}})
     # README: 50 Hz, 8 s, fdata 401 x 90

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -56,8 +57,26 @@ def test_regenerated_record_is_byte_identical(orig_cruise, tmp_path):
     assert out.read_bytes() == (EXAMPLES / "717_column" / "orig_cruise.csv").read_bytes()
 
 
-def test_command_line_regenerates_a_campaign_byte_for_byte(tmp_path):
-    """``python examples/generate.py 717_quick_look --out DIR``: every file as committed."""
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def same_to_significant(fresh: str, committed: str, rel: float = 1e-8, abs_: float = 1e-12
+                        ) -> list[str]:
+    """Differences between two texts read as words and numbers: the words must be equal,
+    the numbers within max(abs_, rel |committed|). Returns the differing pairs."""
+    words_a, words_b = _NUMBER.split(fresh), _NUMBER.split(committed)
+    nums_a, nums_b = _NUMBER.findall(fresh), _NUMBER.findall(committed)
+    if words_a != words_b or len(nums_a) != len(nums_b):
+        return ["the texts differ in more than their numbers"]
+    return [f"{a} != {b}" for a, b in zip(nums_a, nums_b, strict=True)
+            if abs(float(a) - float(b)) > max(abs_, rel * abs(float(b)))]
+
+
+def test_command_line_regenerates_a_campaign(tmp_path):
+    """``python examples/generate.py 717_quick_look --out DIR``: the records byte for byte,
+    the truth and its README to 8 significant figures (docs/examples.md: the truth's
+    equivalent systems are optimiser results, whose last digits move with the
+    numpy/scipy release; with constraints.txt they too are byte for byte)."""
     r = subprocess.run([sys.executable, str(EXAMPLES / "generate.py"), "717_quick_look",
                         "--out", str(tmp_path)], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
@@ -65,15 +84,33 @@ def test_command_line_regenerates_a_campaign_byte_for_byte(tmp_path):
     assert made == ["README.md", "cruise_short.csv", "truth.yaml"]
     for name in made:
         fresh = (tmp_path / "717_quick_look" / name).read_bytes()
-        assert fresh == (EXAMPLES / "717_quick_look" / name).read_bytes(), name
+        committed = (EXAMPLES / "717_quick_look" / name).read_bytes()
+        if name.endswith(".csv"):
+            assert fresh == committed, name
+        else:
+            assert same_to_significant(fresh.decode(), committed.decode()) == [], name
+
+
+def test_the_text_comparison_can_fail():
+    assert same_to_significant("K: 0.123456789", "K: 0.123456788") == []
+    assert same_to_significant("K: 0.1234567", "K: 0.1234568") == ["0.1234567 != 0.1234568"]
+    assert same_to_significant("K: 1", "k: 1") != []
 
 
 def test_committed_truth_matches_regenerated_truth(orig_cruise):
     _, built = orig_cruise
     committed = _truth("717_column", "orig_cruise")
     fresh = rounded(built.truth, 10)
-    for key in ("airframe", "feel", "events", "sensors", "end_to_end_q_col_force_equivalent"):
+    for key in ("airframe", "feel", "events", "sensors"):
         assert committed[key] == fresh[key], key
+    # an optimiser result: to 8 significant figures across the allowed releases
+    key = "end_to_end_q_col_force_equivalent"
+    assert committed[key].keys() == fresh[key].keys()
+    for name, value in committed[key].items():
+        if isinstance(value, str):
+            assert fresh[key][name] == value, name
+        else:
+            assert fresh[key][name] == pytest.approx(value, rel=1e-8, abs=1e-12), name
 
 
 def test_noise_free_column_follows_the_feel_model(orig_cruise):

@@ -3,15 +3,13 @@
 from __future__ import annotations
 
 import itertools
-from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy import io, signal
 
 from fqcheck.freqresp import composite, default_windows, log_grid
-
-FDOE = Path("/work/shared/data/sidpac/fdoe_example.mat")
+from tests.sidpac import sidpac_file
 
 
 def test_default_windows_follow_the_rule() -> None:
@@ -57,9 +55,7 @@ def _rms(H: np.ndarray, H_true: np.ndarray, mask: np.ndarray) -> tuple[float, fl
 
 @pytest.fixture(scope="module")
 def fdoe() -> dict[str, np.ndarray]:
-    if not FDOE.exists():
-        pytest.skip(f"reference data {FDOE} is absent")
-    d = io.loadmat(FDOE)
+    d = io.loadmat(sidpac_file("fdoe_example.mat"))
     z = d["z"] if "z" in d else d["Z"]
     t = np.ravel(d["t"])
     fs = 1.0 / float(np.median(np.diff(t)))

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 from scipy import signal
@@ -12,8 +10,7 @@ from fqcheck.data import Channel, TimeHistory
 from fqcheck.errors import FitError
 from fqcheck.freqresp import identify, log_grid
 from fqcheck.loes import fit, fit_phugoid, mismatch
-
-SIDPAC = Path("/work/shared/data/sidpac/fdoe_example.mat")
+from tests.sidpac import sidpac_file
 
 
 @pytest.mark.parametrize(("omega", "zeta"), [(0.12, 0.05), (0.2, 0.1)])
@@ -37,7 +34,6 @@ def test_phugoid_from_pull_and_release(omega, zeta):
         fit_phugoid(t, y, 419.5)
 
 
-@pytest.mark.skipif(not SIDPAC.exists(), reason="SIDPAC reference data not present")
 def test_sidpac_fdoe_time_history_to_pitch_rate_sp():
     """Time history to LOES with fqcheck's own estimator, noisy channel ``z``.
 
@@ -46,7 +42,7 @@ def test_sidpac_fdoe_time_history_to_pitch_rate_sp():
     cost points; fit range 0.3-6 rad/s (inside the 0.13-12.6 rad/s sweep)."""
     from scipy.io import loadmat
 
-    d = loadmat(SIDPAC)
+    d = loadmat(sidpac_file("fdoe_example.mat"))
     u, z, fs = d["u"].ravel(), d["z"].ravel(), 32.0
     history = TimeHistory("fdoe", np.arange(len(u)) / fs, fs,
                           {"u": Channel("u", u, "cm"), "q": Channel("q", z, "deg/s")})
