@@ -22,8 +22,10 @@ Search (never presents a local minimum found from one start as the answer):
    best *other* basin (parameters more than 5 % away) costs within 5 % (or 0.01) of
    the best, the fit is flagged ``ill_posed``.
 
-Simultaneous fits: denominator parameters are shared by name; gain, numerator and
-delay parameters are per response, named ``<label>.<name>`` (label: the response's
+Simultaneous fits: denominator parameters are shared by name, and so are the names in
+``share`` (e.g. ``("tau",)``: one delay for responses recorded synchronously); gain,
+numerator and delay parameters are otherwise per response, named ``<label>.<name>``
+(label: the response's
 ``name`` when those are distinct and non-empty, else its index ``0``, ``1``, ... or
 ``labels`` given explicitly).  A key in ``fixed``/``bounds``/``initial`` is a full
 name, or a bare per-response name (``tau``) meaning that parameter of every response.
@@ -184,6 +186,7 @@ def fit(
     n_samples: int | None = None,
     n_polish: int | None = None,
     seed: int = 0,
+    share: Sequence[str] = (),
 ) -> FitResult:
     """Fit ``form`` (one, or one per response sharing a denominator) to ``responses``
     over ``fit_range`` (rad/s).  See the module docstring for the method."""
@@ -196,7 +199,7 @@ def fit(
     forms = as_forms(form, len(responses))
     labs = labels_of(responses, labels)
     prob = build(responses, forms, labs, fit_range, conv, coherence_threshold,
-                  fixed or {}, bounds or {}, initial or {})
+                  fixed or {}, bounds or {}, initial or {}, share)
     nfree = len(prob.free)
     n_samp = n_samples if n_samples is not None else int(
         2 ** np.ceil(np.log2(min(2048, max(128, 48 * nfree)))))

@@ -97,8 +97,19 @@ def labels_of(responses: Sequence[FrequencyResponse], labels: Sequence[str] | No
 def build(responses: Sequence[FrequencyResponse], forms: list[Form], labels: list[str],
            fit_range: tuple[float, float], conv: CostConvention, threshold: float,
            fixed: Mapping[str, float], bounds: Mapping[str, tuple[float, float]],
-           initial: Mapping[str, float]) -> Problem:
+           initial: Mapping[str, float], share: Sequence[str] = ()) -> Problem:
     multi = len(forms) > 1
+    for name in share:
+        missing = [f.name for f in forms if name not in f.param_names]
+        if missing or not multi:
+            raise FitError(f"cannot share {name!r}: " + (
+                f"form(s) {', '.join(missing)} have no such parameter" if missing else
+                "only a simultaneous fit of several responses shares parameters"),
+                key=f"share.{name}")
+        kinds = {f.kind(name) for f in forms}
+        if len(kinds) > 1:
+            raise FitError(f"cannot share {name!r}: it is a {' and a '.join(sorted(kinds))} "
+                           "in the forms", key=f"share.{name}")
     if multi:
         sig = forms[0].denominator_signature()
         for f in forms[1:]:
@@ -111,7 +122,7 @@ def build(responses: Sequence[FrequencyResponse], forms: list[Form], labels: lis
     maps: list[dict[str, str]] = []
     for form, lab in zip(forms, labels, strict=True):
         mp: dict[str, str] = {}
-        shared = set(form.denominator_params)
+        shared = set(form.denominator_params) | set(share)
         for p in form.param_names:
             full = p if (not multi or p in shared) else f"{lab}.{p}"
             mp[p] = full

@@ -61,6 +61,7 @@ class ParamResult:
     max: float = np.inf
     at_bound: bool = False
     units: str = ""
+    source: str = ""  # for a value fixed from another result: the reference, e.g. phugoid.a.omega
 
 
 @dataclass(frozen=True)

@@ -50,6 +50,23 @@ def test_bare_name_in_fixed_applies_to_every_response():
         fit([q, a], ["pitch_rate_sp", "roll_rate"], (0.1, 10))
 
 
+def test_share_makes_one_parameter_of_all_responses():
+    """Both responses generated with one delay (0.1 s): shared, it is one parameter 'tau'."""
+    q = model_response("pitch_rate_4th", Q, 0.05, 10, name="q")
+    nz = model_response("normal_accel_4th", {**NZ, "tau": 0.1}, 0.05, 10, name="nz")
+    res = fit([q, nz], ["pitch_rate_4th", "normal_accel_4th"], (0.05, 10),
+              fixed={"zeta_ph": 0.08, "omega_ph": 0.12}, share=("tau",))
+    assert "tau" in res.params and "q.tau" not in res.params and "nz.tau" not in res.params
+    assert res.value("tau") == pytest.approx(0.1, rel=1e-6)
+    assert res.value("omega_sp") == pytest.approx(1.5, rel=1e-6)
+    with pytest.raises(FitError, match="cannot share 'inv_T_theta2'") as exc:
+        fit([q, nz], ["pitch_rate_4th", "normal_accel_4th"], (0.05, 10),
+            share=("inv_T_theta2",))
+    assert exc.value.key == "share.inv_T_theta2"
+    with pytest.raises(FitError, match="only a simultaneous fit"):
+        fit([q], "pitch_rate_4th", (0.05, 10), share=("tau",))
+
+
 def _noisy(eps: float, seed: int) -> FrequencyResponse:
     """Eq. 6 with multiplicative noise exp(eps (n1 + j n2)): gain sigma 8.686 eps dB and
     phase sigma 57.3 eps deg, exactly the random-error model of the fit."""
