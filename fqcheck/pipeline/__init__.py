@@ -35,7 +35,9 @@ __all__ = ["Campaign", "load", "run", "run_to"]
 def load(spec_path: Path) -> Spec:
     """Load and validate a spec against the LOES forms and criteria this build knows."""
     known_forms = {name: form.param_names for name, form in loes.FORMS.items()}
-    return load_spec(spec_path, known_forms=known_forms, known_criteria=CRITERION_IDS)
+    denominators = {name: form.denominator_params for name, form in loes.FORMS.items()}
+    return load_spec(spec_path, known_forms=known_forms, known_criteria=CRITERION_IDS,
+                     known_denominators=denominators)
 
 
 def run_to(spec_path: Path, out_dir: Path) -> Results:

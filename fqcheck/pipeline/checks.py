@@ -42,6 +42,20 @@ def _option_ok(name: str, value: object) -> bool:
     return True
 
 
+def _first_response_params(fit: loes.FitResult) -> dict[str, tuple[float, float]]:
+    """The parameters a criterion reads from a fit: those of its first response. In a
+    simultaneous fit that is the shared denominator and ``<response>.<name>`` of the
+    first response under its bare name (e.g. CAP's inv_T_theta2 of q in a q + nz fit)."""
+    own = f"{fit.responses[0]}." if len(fit.responses) > 1 else None
+    out: dict[str, tuple[float, float]] = {}
+    for n, p in fit.params.items():
+        if own is not None and n.startswith(own):
+            out[n[len(own):]] = (p.value, p.stderr)
+        elif own is None or "." not in n:
+            out[n] = (p.value, p.stderr)
+    return out
+
+
 def check(c: Campaign, index: int) -> criteria.Verdict:
     spec = c.spec
     chk = spec.checks[index]
@@ -69,7 +83,7 @@ def check(c: Campaign, index: int) -> criteria.Verdict:
     fr = c.responses[rid]
     dataset = spec.responses[rid].dataset
     cond = spec.datasets[dataset].condition
-    params = ({n: (p.value, p.stderr) for n, p in fit.params.items()} if fit is not None else {})
+    params = _first_response_params(fit) if fit is not None else {}
     mismatch = None
     if fit is not None and chk.criterion == "muad" and fit.converged:
         w, dg, dp = loes.mismatch(fit, fr, 0)

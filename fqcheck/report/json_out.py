@@ -110,6 +110,7 @@ def _fit(fit: FitResult, results: Results) -> dict[str, Any]:
             "min": round_sig(p.min),
             "max": round_sig(p.max),
             "units": p.units,
+            **({"source": p.source} if p.source else {}),
         }
         for name, p in fit.params.items()
     }

@@ -127,11 +127,13 @@ def _param_rows(fit: FitResult) -> list[dict[str, str]]:
             bounds = "none"
         else:
             bounds = f"{summary.sig(p.min, 3)} … {summary.sig(p.max, 3)}"
+        fixed_as = f" (fixed: {p.source})" if p.source else " (fixed)"
         rows.append({
             "name": name,
-            "value": fmt(p.value) + (" (fixed)" if p.fixed else ""),
+            "value": fmt(p.value) + (fixed_as if p.fixed else ""),
             "units": p.units,
-            "stderr": "–" if p.fixed else fmt(p.stderr, 2),
+            "stderr": "–" if p.fixed and not (p.source and math.isfinite(p.stderr))
+            else fmt(p.stderr, 2),
             "bounds": bounds,
             "status": status,
             "flag": "at-bound" if p.at_bound else ("fixed" if p.fixed else ""),

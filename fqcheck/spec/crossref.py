@@ -22,7 +22,10 @@ from fqcheck.spec.schema import (
 )
 
 Where = Callable[[str, str, str | None], SpecError]  # (key, message, hint) -> located error
-REF_RE = re.compile(r"^(phugoid|fits)\.([A-Za-z_][A-Za-z0-9_\-]*)\.([^.\s]+)$")
+# phugoid.<id>.<param>, fits.<id>.<param>, or fits.<id>.<response>.<param> (a parameter of
+# one response of a simultaneous fit, when the bare name would be ambiguous)
+REF_RE = re.compile(r"^(phugoid|fits)\.([A-Za-z_][A-Za-z0-9_\-]*)\."
+                    r"((?:[A-Za-z_][A-Za-z0-9_\-]*\.)?[^.\s]+)$")
 EXTENSIONS = {".csv": "csv", ".mat": "mat", ".h5": "hdf5", ".hdf5": "hdf5", ".he5": "hdf5",
               ".parquet": "parquet", ".pq": "parquet"}
 
@@ -88,8 +91,12 @@ def check(
     known_forms: Mapping[str, Sequence[str]] | None = None,
     known_criteria: Sequence[str] | None = None,
     check_files: bool = True,
+    known_denominators: Mapping[str, Sequence[str]] | None = None,
 ) -> None:
-    """Raise the first cross-reference error found, in document order."""
+    """Raise the first cross-reference error found, in document order.
+
+    ``known_denominators`` ({form name: its denominator parameters}) lets a reference to a
+    simultaneous fit be checked for ambiguity (see ``_check_fit_param``)."""
     root = campaign_root(spec_path)
     for did, ds in doc.datasets.items():
         key = f"datasets.{did}"
@@ -168,7 +175,7 @@ def check(
             raise where(f"{key}.channel", f"dataset {ph.dataset!r} has no channel "
                         f"{ph.channel!r}", did_you_mean(ph.channel, chans))
 
-    _check_fits(doc, where, known_forms)
+    _check_fits(doc, where, known_forms, known_denominators)
 
     seen: dict[str, int] = {}
     for i, c in enumerate(doc.checks):
@@ -250,7 +257,8 @@ def _check_own_times(ds: FileDataset, key: str, where: Where) -> None:
 
 
 def _check_fits(doc: SpecDocument, where: Where,
-                known_forms: Mapping[str, Sequence[str]] | None) -> None:
+                known_forms: Mapping[str, Sequence[str]] | None,
+                known_denominators: Mapping[str, Sequence[str]] | None = None) -> None:
     deps: dict[str, list[tuple[str, str]]] = {}  # fit -> [(fit it needs, key)]
     for fid, fit in doc.fits.items():
         key = f"fits.{fid}"
@@ -275,6 +283,15 @@ def _check_fits(doc: SpecDocument, where: Where,
                     if p not in params:
                         raise where(f"{key}.{section}.{p}", f"the form of fit {fid!r} has no "
                                     f"parameter {p!r}", did_you_mean(p, params))
+        if known_forms is not None:
+            per = _per_response_forms(fit.form, len(fit.response_ids), known_forms)
+            for j, p in enumerate(fit.share):
+                lacking = [r for r, ps in zip(fit.response_ids, per, strict=False)
+                           if p not in ps]
+                if lacking:
+                    raise where(f"{key}.share[{j}]", f"parameter {p!r} is not in the form of "
+                                f"every response (not in {', '.join(lacking)})",
+                                did_you_mean(p, set.intersection(*per)))
         deps[fid] = []
         for p, v in fit.fixed.items():
             if not isinstance(v, str):
@@ -292,12 +309,63 @@ def _check_fits(doc: SpecDocument, where: Where,
             if ref_id == fid:
                 raise where(k, f"fit {fid!r} fixes {p!r} from its own result {v!r}", None)
             if known_forms is not None:
-                ref_params = _form_params(doc.fits[ref_id].form, known_forms)
-                if ref_param not in ref_params:
-                    raise where(k, f"the form of fit {ref_id!r} has no parameter {ref_param!r}",
-                                did_you_mean(ref_param, ref_params))
+                _check_fit_param(doc, ref_id, ref_param, known_forms, known_denominators, k,
+                                 where)
             deps[fid].append((ref_id, k))
     order(deps, where)
+
+
+def _per_response_forms(form: object, n: int,
+                         known_forms: Mapping[str, Sequence[str]]) -> list[set[str]]:
+    if isinstance(form, CustomForm):
+        return [set(form.param_names)] * n
+    names = [form] * n if isinstance(form, str) else list(form)  # type: ignore[call-overload]
+    return [set(known_forms.get(f, ())) for f in names]
+
+
+def _shared_params(form: object, known_denominators: Mapping[str, Sequence[str]]) -> set[str]:
+    """The denominator parameters: shared by every response of a simultaneous fit."""
+    if isinstance(form, CustomForm):
+        d = form.denominator
+        return set(d.real) | {p for q in d.quadratic for p in q}
+    names = [form] if isinstance(form, str) else list(form)  # type: ignore[call-overload]
+    return set(known_denominators.get(str(names[0]), ())) if names else set()
+
+
+def _check_fit_param(doc: SpecDocument, ref_id: str, ref_param: str,
+                     known_forms: Mapping[str, Sequence[str]],
+                     known_denominators: Mapping[str, Sequence[str]] | None,
+                     key: str, where: Where) -> None:
+    """A fit's parameter named by a reference exists and is unambiguous.
+
+    In a simultaneous fit every response has its own gain, numerator and delay
+    (``<response>.<name>``) and they share the denominator: a bare name must be a
+    denominator parameter or belong to one response only; otherwise the reference
+    names the response, ``fits.<id>.<response>.<param>``."""
+    fit = doc.fits[ref_id]
+    rids = list(fit.response_ids)
+    per = _per_response_forms(fit.form, len(rids), known_forms)
+    if "." in ref_param:
+        rid, name = ref_param.split(".", 1)
+        if rid not in rids:
+            raise where(key, f"fit {ref_id!r} fits no response {rid!r}", did_you_mean(rid, rids))
+        params = per[rids.index(rid)] if len(per) == len(rids) else set()
+        if name not in params:
+            raise where(key, f"the form of response {rid!r} in fit {ref_id!r} has no parameter "
+                        f"{name!r}", did_you_mean(name, params))
+        return
+    union: set[str] = set().union(*per)
+    if ref_param not in union:
+        raise where(key, f"the form of fit {ref_id!r} has no parameter {ref_param!r}",
+                    did_you_mean(ref_param, union))
+    if len(rids) < 2 or known_denominators is None:
+        return
+    holders = [r for r, ps in zip(rids, per, strict=False) if ref_param in ps]
+    shared = _shared_params(fit.form, known_denominators) | set(fit.share)
+    if len(holders) > 1 and ref_param not in shared:
+        raise where(key, f"fit {ref_id!r} has a parameter {ref_param!r} for each of its "
+                    f"responses ({', '.join(holders)})",
+                    f"name one: 'fits.{ref_id}.{holders[0]}.{ref_param}'")
 
 
 def order(deps: Mapping[str, Sequence[tuple[str, str]]], where: Where) -> list[str]:

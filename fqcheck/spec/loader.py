@@ -225,12 +225,15 @@ def load_spec(
     known_forms: Mapping[str, Sequence[str]] | None = None,
     known_criteria: Sequence[str] | None = None,
     check_files: bool = True,
+    known_denominators: Mapping[str, Sequence[str]] | None = None,
 ) -> Spec:
     """Read, parse and validate a spec file.
 
     ``known_forms`` ({form name: parameter names}) and ``known_criteria`` (criterion
-    ids), when given, are checked too.  ``check_files`` also requires every data file
-    to exist.  Any problem is one SpecError (file, line, key, hint).
+    ids), when given, are checked too; ``known_denominators`` ({form name: denominator
+    parameter names}) checks that a reference to a simultaneous fit is unambiguous.
+    ``check_files`` also requires every data file to exist.  Any problem is one SpecError
+    (file, line, key, hint).
     """
     p = Path(path)
     fname = str(path)
@@ -270,7 +273,7 @@ def load_spec(
                          hint=_one_line(hint) if hint else None)
 
     crossref.check(spec, p, where, known_forms=known_forms, known_criteria=known_criteria,
-                   check_files=check_files)
+                   check_files=check_files, known_denominators=known_denominators)
     deps = {fid: [(m.group(2), f"fits.{fid}.fixed.{k}")
                   for k, v in f.fixed.items()
                   if isinstance(v, str) and (m := crossref.REF_RE.match(v)) and

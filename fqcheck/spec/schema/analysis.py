@@ -120,6 +120,8 @@ class Fit(StrictModel):
     initial: dict[Text, Number] = {}
     bounds: dict[Text, Pair] = {}
     cost: CostOverride | None = None
+    share: list[Id] = Field(default=[], description="parameters every response of a "
+                            "simultaneous fit shares beyond the denominator, e.g. [tau]")
 
     @field_validator("range")
     @classmethod
@@ -144,6 +146,8 @@ class Fit(StrictModel):
             if len(self.form) != len(self.responses):
                 raise ValueError(f"{len(self.form)} forms for {len(self.responses)} responses; "
                                  "give one form per response")
+        if self.share and len(self.response_ids) < 2:
+            raise ValueError("'share' needs a simultaneous fit ('responses' with two or more)")
         return self
 
     @property
