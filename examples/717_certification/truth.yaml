@@ -136,16 +136,21 @@ records:
       half_cycles: 55
     - event: trim
       start_s: 116.301
-      end_s: 128.301
+      end_s: 121.301
+    - event: pull_release
+      start_s: 121.301
+      release_s: 126.601
+      end_s: 266.601
+      force_lb: 12.0
     - event: sweep_2
-      start_s: 128.301
-      end_s: 237.98
+      start_s: 266.601
+      end_s: 376.28
       omega_min: 0.3695991357
       omega_max: 12.0
       half_cycles: 54
     - event: trim
-      start_s: 237.98
-      end_s: 243.98
+      start_s: 376.28
+      end_s: 382.28
     transfer_functions:
       col_pos/col_force:
         num:
@@ -404,16 +409,21 @@ records:
       half_cycles: 55
     - event: trim
       start_s: 115.444
-      end_s: 127.444
+      end_s: 120.444
+    - event: pull_release
+      start_s: 120.444
+      release_s: 125.744
+      end_s: 325.744
+      force_lb: 15.0
     - event: sweep_2
-      start_s: 127.444
-      end_s: 237.614
+      start_s: 325.744
+      end_s: 435.914
       omega_min: 0.3695991357
       omega_max: 12.0
       half_cycles: 55
     - event: trim
-      start_s: 237.614
-      end_s: 243.614
+      start_s: 435.914
+      end_s: 441.914
     transfer_functions:
       col_pos/col_force:
         num:
@@ -672,16 +682,21 @@ records:
       half_cycles: 55
     - event: trim
       start_s: 114.18
-      end_s: 126.18
+      end_s: 119.18
+    - event: pull_release
+      start_s: 119.18
+      release_s: 124.48
+      end_s: 214.48
+      force_lb: 9.0
     - event: sweep_2
-      start_s: 126.18
-      end_s: 240.347
+      start_s: 214.48
+      end_s: 328.647
       omega_min: 0.3695991357
       omega_max: 12.0
       half_cycles: 56
     - event: trim
-      start_s: 240.347
-      end_s: 246.347
+      start_s: 328.647
+      end_s: 334.647
     transfer_functions:
       col_pos/col_force:
         num:
@@ -940,16 +955,21 @@ records:
       half_cycles: 55
     - event: trim
       start_s: 116.488
-      end_s: 128.488
+      end_s: 121.488
+    - event: pull_release
+      start_s: 121.488
+      release_s: 126.788
+      end_s: 206.788
+      force_lb: 8.0
     - event: sweep_2
-      start_s: 128.488
-      end_s: 242.811
+      start_s: 206.788
+      end_s: 321.111
       omega_min: 0.3695991357
       omega_max: 12.0
       half_cycles: 57
     - event: trim
-      start_s: 242.811
-      end_s: 248.811
+      start_s: 321.111
+      end_s: 327.111
     transfer_functions:
       col_pos/col_force:
         num:

@@ -130,16 +130,21 @@ records:
       half_cycles: 90
     - event: trim
       start_s: 120.953
-      end_s: 132.953
+      end_s: 125.953
+    - event: pull_release
+      start_s: 125.953
+      release_s: 131.253
+      end_s: 271.253
+      force_lb: 12.0
     - event: sweep_2
-      start_s: 132.953
-      end_s: 250.556
+      start_s: 271.253
+      end_s: 388.856
       omega_min: 0.3695991357
       omega_max: 38.0
       half_cycles: 91
     - event: trim
-      start_s: 250.556
-      end_s: 256.556
+      start_s: 388.856
+      end_s: 394.856
     transfer_functions:
       col_pos/col_force:
         num:
@@ -387,16 +392,21 @@ records:
       half_cycles: 88
     - event: trim
       start_s: 118.626
-      end_s: 130.626
+      end_s: 123.626
+    - event: pull_release
+      start_s: 123.626
+      release_s: 128.926
+      end_s: 268.926
+      force_lb: 11.8
     - event: sweep_2
-      start_s: 130.626
-      end_s: 250.257
+      start_s: 268.926
+      end_s: 388.557
       omega_min: 0.3695991357
       omega_max: 38.0
       half_cycles: 93
     - event: trim
-      start_s: 250.257
-      end_s: 256.257
+      start_s: 388.557
+      end_s: 394.557
     transfer_functions:
       col_pos/col_force:
         num:
@@ -644,16 +654,21 @@ records:
       half_cycles: 95
     - event: trim
       start_s: 123.697
-      end_s: 135.697
+      end_s: 128.697
+    - event: pull_release
+      start_s: 128.697
+      release_s: 133.997
+      end_s: 333.997
+      force_lb: 15.0
     - event: sweep_2
-      start_s: 135.697
-      end_s: 254.424
+      start_s: 333.997
+      end_s: 452.724
       omega_min: 0.3695991357
       omega_max: 38.0
       half_cycles: 90
     - event: trim
-      start_s: 254.424
-      end_s: 260.424
+      start_s: 452.724
+      end_s: 458.724
     transfer_functions:
       col_pos/col_force:
         num:
@@ -901,16 +916,21 @@ records:
       half_cycles: 89
     - event: trim
       start_s: 119.602
-      end_s: 131.602
+      end_s: 124.602
+    - event: pull_release
+      start_s: 124.602
+      release_s: 129.902
+      end_s: 329.902
+      force_lb: 14.7
     - event: sweep_2
-      start_s: 131.602
-      end_s: 246.577
+      start_s: 329.902
+      end_s: 444.877
       omega_min: 0.3695991357
       omega_max: 38.0
       half_cycles: 90
     - event: trim
-      start_s: 246.577
-      end_s: 252.577
+      start_s: 444.877
+      end_s: 450.877
     transfer_functions:
       col_pos/col_force:
         num:
@@ -1158,16 +1178,21 @@ records:
       half_cycles: 89
     - event: trim
       start_s: 116.294
-      end_s: 128.294
+      end_s: 121.294
+    - event: pull_release
+      start_s: 121.294
+      release_s: 126.594
+      end_s: 216.594
+      force_lb: 9.0
     - event: sweep_2
-      start_s: 128.294
-      end_s: 245.923
+      start_s: 216.594
+      end_s: 334.223
       omega_min: 0.3695991357
       omega_max: 38.0
       half_cycles: 93
     - event: trim
-      start_s: 245.923
-      end_s: 251.923
+      start_s: 334.223
+      end_s: 340.223
     transfer_functions:
       col_pos/col_force:
         num:
@@ -1415,16 +1440,21 @@ records:
       half_cycles: 89
     - event: trim
       start_s: 119.25
-      end_s: 131.25
+      end_s: 124.25
+    - event: pull_release
+      start_s: 124.25
+      release_s: 129.55
+      end_s: 219.55
+      force_lb: 8.8
     - event: sweep_2
-      start_s: 131.25
-      end_s: 246.966
+      start_s: 219.55
+      end_s: 335.266
       omega_min: 0.3695991357
       omega_max: 38.0
       half_cycles: 90
     - event: trim
-      start_s: 246.966
-      end_s: 252.966
+      start_s: 335.266
+      end_s: 341.266
     transfer_functions:
       col_pos/col_force:
         num:

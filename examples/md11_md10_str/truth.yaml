@@ -131,16 +131,21 @@ records:
       half_cycles: 57
     - event: trim
       start_s: 114.8
-      end_s: 126.8
+      end_s: 119.8
+    - event: pull_release
+      start_s: 119.8
+      release_s: 125.1
+      end_s: 255.1
+      force_lb: 14.0
     - event: sweep_2
-      start_s: 126.8
-      end_s: 237.098
+      start_s: 255.1
+      end_s: 365.398
       omega_min: 0.3695991357
       omega_max: 12.0
       half_cycles: 57
     - event: trim
-      start_s: 237.098
-      end_s: 243.098
+      start_s: 365.398
+      end_s: 371.398
     transfer_functions:
       col_pos/col_force:
         num:
@@ -390,16 +395,21 @@ records:
       half_cycles: 56
     - event: trim
       start_s: 113.935
-      end_s: 125.935
+      end_s: 118.935
+    - event: pull_release
+      start_s: 118.935
+      release_s: 124.235
+      end_s: 254.235
+      force_lb: 14.0
     - event: sweep_2
-      start_s: 125.935
-      end_s: 235.21
+      start_s: 254.235
+      end_s: 363.51
       omega_min: 0.3695991357
       omega_max: 12.0
       half_cycles: 56
     - event: trim
-      start_s: 235.21
-      end_s: 241.21
+      start_s: 363.51
+      end_s: 369.51
     transfer_functions:
       col_pos/col_force:
         num:

@@ -2,7 +2,8 @@
 
 How a record is made (details in each campaign README):
 
-1. The pilot: a column force built from half-cycles (trim, two long
+1. The pilot: the flight-test card of each record (e.g. the seed's sweep,
+   pull-and-release, repeat sweep); a sweep's column force built from half-cycles (trim, two long
    low-frequency cycles with small inputs, then rising frequency with
    period-to-period jitter, amplitude drift, pull/push asymmetry, skewed
    reversals, occasional holds; return to trim) plus a small low-pass hand
@@ -22,7 +23,8 @@ only; the truth it documents is computed here, independently of fqcheck.
 
 Modules: ``constants``, ``models`` (feel system, airframe, control system),
 ``atmosphere`` (Dryden gust), ``pilot`` (sweep plans, timeline), ``simulation``
-(lsim, delays), ``sensors``, ``truth`` (equivalent fits, bandwidth, rounding),
+(lsim, delays), ``sensors``, ``standards`` (the standards' numbers behind the truth Levels,
+with their sources), ``truth`` (equivalent fits, bandwidth, rounding),
 ``records`` (record types and builders, ``Campaign``), ``tables`` (README tables),
 ``writer`` (CSV, truth.yaml, README.md) and ``campaigns`` (one module per campaign).
 """

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from ..atmosphere import TurbulenceSpec
 from ..models import Airframe, FeelSystem
-from ..pilot import Sweep, SweepPlan, Trim
+from ..pilot import PullRelease, Sweep, SweepPlan, Trim
 from ..records import Campaign, PilotedRecord, build_piloted
 from ..sensors import Sensor
 from ..tables import piloted_tables
@@ -59,6 +59,23 @@ def sensors_717(alpha0: float, theta0: float, col0: float, q_delay: float,
     return s
 
 
+# Hands-off time after the release of the pull (s): about 1.5 to 2 phugoid cycles, as a
+# flight-test card would ask for them at each condition (the cruise phugoid is the slowest).
+PHUGOID_FREE_S = {"climb": 140.0, "cruise": 200.0, "approach": 90.0, "landing": 80.0}
+
+
+def flight_timeline(plan: SweepPlan, force_per_g: float, free_s: float
+                    ) -> tuple[Trim | Sweep | PullRelease, ...]:
+    """The seed's procedure: a sweep, the phugoid pull-and-release, the repeat sweep.
+
+    The pull is 0.2 g worth of force (0.2 x F/g lb) held 4 s, then hands off for
+    ``free_s`` s; the repeat sweep starts when the hands-off time is over.
+    """
+    return (Trim(4.0), Sweep(plan, "sweep_1"), Trim(5.0),
+            PullRelease(round(0.2 * force_per_g, 1), 4.0, free_s, "pull_release"),
+            Sweep(plan, "sweep_2"), Trim(6.0))
+
+
 def sweep_plan_717(force_per_g: float, omega_end: float, top_cycles: int) -> SweepPlan:
     k = force_per_g / 60.0  # the pilot aims at the same load factor: inputs scale with F/g
     return SweepPlan(omega_end=omega_end, top_cycles=top_cycles, amp_low=3.0 * k,
@@ -89,11 +106,15 @@ other, and well inside the MUAD envelopes.
 - Different instrumentation: the IRU channels q and theta lag by 0.020 s on the
   original aircraft and 0.012 s on the new one (known synchronisation offsets,
   to be corrected before fitting delays); all other channels are synchronous.
-- Two sweeps per file for redundancy (the seed concatenates them), both flown
-  the same way, 0.37 to 38 rad/s nominal, with extra cycles at the top
-  ("special attention was paid to the high frequencies"): the column fit
-  (Eq. 6, 0.3-30 rad/s) and the end-to-end fits (0.1-10 rad/s) can use the
-  same segments.
+- The seed's procedure in every file: a sweep, the phugoid pull-and-release
+  (a 0.2 g pull held 4 s, then hands off for about two phugoid cycles), the
+  repeat sweep. Both sweeps are flown the same way, 0.37 to 38 rad/s nominal,
+  with extra cycles at the top ("special attention was paid to the high
+  frequencies"): the column fit (Eq. 6, 0.3-30 rad/s) and the end-to-end fits
+  (0.1-10 rad/s) can use the same data. The phugoid is in the free response
+  after the release; nz (c.g. accelerometer) and the alpha vane are recorded
+  for the simultaneous q and nz fit (seed Eqs. 4 and 5) that identifies
+  1/T_theta2.
 """
 
 
@@ -108,8 +129,7 @@ def records_717_column() -> list[PilotedRecord]:
             recs.append(PilotedRecord(
                 name=f"{variant}_{cname}", seed=7170 + 10 * i + j, condition=cond, feel=feel,
                 airframe=air,
-                timeline=(Trim(4.0), Sweep(plan, "sweep_1"), Trim(12.0), Sweep(plan, "sweep_2"),
-                          Trim(6.0)),
+                timeline=flight_timeline(plan, fg, PHUGOID_FREE_S[cname]),
                 turbulence=TurbulenceSpec(sw),
                 sensors=sensors_717(alpha0, alpha0, 0.6 if cname == "cruise" else 1.1, q_delay,
                                      False, air.V_tas_mps),

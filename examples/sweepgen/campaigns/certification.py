@@ -2,13 +2,18 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
 from ..atmosphere import TurbulenceSpec
-from ..pilot import Sweep, Trim
 from ..records import Built, Campaign, PilotedRecord, build_piloted
+from ..standards import cap_level, damping_level, delay_level
 from ..tables import md_table, piloted_tables
-from .boeing717 import FEEL_717_ORIG, condition_717, sensors_717, sweep_plan_717
+from .boeing717 import (
+    FEEL_717_ORIG,
+    PHUGOID_FREE_S,
+    condition_717,
+    flight_timeline,
+    sensors_717,
+    sweep_plan_717,
+)
 
 
 def records_717_certification() -> list[PilotedRecord]:
@@ -19,8 +24,7 @@ def records_717_certification() -> list[PilotedRecord]:
         turb = TurbulenceSpec(sw, 457.2 if cname == "landing" else 533.4)
         recs.append(PilotedRecord(
             name=cname, seed=7100 + i, condition=cond, feel=FEEL_717_ORIG, airframe=air,
-            timeline=(Trim(4.0), Sweep(plan, "sweep_1"), Trim(12.0), Sweep(plan, "sweep_2"),
-                      Trim(6.0)),
+            timeline=flight_timeline(plan, fg, PHUGOID_FREE_S[cname]),
             turbulence=turb,
             sensors=sensors_717(alpha0, alpha0, 0.6 if cname == "cruise" else 1.1, 0.020, True,
                                  air.V_tas_mps),
@@ -29,27 +33,13 @@ def records_717_certification() -> list[PilotedRecord]:
     return recs
 
 
-# Level boundaries of docs criteria table (MIL-F-8785C / MIL-STD-1797A; see
-# /work/shared/reference/criteria.md section 4), used only to document expectations.
-CAP_LEVELS = {"B": ((0.085, 3.6), (0.038, 10.0)), "C": ((0.16, 3.6), (0.05, 10.0))}
-ZETA_LEVELS = {"B": ((0.30, 2.0), (0.20, 2.0)), "C": ((0.35, 1.30), (0.25, 2.0))}
-DELAY_LEVELS = (0.10, 0.20, 0.25)
-
-
-def level_in(v: float, boxes: Sequence[tuple[float, float]]) -> int:
-    for i, (lo, hi) in enumerate(boxes):
-        if lo <= v <= hi:
-            return i + 1
-    return len(boxes) + 1
-
-
 def expected_levels(category: str, a: dict[str, float], tau: float) -> dict[str, int]:
-    """Levels of the exact truth against the common military boundaries: CAP and zeta_sp
-    of the airframe, the equivalent delay ``tau`` of the end-to-end q/col_force (the
+    """Levels of the exact truth against the standards' numbers (``standards``): CAP and
+    zeta_sp of the airframe, the equivalent delay ``tau`` of the end-to-end q/col_force (the
     pilot's input: feel system and airframe delay together)."""
-    return {"CAP": level_in(a["CAP"], CAP_LEVELS[category]),
-            "zeta_sp": level_in(a["zeta_sp"], ZETA_LEVELS[category]),
-            "equivalent_delay": next((i + 1 for i, b in enumerate(DELAY_LEVELS) if tau <= b), 4)}
+    return {"CAP": cap_level(a["CAP"], category),
+            "zeta_sp": damping_level(a["zeta_sp"], category),
+            "equivalent_delay": delay_level(tau)}
 
 
 def certification_tables(recs: list[object], built: list[Built]) -> str:
@@ -66,9 +56,11 @@ def certification_tables(recs: list[object], built: list[Built]) -> str:
         rows.append([f"`{r.name}.csv`", cat, a["CAP"], lv["CAP"], a["zeta_sp"], lv["zeta_sp"],
                      e2e["tau_s"], lv["equivalent_delay"]])
     extra = ["## Expected levels (truth against the usual boundaries)\n",
-             "CAP and zeta_sp boxes for the flight-phase category (B: climb, cruise; C: approach, "
-             "landing) and equivalent delay L1 <= 0.10 s, L2 <= 0.20 s, L3 <= 0.25 s "
-             "(MIL-F-8785C / MIL-STD-1797A values as in the project's criteria reference). "
+             "CAP and zeta_sp limits for the flight-phase category (B: climb, cruise; C: "
+             "approach, landing; MIL-F-8785C Table IV and Figs. 2-3) and equivalent delay "
+             "L1 <= 0.10 s, L2 <= 0.20 s, L3 <= 0.25 s (MIL-STD-1797A 4.2.1.2), as the "
+             "generator writes them down in `examples/sweepgen/standards.py` (with their "
+             "sources; not fqcheck's boundary files). "
              "Chosen so that the checks differ: cruise damping is Level 2, the landing delay "
              "(tab-driven elevator at low dynamic pressure) is Level 2, everything else Level 1.\n",
              md_table(("file", "category", "CAP", "level", "zeta_sp", "level",
@@ -91,8 +83,12 @@ included), and theta/col_force for bandwidth and phase delay.
 - Same airframe and original column as the `orig_*` records of
   `../717_column/` (other realisations: seeds, pilot, turbulence).
 - q and theta lag 0.020 s (IRU); every other channel is synchronous.
-- Two flying-qualities sweeps per file (0.37 to 12 rad/s nominal, a few extra
-  cycles at the top), separated by 12 s of trim.
+- The seed's procedure in every file: a flying-qualities sweep (0.37 to
+  12 rad/s nominal, a few extra cycles at the top), the phugoid pull-and-release
+  (a 0.2 g pull held 4 s, then hands off for about two phugoid cycles), the
+  repeat sweep. nz (c.g. accelerometer), the alpha vane and V_tas are recorded:
+  the phugoid comes from the free response after the release, 1/T_theta2 from
+  the simultaneous q and nz fit (Eqs. 4 and 5).
 - n/alpha = (V/g)(1/T_theta2) with V = V_tas of the condition; CAP =
   omega_sp^2/(n/alpha).
 """

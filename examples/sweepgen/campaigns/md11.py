@@ -8,7 +8,7 @@ from ..pilot import PullRelease, Sweep, Trim
 from ..records import Campaign, PilotedRecord, build_piloted
 from ..sensors import Sensor
 from ..tables import piloted_tables
-from .boeing717 import sensors_717, sweep_plan_717
+from .boeing717 import flight_timeline, sensors_717, sweep_plan_717
 
 
 def records_md11_bare() -> list[object]:
@@ -50,8 +50,7 @@ def records_md11_md10() -> list[object]:
                        "cg_percent_mac": cg, "category": "C"},
             feel=FeelSystem(static_gain_in_per_lb=0.080, omega=18.0, zeta=0.50, delay_s=0.004),
             airframe=air,
-            timeline=(Trim(4.0), Sweep(sweep_plan_717(70.0, 12.0, 4), "sweep_1"), Trim(12.0),
-                      Sweep(sweep_plan_717(70.0, 12.0, 4), "sweep_2"), Trim(6.0)),
+            timeline=flight_timeline(sweep_plan_717(70.0, 12.0, 4), 70.0, 130.0),
             turbulence=TurbulenceSpec(0.4),
             sensors=sensors_717(4.5, 4.5, 1.0, 0.0, False, 140.0),
             pitch_damper=k,
@@ -90,6 +89,10 @@ MD-11 with LASE at its aft c.g. and an MD-10 at the same flight condition.
 couple of percent in omega_sp, 0.02 in zeta_sp and 5 ms of delay. The MD-11
 record is the closed loop with LASE; the LASE gain and the bare MD-11 pitch
 damping are listed for information. Fully instrumented, 50 Hz, synchronous.
+Each file follows the seed's procedure: a sweep, the phugoid pull-and-release
+(a 0.2 g pull held 4 s, hands off for about two phugoid cycles), the repeat
+sweep; nz (c.g. accelerometer) and the alpha vane are recorded, so the phugoid
+and 1/T_theta2 (simultaneous q and nz fit) come from each aircraft's own data.
 """
 
 

@@ -17,6 +17,7 @@ from ..pilot import Sweep, SweepPlan, Trim, lowpass_noise, render_timeline
 from ..records import Built, Campaign
 from ..sensors import Sensor, measure, sensor_truth
 from ..simulation import simulate_tf
+from ..standards import muad_upper_gain_db
 from ..tables import columns_table, md_table, segments_rows
 from ..truth import eq4_response, equivalent_fit, tf_dict
 
@@ -72,12 +73,6 @@ class TifsRecord:
 def _compose(a: TransferFunctionModel, b: TransferFunctionModel) -> TransferFunctionModel:
     return TransferFunctionModel(tuple(np.polymul(a.num, b.num)), tuple(np.polymul(a.den, b.den)),
                                  a.delay_s + b.delay_s)
-
-
-def muad_upper_gain_db(w: np.ndarray) -> np.ndarray:
-    """MUAD upper gain envelope (MIL-STD-1797A), dB."""
-    s = 1j * w
-    return 20 * np.log10(np.abs((3.16 * s**2 + 31.61 * s + 22.79) / (s**2 + 27.14 * s + 1.84)))
 
 
 def build_tifs(r: TifsRecord) -> Built:
