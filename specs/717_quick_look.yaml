@@ -33,7 +33,9 @@ fits:
     response: q_cruise
     form: pitch_rate_4th
     range: [0.1, 10]
-    fixed: {omega_ph: 0.055, zeta_ph: 0.04, inv_T_theta1: 0.008687, inv_T_theta2: 0.72}
+    # Nothing is fixed: this record holds no pull-and-release (the pilot was interrupted)
+    # and no campaign result to take the phugoid or the zeros from. With a 58 s record the
+    # phugoid (about 0.05 rad/s) and 1/T_theta1 are out of reach: the fit must say so.
 checks:
   - {criterion: muad, fit: q_cruise}
   - {criterion: equivalent_time_delay, fit: q_cruise}
