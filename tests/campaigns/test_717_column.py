@@ -1,9 +1,17 @@
 """The main job, specs/717_column.yaml, against the generator's documented truth.
 
-Truth: examples/717_column/truth.yaml, written by examples/generate.py from the
-simulated models themselves (feel system: seed Eq. 6 form, original column
-omega 20.4 rad/s, zeta 0.41 as the seed's SIMONA column; end-to-end q/col_force:
-the best seed-Eq. 3 fit of the exact response).
+Truth: examples/717_column/truth.yaml, written by examples/generate.py from the simulated
+models themselves (feel system: seed Eq. 6 form, original column omega 20.4 rad/s, zeta
+0.41 as the seed's SIMONA column, redesigned column 19.8 rad/s, 0.43; airframe: Eq. 4/5
+read from the state space; end-to-end q/col_force: the best seed-Eq. 3 fit of the exact
+response with the airframe's phugoid and zeros). Every fixed value of the spec is a result
+of the campaign (phugoid from the pull-and-release, zeros from the q + nz fit).
+
+Tolerances: ``python benchmarks/campaign_monte_carlo.py 717_column --seeds 20`` (the
+committed records excluded): per record the bias b and sd s of the error over 20 other
+realisations; tol = |b| + 3 s rounded up, the largest over the six records (MC below).
+The feel-system zeta tolerance is small enough to tell the two columns apart: their truths
+differ by 0.02, and the test checks that each column's fit would fail against the other's.
 """
 
 from __future__ import annotations
@@ -11,13 +19,10 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import numpy as np
 import pytest
 import yaml
 
-from fqcheck import loes, pipeline
-from fqcheck.data import TransferFunctionModel
-from fqcheck.freqresp import model_response
+from fqcheck import pipeline
 from fqcheck.report import results_to_json
 from fqcheck.report.results import Results
 from tests.campaigns.campaign_helpers import GOLDEN_DROP, GOLDEN_TOLERANCES
@@ -27,6 +32,39 @@ ROOT = Path(__file__).resolve().parents[2]
 SPEC = ROOT / "specs" / "717_column.yaml"
 TRUTH = yaml.safe_load((ROOT / "examples" / "717_column" / "truth.yaml").read_text())["records"]
 CONDITIONS = ("climb", "cruise", "approach")
+RECORDS = tuple(f"{s}_{c}" for s in ("orig", "new") for c in CONDITIONS)
+
+# Monte Carlo (bias, sd) per quantity, the worst record; tol = |bias| + 3 sd rounded up.
+MC: dict[str, tuple[float, float]] = {
+    "feel_omega": (-0.00171, 0.00263),  # orig_approach
+    "feel_zeta": (0.00030, 0.00162),  # new_approach
+    "omega_sp": (-0.00192, 0.04046),  # new_approach
+    "zeta_sp": (0.02278, 0.02098),  # new_approach
+    "inv_T_theta2": (0.00081, 0.13359),  # new_approach
+    "omega_ph": (0.00060, 0.01134),  # orig_approach
+    "zeta_ph": (-0.00319, 0.01019),  # orig_approach
+    "e2e_omega_sp": (-0.00415, 0.04082),  # new_approach
+    "e2e_zeta_sp": (0.02183, 0.01928),  # new_approach
+    "tau_e": (0.00028, 0.00201),  # new_approach
+}
+TOL: dict[str, float] = {
+    "feel_omega": 0.0097,
+    "feel_zeta": 0.0052,
+    "omega_sp": 0.13,
+    "zeta_sp": 0.086,
+    "inv_T_theta2": 0.41,
+    "omega_ph": 0.035,
+    "zeta_ph": 0.034,
+    "e2e_omega_sp": 0.13,
+    "e2e_zeta_sp": 0.08,
+    "tau_e": 0.0064,
+}
+REL = {"feel_omega", "omega_sp", "inv_T_theta2", "e2e_omega_sp", "omega_ph"}
+
+
+def _close(est: float, truth: float, q: str) -> bool:
+    err = est / truth - 1.0 if q in REL else est - truth
+    return abs(err) <= TOL[q]
 
 
 @pytest.fixture(scope="module")
@@ -58,52 +96,50 @@ def test_golden(results_json: dict) -> None:
     check_golden(results_json, "campaign_717_column", GOLDEN_TOLERANCES, drop=GOLDEN_DROP)
 
 
-@pytest.mark.parametrize("side", ["orig", "new"])
-@pytest.mark.parametrize("condition", CONDITIONS)
-def test_column_fit_recovers_the_feel_system(results_json: dict, side: str,
-                                             condition: str) -> None:
-    """Seed Eq. 6 over 0.3-30 rad/s: omega within 2 %, zeta within 0.03, cost <= 25."""
-    feel = TRUTH[f"{side}_{condition}"]["feel"]
-    fit = results_json["fits"][f"col_{side}_{condition}"]
-    assert fit["params"]["omega"]["value"] == pytest.approx(feel["omega"], rel=0.02)
-    assert fit["params"]["zeta"]["value"] == pytest.approx(feel["zeta"], abs=0.03)
-    assert fit["cost"] <= 25.0
+@pytest.mark.parametrize("record", RECORDS)
+def test_column_fit_recovers_the_feel_system(results_json: dict, record: str) -> None:
+    """Seed Eq. 6 over 0.3-30 rad/s against the feel system that generated the record."""
+    feel = TRUTH[record]["feel"]
+    fit = results_json["fits"][f"col_{record}"]
+    assert _close(fit["params"]["omega"]["value"], feel["omega"], "feel_omega")
+    assert _close(fit["params"]["zeta"]["value"], feel["zeta"], "feel_zeta")
     assert fit["rating"] == "good"
 
 
-def test_original_column_is_the_seeds_simona_column(results_json: dict) -> None:
-    """The issue's acceptance numbers: 20.4 rad/s within 2 %, 0.41 within 0.03."""
-    for condition in CONDITIONS:
-        p = results_json["fits"][f"col_orig_{condition}"]["params"]
-        assert abs(p["omega"]["value"] / 20.4 - 1.0) <= 0.02
-        assert abs(p["zeta"]["value"] - 0.41) <= 0.03
-
-
-def _equivalent_of_exact(results: Results, fit_id: str, record: str) -> dict[str, float]:
-    """The same LOES (form, range, fixed values) fitted to the EXACT q/col_force of the
-    generating model: what a perfect frequency response would give."""
-    tf = TRUTH[record]["transfer_functions"]["q/col_force"]
-    model = TransferFunctionModel(tuple(tf["num"]), tuple(tf["den"]), float(tf["delay_s"]))
-    fit = results.fits[fit_id]
-    exact = model_response(model, np.geomspace(0.05, 30, 400))
-    fixed = {n: p.value for n, p in fit.params.items() if p.fixed}
-    ref = loes.fit([exact], fit.form, fit.range, fixed=fixed)
-    return {n: p.value for n, p in ref.params.items()}
-
-
-@pytest.mark.parametrize("side", ["orig", "new"])
 @pytest.mark.parametrize("condition", CONDITIONS)
-def test_end_to_end_fit_recovers_the_equivalent_system(results: Results, side: str,
-                                                       condition: str) -> None:
-    """q/Fcc, seed Eq. 4 with the phugoid fixed, 0.3-10 rad/s, against the same fit of the
-    exact response. The tolerances allow for the measured response's random error
-    (turbulence, sensor and pilot-remnant noise)."""
-    truth = _equivalent_of_exact(results, f"q_{side}_{condition}", f"{side}_{condition}")
-    p = results.fits[f"q_{side}_{condition}"].params
-    assert p["omega_sp"].value == pytest.approx(truth["omega_sp"], rel=0.03)
-    assert p["zeta_sp"].value == pytest.approx(truth["zeta_sp"], abs=0.03)
-    assert p["tau"].value == pytest.approx(truth["tau"], abs=0.01)
-    assert p["omega_ph"].fixed and p["zeta_ph"].fixed
+def test_the_tolerance_tells_the_two_columns_apart(results_json: dict, condition: str) -> None:
+    """Swap the truths: each column's fit lies outside the tolerance around the other
+    column's omega and zeta (truths 20.4 / 0.41 and 19.8 / 0.43)."""
+    for side, other in (("orig", "new"), ("new", "orig")):
+        p = results_json["fits"][f"col_{side}_{condition}"]["params"]
+        feel = TRUTH[f"{other}_{condition}"]["feel"]
+        assert not _close(p["zeta"]["value"], feel["zeta"], "feel_zeta")
+        assert not _close(p["omega"]["value"], feel["omega"], "feel_omega")
+
+
+@pytest.mark.parametrize("record", RECORDS)
+def test_airframe_and_end_to_end_against_the_truth(results: Results, record: str) -> None:
+    """q + nz / col_pos (Eqs. 4, 5) against the airframe, q/col_force against the truth's
+    end-to-end equivalent system; the phugoid from the pull-and-release."""
+    a = TRUTH[record]["airframe"]
+    e = TRUTH[record]["end_to_end_q_col_force_equivalent"]
+    sp = results.fits[f"sp_{record}"].params
+    q = results.fits[f"q_{record}"].params
+    got = {
+        "omega_sp": (sp["omega_sp"].value, a["omega_sp"]),
+        "zeta_sp": (sp["zeta_sp"].value, a["zeta_sp"]),
+        "inv_T_theta2": (sp[f"qx_{record}.inv_T_theta2"].value, a["inv_T_theta2"]),
+        "omega_ph": (sp["omega_ph"].value, a["omega_ph"]),
+        "zeta_ph": (sp["zeta_ph"].value, a["zeta_ph"]),
+        "e2e_omega_sp": (q["omega_sp"].value, e["omega_sp"]),
+        "e2e_zeta_sp": (q["zeta_sp"].value, e["zeta_sp"]),
+        "tau_e": (q["tau"].value, e["tau_s"]),
+    }
+    bad = {k: v for k, v in got.items() if not _close(*v, k)}
+    assert bad == {}, f"outside the Monte-Carlo tolerance ({record}): {bad}"
+    assert sp["omega_ph"].source == f"phugoid.{record}.omega"
+    assert q["inv_T_theta2"].source == f"fits.sp_{record}.inv_T_theta2"
+    assert q["inv_T_theta2"].value == sp[f"qx_{record}.inv_T_theta2"].value
 
 
 def test_every_check_passes_and_the_delay_is_level_1(results_json: dict) -> None:
@@ -115,8 +151,8 @@ def test_every_check_passes_and_the_delay_is_level_1(results_json: dict) -> None
 
 
 def test_the_redesigned_column_is_transparent(results_json: dict) -> None:
-    """The truth differs by 3 % in omega and 0.02 in zeta: inside MUAD, a pass; the
-    parameter differences are real and must be reported as resolved by the data."""
+    """The feel-system truth differs by 3 % in omega and 0.02 in zeta: inside MUAD, a pass;
+    the omega difference is real and must be reported as resolved by the data."""
     by_id = {c["id"]: c for c in results_json["comparisons"]}
     for condition in CONDITIONS:
         column = by_id[f"column_{condition}"]
@@ -125,3 +161,8 @@ def test_the_redesigned_column_is_transparent(results_json: dict) -> None:
         assert "omega" in moved
         assert by_id[f"end_to_end_{condition}"]["verdict"] == "pass"
     assert results_json["verdict"] == "pass"
+
+
+def test_the_tolerances_are_the_monte_carlo_figures() -> None:
+    for q, (b, s) in MC.items():
+        assert abs(b) + 3 * s <= TOL[q] <= 1.1 * (abs(b) + 3 * s) + 1e-3

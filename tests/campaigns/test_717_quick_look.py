@@ -70,8 +70,22 @@ def test_low_coherence_band(results: Results, report_text: str) -> None:
     assert msg in report_text
 
 
-def test_the_fit_is_not_rated_good(results: Results) -> None:
-    assert results.fits["q_cruise"].rating != "good"
+def test_the_fit_says_the_data_do_not_resolve_it(results: Results, report_text: str) -> None:
+    """Nothing is fixed (no pull-and-release, no other result to take a value from): in a
+    58 s record the phugoid (0.055 rad/s) and 1/T_theta1 (0.009 rad/s) are out of reach.
+    A low cost does not make the fit trustworthy; the fit must say that its parameters are
+    not identifiable (singular Jacobian, infinite standard errors, zeros on their bounds,
+    an unstable phugoid) and the report must show it."""
+    fit = results.fits["q_cruise"]
+    assert not any(p.fixed for p in fit.params.values())
+    text = " ".join(fit.warnings)
+    assert "not identifiable" in text
+    assert all(not np.isfinite(p.stderr) for p in fit.params.values())
+    assert any(p.at_bound for p in fit.params.values())
+    truth_ph = truth("717_quick_look")["records"]["cruise_short"]["airframe"]["omega_ph"]
+    assert abs(fit.params["omega_ph"].value / truth_ph - 1) > 1.0  # not the phugoid
+    for w in fit.warnings:  # as sentences: the first letter capitalised
+        assert w[1:].rstrip(".") in report_text
 
 
 def test_undeclared_theta_delay_is_found(results: Results, report_text: str) -> None:

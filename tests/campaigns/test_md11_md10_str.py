@@ -1,7 +1,14 @@
 """specs/md11_md10_str.yaml (same type rating) against the generating truth and its golden
 file; and the same_type_rating argument on records of our own: one aircraft flown twice
 with different noise (no perceptible difference) and with a 15 % higher short-period
-frequency (a difference, naming omega_sp and CAP)."""
+frequency (a difference, naming omega_sp and CAP).
+
+Each aircraft's phugoid comes from its own pull-and-release and its pitch zeros from its own
+q + nz fit; nothing is fixed at a truth value. Tolerances:
+``python benchmarks/campaign_monte_carlo.py md11_md10_str --seeds 20`` (committed records
+excluded): bias b and sd s of the error over 20 other realisations of each record,
+tol = |b| + 3 s rounded up, the worse of the two aircraft (MC below).
+"""
 
 from pathlib import Path
 
@@ -15,11 +22,47 @@ from tests.campaigns.campaign_helpers import (
     GOLDEN_TOLERANCES,
     assert_pdf,
     comparison,
-    params,
     run_campaign,
     truth,
 )
 from tests.golden import check_golden
+
+MC: dict[str, tuple[float, float]] = {
+    "omega_sp": (0.02850, 0.05356),  # md10
+    "zeta_sp": (0.02659, 0.01828),  # md11_lase
+    "inv_T_theta2": (0.08291, 0.18898),  # md10
+    "omega_ph": (0.00376, 0.00618),  # md10
+    "zeta_ph": (0.00022, 0.00706),  # md11_lase
+    "e2e_omega_sp": (0.02248, 0.05218),  # md10
+    "e2e_zeta_sp": (0.01433, 0.01639),  # md11_lase
+    "tau_e": (-0.00130, 0.00225),  # md10
+    "CAP_e2e": (-0.01888, 0.08362),  # md10
+    "n_alpha": (0.08291, 0.18898),  # md10
+    "omega_bw_phase": (0.01446, 0.02033),  # md11_lase
+    "tau_p": (-0.00018, 0.00571),  # md10
+}
+TOL: dict[str, float] = {
+    "omega_sp": 0.19,
+    "zeta_sp": 0.082,
+    "inv_T_theta2": 0.65,
+    "omega_ph": 0.023,
+    "zeta_ph": 0.022,
+    "e2e_omega_sp": 0.18,
+    "e2e_zeta_sp": 0.064,
+    "tau_e": 0.0081,
+    "CAP_e2e": 0.27,
+    "n_alpha": 0.65,
+    "omega_bw_phase": 0.076,
+    "tau_p": 0.018,
+}
+REL = {"omega_sp", "inv_T_theta2", "e2e_omega_sp", "CAP_e2e", "n_alpha", "omega_ph",
+       "omega_bw_phase"}
+AIRCRAFT = (("md11", "md11_lase"), ("md10", "md10"))
+
+
+def _close(est, tr, q):
+    err = est / tr - 1.0 if q in REL else est - tr
+    return abs(err) <= TOL[q]
 
 
 @pytest.fixture(scope="module")
@@ -27,40 +70,80 @@ def run(tmp_path_factory):
     return run_campaign("md11_md10_str", tmp_path_factory.mktemp("str") / "report")
 
 
+def _p(results, fit):
+    return {k: p["value"] for k, p in results["fits"][fit]["params"].items()}
+
+
 def test_writes_pdf(run):
     assert_pdf(run[1])
 
 
-@pytest.mark.parametrize("fit, record", [("md11", "md11_lase"), ("md10", "md10")])
+@pytest.mark.parametrize("fit, record", AIRCRAFT)
 def test_fits_match_truth(run, fit, record):
-    t = truth("md11_md10_str")["records"][record]["end_to_end_q_col_force_equivalent"]
-    p = params(run[0], fit)
-    assert abs(p["omega_sp"] - t["omega_sp"]) <= 0.03
-    assert abs(p["zeta_sp"] - t["zeta_sp"]) <= 0.04
-    assert abs(p["tau"] - t["tau_s"]) <= 0.01
+    t = truth("md11_md10_str")["records"][record]
+    a, e = t["airframe"], t["end_to_end_q_col_force_equivalent"]
+    sp, e2e = _p(run[0], f"sp_{fit}"), _p(run[0], fit)
+    checks = {c["id"]: c for c in run[0]["checks"]}
+    cap = checks[f"cap:{fit}"]["values"]
+    bw = t["bandwidth_theta_col_force"]
+    got = {
+        "omega_sp": (sp["omega_sp"], a["omega_sp"]),
+        "zeta_sp": (sp["zeta_sp"], a["zeta_sp"]),
+        "inv_T_theta2": (sp[f"qx_{fit}.inv_T_theta2"], a["inv_T_theta2"]),
+        "omega_ph": (sp["omega_ph"], a["omega_ph"]),
+        "zeta_ph": (sp["zeta_ph"], a["zeta_ph"]),
+        "e2e_omega_sp": (e2e["omega_sp"], e["omega_sp"]),
+        "e2e_zeta_sp": (e2e["zeta_sp"], e["zeta_sp"]),
+        "tau_e": (e2e["tau"], e["tau_s"]),
+        # CAP of the end-to-end equivalent system: its omega_sp with the airframe's n/alpha
+        "CAP_e2e": (cap["cap"], e["omega_sp"] ** 2 / a["n_alpha_g_per_rad"]),
+        "n_alpha": (cap["n_alpha"], a["n_alpha_g_per_rad"]),
+        "omega_bw_phase": (checks[f"bandwidth:theta_{fit}"]["values"]["omega_bw_phase"],
+                           bw["omega_BW_phase"]),
+        "tau_p": (checks[f"bandwidth:theta_{fit}"]["values"]["tau_p"], bw["tau_p_s"]),
+    }
+    bad = {q: v for q, v in got.items() if not _close(*v, q)}
+    assert bad == {}, f"outside the Monte-Carlo tolerance ({record}): {bad}"
+    params = run[0]["fits"][fit]["params"]
+    assert params["inv_T_theta2"]["source"] == f"fits.sp_{fit}.inv_T_theta2"
+    assert params["omega_ph"]["source"] == f"phugoid.{fit}.omega"
+
+
+def test_levels_are_the_truths(run):
+    """CAP (truth 0.15-0.16 on both, below the Category C Level 1 floor 0.16) and the
+    equivalent delays (0.17 s) are Level 2 on both aircraft; the bandwidth check (unverified
+    boundaries) Level 3 on both."""
+    levels = {ch["id"]: ch["level"] for ch in run[0]["checks"]}
+    for fit, _ in AIRCRAFT:
+        assert levels[f"equivalent_time_delay:{fit}"] == 2
+        assert levels[f"bandwidth:theta_{fit}"] == 3
+    assert levels["cap:md11"] == levels["cap:md10"]
 
 
 def test_almost_identical(run):
     c = comparison(run[0], "str_pitch_rate")
     assert c["verdict"] == "pass"  # seed: "almost identical flying qualities"
     assert c["inside_muad"] is True
-    levels = {ch["id"]: ch["level"] for ch in run[0]["checks"]}
-    assert levels["cap:md11"] == levels["cap:md10"]
 
 
 def test_golden(run):
     check_golden(run[0], "campaign_md11_md10_str", GOLDEN_TOLERANCES, drop=GOLDEN_DROP)
 
 
+def test_the_tolerances_are_the_monte_carlo_figures():
+    for q, (b, s) in MC.items():
+        assert abs(b) + 3 * s - 1e-4 <= TOL[q] <= 1.1 * (abs(b) + 3 * s) + 1e-3
+
+
 # --- same_type_rating on records of our own ------------------------------------------------
 
 FS_HZ = 50.0
-AIRCRAFT = {"K": 0.2, "inv_T_theta1": 0.03, "inv_T_theta2": 0.79, "omega_ph": 0.1,
-            "zeta_ph": 0.07, "omega_sp": 1.3, "zeta_sp": 0.62, "tau": 0.16}
+OWN = {"K": 0.2, "inv_T_theta1": 0.03, "inv_T_theta2": 0.79, "omega_ph": 0.1,
+       "zeta_ph": 0.07, "omega_sp": 1.3, "zeta_sp": 0.62, "tau": 0.16}
 
 
 def _q_over_f(omega_sp: float) -> TransferFunctionModel:
-    a = AIRCRAFT
+    a = OWN
     num = a["K"] * np.polymul([1.0, 0.0], np.polymul([1.0, a["inv_T_theta1"]],
                                                      [1.0, a["inv_T_theta2"]]))
     den = np.polymul([1.0, 2 * a["zeta_ph"] * a["omega_ph"], a["omega_ph"] ** 2],
@@ -85,7 +168,8 @@ def _record(path: Path, omega_sp: float, seed: int) -> None:
 
 
 def _spec(tmp: Path, a: str, b: str) -> Path:
-    fixed = {k: AIRCRAFT[k] for k in ("inv_T_theta1", "inv_T_theta2", "omega_ph", "zeta_ph")}
+    # the records are this test's own known system: its design values are what it fixes
+    fixed = {k: OWN[k] for k in ("inv_T_theta1", "inv_T_theta2", "omega_ph", "zeta_ph")}
     text = f"""
 fqcheck: 1
 title: same type rating on synthetic records
@@ -117,14 +201,14 @@ comparisons:
 
 
 def _compare(tmp: Path, omega_sp_b: float):
-    _record(tmp / "a.csv", AIRCRAFT["omega_sp"], seed=1)
+    _record(tmp / "a.csv", OWN["omega_sp"], seed=1)
     _record(tmp / "b.csv", omega_sp_b, seed=2)  # different pilot remnant and sensor noise
     res = pipeline.run(pipeline.load(_spec(tmp, "../a.csv", "../b.csv")))
     return res, res.comparisons[0]
 
 
 def test_same_aircraft_different_noise_no_perceptible_difference(tmp_path):
-    res, c = _compare(tmp_path, AIRCRAFT["omega_sp"])
+    res, c = _compare(tmp_path, OWN["omega_sp"])
     assert res.fits["a"].value("omega_sp") == pytest.approx(1.3, rel=0.02)
     assert c.verdict == "pass"
     assert c.reasons[0].startswith("Claim: no perceptible difference")
@@ -135,7 +219,7 @@ def test_same_aircraft_different_noise_no_perceptible_difference(tmp_path):
 
 
 def test_fifteen_percent_short_period_change_is_a_difference(tmp_path):
-    res, c = _compare(tmp_path, 1.15 * AIRCRAFT["omega_sp"])
+    res, c = _compare(tmp_path, 1.15 * OWN["omega_sp"])
     assert res.fits["b"].value("omega_sp") == pytest.approx(1.495, rel=0.02)
     assert c.verdict == "fail"
     moved = {d.name: d for d in c.param_differences if d.significant}
