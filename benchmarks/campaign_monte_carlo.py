@@ -211,6 +211,7 @@ def probes_717_column(res: Results, truth: dict[str, Any]) -> tuple[list[Probe],
     by = {c.id: c for c in res.comparisons}
     for c in ("climb", "cruise", "approach"):
         flags += [(f"column_{c} passes", c, by[f"column_{c}"].verdict == "pass"),
+                  (f"end_to_end_{c} inside MUAD", c, bool(by[f"end_to_end_{c}"].inside_muad)),
                   (f"end_to_end_{c} passes", c, by[f"end_to_end_{c}"].verdict == "pass")]
     return out, flags
 
@@ -242,6 +243,8 @@ def probes_md11_bare_airframe(res: Results, truth: dict[str, Any]
     flags: list[Flag] = [("flight fit flagged", rec, flagged(res, "flight")),
                          ("1/T_theta1 unresolved", rec,
                           unresolved(res, "flight", "q_flight.inv_T_theta1")),
+                         ("model_vs_flight inside MUAD", rec,
+                          bool(by["model_vs_flight"].inside_muad)),
                          ("model_vs_flight passes", rec, by["model_vs_flight"].verdict == "pass")]
     return out, flags
 

@@ -127,10 +127,11 @@ def _param_rows(fit: FitResult) -> list[dict[str, str]]:
             bounds = "none"
         else:
             bounds = f"{summary.sig(p.min, 3)} … {summary.sig(p.max, 3)}"
-        fixed_as = f" (fixed: {p.source})" if p.source else " (fixed)"
+        if p.fixed and p.source:  # where the value comes from, in the wrapping column
+            status = f"fixed from {p.source}"
         rows.append({
             "name": name,
-            "value": fmt(p.value) + (fixed_as if p.fixed else ""),
+            "value": fmt(p.value) + (" (fixed)" if p.fixed and not p.source else ""),
             "units": p.units,
             "stderr": "–" if p.fixed and not (p.source and math.isfinite(p.stderr))
             else fmt(p.stderr, 2),

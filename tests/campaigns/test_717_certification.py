@@ -316,8 +316,8 @@ def test_the_report_names_where_each_fixed_value_comes_from(run: tuple[Results, 
     import html
     text = html.unescape(render_html(run[0]))
     for c in CONDITIONS:
-        assert f"(fixed: phugoid.{c}.omega)" in text
-        assert f"(fixed: fits.sp_{c}.inv_T_theta2)" in text
+        assert f"fixed from phugoid.{c}.omega" in text
+        assert f"fixed from fits.sp_{c}.inv_T_theta2" in text
 
 
 def test_every_condition_is_in_the_results_and_the_pdf(run: tuple[Results, dict, Path]) -> None:

@@ -125,9 +125,13 @@ def test_an_unresolved_parameter_is_reported(run, air):
 
 
 def test_model_is_valid_against_flight(run):
+    """The model is the generating truth: inside MUAD in 20 of 20 realisations. The verdict
+    passes on the committed record but in 12 of 20 realisations only (the flight fit's stated
+    errors are too small, so chance differences read as resolved; docs/case-studies.md): it
+    is pinned here as the committed record's result."""
     c = comparison(run[0], "model_vs_flight")
-    assert c["verdict"] == "pass"  # the model is the generating truth
     assert c["inside_muad"] is True
+    assert c["verdict"] == "pass"
     assert not any(d["significant"] for d in c["param_differences"])
 
 

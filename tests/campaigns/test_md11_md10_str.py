@@ -110,20 +110,28 @@ def test_fits_match_truth(run, fit, record):
 
 
 def test_levels_are_the_truths(run):
-    """CAP (truth 0.15-0.16 on both, below the Category C Level 1 floor 0.16) and the
-    equivalent delays (0.17 s) are Level 2 on both aircraft; the bandwidth check (unverified
-    boundaries) Level 3 on both."""
-    levels = {ch["id"]: ch["level"] for ch in run[0]["checks"]}
+    """The equivalent delays (truth 0.17 s) are Level 2 on both aircraft (20 of 20 in the
+    Monte Carlo); the bandwidth check (unverified boundaries) Level 3 on both. CAP: the
+    end-to-end truth 0.151 / 0.154 lies below the Category C Level 1 floor 0.16, inside the
+    27 % tolerance, so a run may read Level 1 (the Levels of the two aircraft agree in 14 of 20
+    realisations) but then must flag its Level as uncertain."""
+    checks = {ch["id"]: ch for ch in run[0]["checks"]}
     for fit, _ in AIRCRAFT:
-        assert levels[f"equivalent_time_delay:{fit}"] == 2
-        assert levels[f"bandwidth:theta_{fit}"] == 3
-    assert levels["cap:md11"] == levels["cap:md10"]
+        assert checks[f"equivalent_time_delay:{fit}"]["level"] == 2
+        assert checks[f"bandwidth:theta_{fit}"]["level"] == 3
+        cap = checks[f"cap:{fit}"]
+        assert cap["level"] == 2 or cap["level_uncertain"] is True
 
 
 def test_almost_identical(run):
+    """Inside MUAD in 20 of 20 realisations, and the attitude bandwidth comparison passes in
+    20 of 20. The pitch-rate claim passes on the committed records but only in 11 of 20
+    realisations (each aircraft's end-to-end omega_sp inherits its own 1/T_theta2 error;
+    docs/case-studies.md): that verdict is pinned here as the committed records' result."""
     c = comparison(run[0], "str_pitch_rate")
-    assert c["verdict"] == "pass"  # seed: "almost identical flying qualities"
     assert c["inside_muad"] is True
+    assert comparison(run[0], "str_attitude_bandwidth")["verdict"] == "pass"
+    assert c["verdict"] == "pass"  # seed: "almost identical flying qualities"
 
 
 def test_golden(run):
