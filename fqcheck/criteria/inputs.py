@@ -49,6 +49,7 @@ class FrequencyData:
     H: np.ndarray
     coherence: np.ndarray | None = None
     output: str = "q"
+    random_error: np.ndarray | None = None  # normalised random error eps_r of |H| (NaN: unknown)
 
     def __post_init__(self) -> None:
         omega = _vector("response.omega", self.omega, float)
@@ -68,6 +69,13 @@ class FrequencyData:
                     f"has {len(coh)} points, omega has {len(omega)}", key="response.coherence"
                 )
             object.__setattr__(self, "coherence", coh)
+        if self.random_error is not None:
+            eps = _vector("response.random_error", self.random_error, float)
+            if len(eps) != len(omega):
+                raise DataError(
+                    f"has {len(eps)} points, omega has {len(omega)}", key="response.random_error"
+                )
+            object.__setattr__(self, "random_error", eps)
         if self.output not in ("q", "theta"):
             raise DataError(f"must be 'q' or 'theta', got {self.output!r}", key="response.output")
 
@@ -80,14 +88,31 @@ class FrequencyData:
 
 @dataclass(frozen=True)
 class Mismatch:
-    """HOS/LOES mismatch: gain in dB and phase in deg at omega (rad/s)."""
+    """HOS/LOES mismatch: gain in dB and phase in deg at omega (rad/s), with the measured
+    response's 1-sigma random error of each (NaN: unknown; None: not given) and the whole
+    grid the points came from (``grid_omega``: coherent or not, for the band's coverage)."""
 
     omega: np.ndarray
     dgain_db: np.ndarray
     dphase_deg: np.ndarray
+    gain_sigma_db: np.ndarray | None = None
+    phase_sigma_deg: np.ndarray | None = None
+    grid_omega: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         omega = _vector("mismatch.omega", self.omega, float)
+        if self.grid_omega is not None:
+            object.__setattr__(self, "grid_omega",
+                               _vector("mismatch.grid_omega", self.grid_omega, float))
+        for name in ("gain_sigma_db", "phase_sigma_deg"):
+            if getattr(self, name) is None:
+                continue
+            arr = _vector(f"mismatch.{name}", getattr(self, name), float)
+            if len(arr) != len(omega):
+                raise DataError(
+                    f"has {len(arr)} points, omega has {len(omega)}", key=f"mismatch.{name}"
+                )
+            object.__setattr__(self, name, arr)
         for name in ("dgain_db", "dphase_deg"):
             arr = _vector(f"mismatch.{name}", getattr(self, name), float)
             if len(arr) != len(omega):
@@ -124,6 +149,9 @@ class CriterionInputs:
     """
 
     params: Mapping[str, object] = field(default_factory=dict)
+    # the parameters' covariance: (names, matrix); a fixed parameter has zero variance, a
+    # free one whose error is not known NaN. None: independent, from the stderrs.
+    param_covariance: tuple[tuple[str, ...], np.ndarray] | None = None
     response: FrequencyData | None = None
     V_tas_mps: float | None = None
     n_alpha: tuple[float, float] | float | None = None

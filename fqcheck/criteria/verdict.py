@@ -32,6 +32,13 @@ class Verdict:
     ``evaluated`` False means it could not be computed; ``reason`` says why and
     ``passed`` is False (a check that cannot be made is not a pass).
     ``level`` is 1, 2, 3 or BEYOND_LEVEL_3; None for pass/fail criteria (MUAD).
+
+    ``passed`` and ``level`` describe the point estimate. What the data show, at the
+    stated ``confidence`` (:mod:`fqcheck.criteria.confidence`), is ``outcome``: "pass",
+    "fail" or "inconclusive" ("" until assessed), with ``level_range`` the (best, worst)
+    Level over the confidence region, ``outcome_reason`` one sentence why and
+    ``resolve`` what would resolve an inconclusive outcome. ``required``: the check is
+    part of the campaign's claim (False: informational).
     """
 
     id: str
@@ -49,6 +56,12 @@ class Verdict:
     level_uncertain: bool | None = None  # could the Level change within the fit's stderr?
     reason: str = ""
     details: Mapping[str, object] = field(default_factory=dict)  # chart data
+    outcome: str = ""
+    confidence: float | None = None
+    level_range: tuple[int, int] | None = None
+    outcome_reason: str = ""
+    resolve: str = ""
+    required: bool = True
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "values", MappingProxyType(dict(self.values)))

@@ -1,0 +1,259 @@
+"""An envelope claim: a difference (gain dB, phase deg) inside the MUAD envelopes over a band.
+
+The difference x(omega) is known at the coherent grid points of the required band with
+1-sigma errors sigma(omega). Its simultaneous confidence band is x +/- c sigma, c the
+Sidak multiplier over every gain and phase interval tested (:mod:`confidence`). Then
+
+    fail           at some point the band lies wholly outside an envelope
+    pass           every point of the required band has coherent data and the band lies
+                   inside all four envelopes at every point
+    inconclusive   otherwise: a part of the required band without coherent data, or a
+                   band that straddles an envelope somewhere
+
+No point is ignored: a single point outside is enough to fail, a single incoherent point
+in the required band enough to withhold a pass. The envelopes are MIL-STD-1797A's MUAD
+(:func:`fqcheck.criteria.muad.muad_envelopes`); their use for differences between two data
+sets is not validated (seed, "Model Following Appraisal").
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fqcheck.criteria.confidence import (
+    FAIL,
+    INCONCLUSIVE,
+    PASS,
+    more_data_factor,
+    more_data_text,
+    sidak_multiplier,
+)
+
+ENVELOPE_NAMES = ("upper gain", "lower gain", "upper phase", "lower phase")
+_TOL = 1e-9
+
+
+def runs(omega: np.ndarray, mask: np.ndarray) -> list[tuple[float, float]]:
+    """[(first, last) omega] of every run of True in ``mask`` (a single point is a run)."""
+    out: list[tuple[float, float]] = []
+    m = np.asarray(mask, dtype=bool)
+    i = 0
+    while i < m.size:
+        if not m[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < m.size and m[j + 1]:
+            j += 1
+        out.append((float(omega[i]), float(omega[j])))
+        i = j + 1
+    return out
+
+
+def bands_text(bands: list[tuple[float, float]]) -> str:
+    """'from 0.30 to 2.50 rad/s and at 6.1 rad/s'."""
+    return " and ".join(f"at {_num(a)} rad/s" if a == b else f"from {_num(a)} to {_num(b)} rad/s"
+                        for a, b in bands)
+
+
+def _num(x: float) -> str:
+    return f"{x:.2f}" if x < 10 else f"{x:.1f}"
+
+
+def uncovered_parts(grid_omega: np.ndarray, tested: np.ndarray,
+                    band: tuple[float, float]) -> list[tuple[float, float]]:
+    """The parts of ``band`` (rad/s) the tested points do not cover: runs of grid points
+    without coherent data, and the band's ends beyond the grid (one 10 % step allowed)."""
+    grid = np.asarray(grid_omega, dtype=float)
+    lo, hi = band
+    inside = grid[(grid >= lo * (1 - 1e-12)) & (grid <= hi * (1 + 1e-12))]
+    have = np.isin(inside, np.asarray(tested, dtype=float))
+    out = runs(inside, ~have)
+    if inside.size == 0:
+        return [band]
+    if inside[0] > lo * 1.1:
+        out.insert(0, (lo, float(inside[0])))
+    if inside[-1] < hi / 1.1:
+        out.append((float(inside[-1]), hi))
+    return out
+
+
+@dataclass(frozen=True)
+class EnvelopeClaim:
+    """The outcome of a difference against the MUAD envelopes over a required band."""
+
+    outcome: str
+    confidence: float
+    multiplier: float  # c: the band is x +/- c sigma
+    required_band: tuple[float, float]
+    omega: np.ndarray  # the points tested (coherent, inside the required band)
+    gain_db: np.ndarray
+    phase_deg: np.ndarray
+    gain_sigma_db: np.ndarray
+    phase_sigma_deg: np.ndarray
+    uncovered: list[tuple[float, float]]  # parts of the band without coherent data
+    outside: dict[str, list[tuple[float, float]]]  # the band wholly outside an envelope
+    straddling: dict[str, list[tuple[float, float]]]  # the band across an envelope
+    estimate_outside: dict[str, list[tuple[float, float]]]  # the estimate itself outside
+    worst_fraction: float  # largest |x| / |envelope| on the estimate (1: on the envelope)
+    worst_what: str
+    worst_value: float
+    worst_omega: float
+    factor: float  # more data needed to resolve the straddling points (inf: cannot)
+    state: list[str] = field(default_factory=list)  # per point: inside / straddles / <env>
+
+    @property
+    def inside(self) -> bool:
+        return self.outcome == PASS
+
+    def sentence(self) -> str:
+        """One sentence (no full stop) saying what the data show."""
+        pct = f"{100 * self.worst_fraction:.0f} %" if math.isfinite(self.worst_fraction) else "-"
+        if self.omega.size == 0:
+            return (f"no coherent data in the required band {self.required_band[0]:g}-"
+                    f"{self.required_band[1]:g} rad/s")
+        val = (f"{self.worst_value:+.2f} dB" if self.worst_what == "gain"
+               else f"{self.worst_value:+.1f} deg")
+        largest = (f"largest on the estimate: {self.worst_what} {val} at "
+                   f"{self.worst_omega:.2f} rad/s, {pct} of the envelope")
+        conf = f"{100 * self.confidence:g} %"
+        lo, hi = self.required_band
+        if self.outcome == FAIL:
+            parts = [f"the {name} envelope {bands_text(b)}" for name, b in self.outside.items()]
+            return (f"the difference's {conf} confidence band lies wholly outside "
+                    + "; ".join(parts) + f" ({largest})")
+        if self.outcome == PASS:
+            return (f"the difference's {conf} confidence band lies inside the MUAD envelopes "
+                    f"throughout {lo:g}-{hi:g} rad/s ({largest})")
+        why = []
+        if self.uncovered:
+            why.append(f"no coherent data {bands_text(self.uncovered)}")
+        for name, b in self.straddling.items():
+            why.append(f"the {conf} band straddles the {name} envelope {bands_text(b)}")
+        return ("inconclusive over " + f"{lo:g}-{hi:g} rad/s: " + "; ".join(why)
+                + f" ({largest})")
+
+    def resolve(self) -> str:
+        """What would resolve an inconclusive claim (empty otherwise)."""
+        if self.outcome != INCONCLUSIVE:
+            return ""
+        out = []
+        if self.uncovered:
+            out.append(f"coherent data {bands_text(self.uncovered)} (a sweep with more input "
+                       "there, or a required band without it)")
+        if self.straddling:
+            if self.estimate_outside:
+                out.append("the estimate itself lies outside "
+                           + "; ".join(f"the {n} envelope {bands_text(b)}"
+                                       for n, b in self.estimate_outside.items())
+                           + ": more data would most likely show a difference")
+            else:
+                more = more_data_text(self.factor)
+                if more:
+                    out.append(f"{more}, for the random error to clear the envelopes")
+        return "; ".join(out)
+
+
+def envelope_claim(
+    omega: np.ndarray,
+    gain_db: np.ndarray,
+    phase_deg: np.ndarray,
+    gain_sigma_db: np.ndarray | None,
+    phase_sigma_deg: np.ndarray | None,
+    envelopes: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray],
+    *,
+    required_band: tuple[float, float],
+    grid_omega: np.ndarray | None = None,
+    confidence: float,
+) -> EnvelopeClaim:
+    """Judge a difference against envelopes ``(upper_gain_db, lower_gain_db,
+    upper_phase_deg, lower_phase_deg)`` at ``omega`` (see the module docstring).
+
+    ``omega`` holds the coherent points inside ``required_band``; ``grid_omega`` the
+    whole grid they came from (default: ``omega``), so the band's parts without coherent
+    data are found. A NaN sigma counts as unknown (the point can show nothing); a model's
+    zero sigma is exact.
+    """
+    w = np.asarray(omega, dtype=float)
+    lo, hi = required_band
+    sel = (w >= lo * (1 - 1e-12)) & (w <= hi * (1 + 1e-12))
+    w = w[sel]
+    g = np.asarray(gain_db, dtype=float)[sel]
+    p = np.asarray(phase_deg, dtype=float)[sel]
+    n = w.size
+
+    def sig(a: np.ndarray | None) -> np.ndarray:
+        if a is None:
+            return np.zeros(n)
+        s = np.asarray(a, dtype=float)[sel]
+        return np.where(np.isfinite(s), s, np.inf)
+
+    sg, sp = sig(gain_sigma_db), sig(phase_sigma_deg)
+    ug, lg, up, lp = (np.asarray(e, dtype=float)[sel] for e in envelopes)
+    c = sidak_multiplier(confidence, 2 * max(n, 1))
+    grid = w if grid_omega is None else np.asarray(grid_omega, dtype=float)
+    uncovered = uncovered_parts(grid, w, required_band)
+
+    est = {"upper gain": g, "lower gain": g, "upper phase": p, "lower phase": p}
+    sd = {"upper gain": sg, "lower gain": sg, "upper phase": sp, "lower phase": sp}
+    env = {"upper gain": ug, "lower gain": lg, "upper phase": up, "lower phase": lp}
+    sign = {"upper gain": 1.0, "lower gain": -1.0, "upper phase": 1.0, "lower phase": -1.0}
+    outside_mask, straddle_mask, est_out_mask = {}, {}, {}
+    with np.errstate(invalid="ignore"):
+        for name in ENVELOPE_NAMES:
+            # excursion beyond the envelope, positive outside: near and far edges of the band
+            exc = sign[name] * (est[name] - env[name])
+            near = exc - c * sd[name]
+            far = exc + c * sd[name]
+            outside_mask[name] = near > _TOL
+            straddle_mask[name] = (far > _TOL) & ~outside_mask[name]
+            est_out_mask[name] = exc > _TOL
+    any_out = np.zeros(n, dtype=bool)
+    any_straddle = np.zeros(n, dtype=bool)
+    for name in ENVELOPE_NAMES:
+        any_out |= outside_mask[name]
+        any_straddle |= straddle_mask[name]
+    if n == 0:
+        outcome = INCONCLUSIVE
+    elif any_out.any():
+        outcome = FAIL
+    elif any_straddle.any() or uncovered:
+        outcome = INCONCLUSIVE
+    else:
+        outcome = PASS
+
+    factor = 1.0
+    for name in ENVELOPE_NAMES:
+        idx = np.flatnonzero(straddle_mask[name])
+        for j in idx:
+            margin = float(-sign[name] * (est[name][j] - env[name][j]))
+            factor = max(factor, more_data_factor(float(sd[name][j]), c, margin))
+
+    with np.errstate(divide="ignore", invalid="ignore"):
+        frac_g = np.where(g >= 0, g / ug, g / lg)
+        frac_p = np.where(p >= 0, p / up, p / lp)
+    frac = np.maximum(frac_g, frac_p) if n else np.zeros(0)
+    i = int(np.nanargmax(frac)) if n and np.any(np.isfinite(frac)) else 0
+    what = "gain" if n and frac_g[i] >= frac_p[i] else "phase"
+    state = []
+    for k in range(n):
+        hit = [name for name in ENVELOPE_NAMES if outside_mask[name][k]]
+        state.append(hit[0] if hit else ("straddles" if any_straddle[k] else "inside"))
+
+    def bands(masks: dict[str, np.ndarray]) -> dict[str, list[tuple[float, float]]]:
+        return {k: runs(w, m) for k, m in masks.items() if m.any()}
+
+    return EnvelopeClaim(
+        outcome=outcome, confidence=confidence, multiplier=c, required_band=required_band,
+        omega=w, gain_db=g, phase_deg=p, gain_sigma_db=sg, phase_sigma_deg=sp,
+        uncovered=uncovered, outside=bands(outside_mask), straddling=bands(straddle_mask),
+        estimate_outside=bands(est_out_mask),
+        worst_fraction=float(frac[i]) if n else math.nan, worst_what=what,
+        worst_value=float(g[i] if what == "gain" else p[i]) if n else math.nan,
+        worst_omega=float(w[i]) if n else math.nan,
+        factor=factor if outcome == INCONCLUSIVE and any_straddle.any() else 1.0,
+        state=state,
+    )
