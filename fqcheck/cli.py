@@ -1,8 +1,9 @@
 """Command line: ``fqcheck run | validate | schema | criteria``.
 
-Exit codes (architecture.md): 0 every check and comparison passed; 1 the run
-completed but something failed (the report is written); 2 bad input (one
-message naming file, line and key; nothing written).
+Exit codes (architecture.md): 0 the campaign's claim is shown (every required check
+and comparison passes at the stated confidence); 1 the run completed but the claim
+failed or is inconclusive (the report is written and says which items and why); 2 bad
+input (one message naming file, line and key; nothing written); 3 a bug in fqcheck.
 """
 
 from __future__ import annotations
@@ -13,9 +14,13 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from fqcheck import __version__
 from fqcheck.errors import FqcheckError
+
+if TYPE_CHECKING:
+    from fqcheck.report.results import Results
 
 EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
@@ -30,13 +35,19 @@ def _cmd_run(args: argparse.Namespace) -> int:
     spec_path = Path(args.spec)
     out = Path(args.out) if args.out else _default_out(spec_path)
     results = pipeline.run_to(spec_path, out)
-    n_checks = len(results.checks)
-    n_failed = sum(not c.passed for c in results.checks)
-    n_cmp = len(results.comparisons)
-    n_cmp_failed = sum(c.verdict != "pass" for c in results.comparisons)
-    print(f"{results.verdict.upper()}: {n_checks - n_failed}/{n_checks} checks and "
-          f"{n_cmp - n_cmp_failed}/{n_cmp} comparisons pass; report in {out}/report.pdf")
+    print(summary_line(results, out))
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
+
+
+def summary_line(results: Results, out: Path) -> str:
+    """'INCONCLUSIVE: of 24 required items 20 pass, 0 fail, 4 inconclusive (3 informational);
+    report in DIR/report.pdf'."""
+    outcomes = [o for _, o in results.claim_outcomes]
+    n_info = len(results.checks) + len(results.comparisons) - len(outcomes)
+    counts = ", ".join(f"{outcomes.count(k)} {k}" for k in ("pass", "fail", "inconclusive"))
+    info = f" ({n_info} informational)" if n_info else ""
+    return (f"{results.verdict.upper()}: of {len(outcomes)} required items {counts}{info}; "
+            f"report in {out}/report.pdf")
 
 
 def _count(n: int, noun: str) -> str:

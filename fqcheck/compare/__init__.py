@@ -1,20 +1,14 @@
-"""Compare stage: A-vs-B comparisons -> Comparison."""
+"""Compare stage: A-vs-B comparisons -> Comparison (pass, fail or inconclusive)."""
 
-from fqcheck.compare.comparison import Comparison, ParamDifference
+from fqcheck.compare.comparison import Comparison, Component, ParamDifference
 from fqcheck.compare.criteria_diff import CriterionDifference, criteria_differences
-from fqcheck.compare.envelope import EnvelopeTest, envelope_test
-from fqcheck.compare.ratio import ResponseRatio, contiguous_bands, response_ratio, seed_cost
-from fqcheck.compare.transparency import (
-    KINDS,
-    Side,
-    Tolerances,
-    compare,
-    parameter_differences,
-)
+from fqcheck.compare.parameters import parameter_differences
+from fqcheck.compare.ratio import ResponseRatio, response_ratio
+from fqcheck.compare.spread import cost_bounds
+from fqcheck.compare.transparency import KINDS, Side, Tolerances, compare
 
 __all__ = [
-    "KINDS", "Comparison", "CriterionDifference", "EnvelopeTest", "ParamDifference",
-    "ResponseRatio", "Side", "Tolerances", "compare", "contiguous_bands",
-    "criteria_differences", "envelope_test", "parameter_differences", "response_ratio",
-    "seed_cost",
+    "KINDS", "Comparison", "Component", "CriterionDifference", "ParamDifference",
+    "ResponseRatio", "Side", "Tolerances", "compare", "cost_bounds", "criteria_differences",
+    "parameter_differences", "response_ratio",
 ]

@@ -11,18 +11,47 @@ import numpy as np
 
 @dataclass(frozen=True)
 class ParamDifference:
+    """candidate - baseline of one LOES parameter, with its simultaneous confidence
+    interval ``difference +/- resolvable`` (``resolvable`` = c sigma, NaN if unknown).
+
+    ``significant``: the interval excludes zero (the data show a difference).
+    ``tolerance``/``outcome``: the equivalence test against the spec's tolerance (None / ""
+    when the spec sets none for this parameter).
+    """
+
     name: str
     baseline: float
     candidate: float
     difference: float
-    resolvable: float  # combined 2-sigma uncertainty of the difference (NaN if unknown)
-    significant: bool  # |difference| exceeds what the data can resolve
+    resolvable: float
+    significant: bool
+    sigma: float = float("nan")
+    tolerance: float | None = None
+    outcome: str = ""
+
+
+@dataclass(frozen=True)
+class Component:
+    """One part of a comparison's claim and what the data show about it.
+
+    ``decides``: the part is in the claim (False: reported only, e.g. a parameter
+    difference without a tolerance, or the MUAD test with ``require_muad: false``).
+    """
+
+    name: str
+    outcome: str  # "pass", "fail" or "inconclusive"
+    sentence: str
+    resolve: str = ""
+    decides: bool = True
+    summary: str = ""  # the sentence in brief, for the first page ("" : the sentence)
 
 
 @dataclass(frozen=True)
 class Comparison:
-    """Baseline vs candidate. ``verdict`` is 'pass' when the claim holds
-    (no difference a pilot would perceive; the model is valid), else 'fail'."""
+    """Baseline vs candidate. ``verdict`` is what the data show about the claim at
+    ``confidence``: "pass" (shown), "fail" (shown false) or "inconclusive" (neither); the
+    ``components`` say which part decided it and ``resolve`` what would resolve an
+    inconclusive one. ``required``: the comparison is part of the campaign's claim."""
 
     id: str
     kind: str
@@ -33,9 +62,15 @@ class Comparison:
     omega: np.ndarray  # common coherent grid, rad/s
     ratio_gain_db: np.ndarray  # candidate / baseline
     ratio_phase_deg: np.ndarray
-    inside_muad: bool | None
+    inside_muad: bool | None  # the envelope claim shown (None: not tested)
     param_differences: tuple[ParamDifference, ...] = ()
     details: Mapping[str, object] = field(default_factory=dict)
+    components: tuple[Component, ...] = ()
+    confidence: float = 0.95
+    required: bool = True
+    resolve: str = ""
+    ratio_gain_sigma_db: np.ndarray | None = None  # 1-sigma random error of the ratio
+    ratio_phase_sigma_deg: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "details", MappingProxyType(dict(self.details)))

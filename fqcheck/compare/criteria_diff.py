@@ -1,31 +1,50 @@
 """Criteria points side by side: the checks of the baseline next to those of the candidate.
 
 For each criterion evaluated on both sides the shared numeric values are paired, with
-the difference and what the data can resolve (2 sigma of the difference). The
+the difference and what the data can resolve (the half-width of its simultaneous
+confidence interval, c sigma). The
 uncertainty of a value is known when it is a LOES parameter (its stderr) or one of the
 products of parameters below (first-order propagation of the fits' stderrs,
 sigma_rel^2 = sum (p_i sigma_i / x_i)^2 for x = prod x_i^p_i):
 
     cap = omega_sp^2 / (n/alpha),  n/alpha = (V/g) (1/T_theta2)    (MIL-STD-1797A)
+    n_alpha = (V/g) (1/T_theta2)                                    (V exact)
     omega_sp_T_theta2 = omega_sp / (1/T_theta2)
 
 otherwise it is reported as not known (NaN).
+
+"No criterion Level changes" is judged on each side's Level range over its confidence
+region (``Verdict.level_range``): shown when both ranges are the same single Level, shown
+false when the ranges do not overlap, inconclusive otherwise.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
+from fqcheck.compare.comparison import Component
+from fqcheck.criteria.assess import level_range_text
+from fqcheck.criteria.confidence import (
+    FAIL,
+    INCONCLUSIVE,
+    PASS,
+    combine,
+    interval_claims,
+    sidak_multiplier,
+)
 from fqcheck.criteria.verdict import Verdict
 from fqcheck.loes.result import FitResult
 
 # value name -> {LOES parameter: power}
 DERIVED = {
     "cap": {"omega_sp": 2.0, "inv_T_theta2": -1.0},
+    "n_alpha": {"inv_T_theta2": 1.0},
     "omega_sp_T_theta2": {"omega_sp": 1.0, "inv_T_theta2": -1.0},
 }
+# criteria that judge a LOES fit's quality, not the aircraft: reported, never in the claim
+FIT_QUALITY = {"muad"}
 SKIP_VALUES = {"n_points", "n_outside", "band_low", "band_high", "omega_min", "omega_max",
                "gain_limited"}  # bookkeeping, not criterion points
 
@@ -36,8 +55,9 @@ class ValueDifference:
     baseline: float
     candidate: float
     difference: float
-    resolvable: float  # 2 sigma of the difference; NaN when not known
+    resolvable: float  # c sigma of the difference (simultaneous); NaN when not known
     significant: bool | None  # None when the uncertainty is not known
+    sigma: float = math.nan
 
     @property
     def relative(self) -> float:
@@ -54,6 +74,28 @@ class CriterionDifference:
     candidate_level: int | None
     baseline_pass: bool
     candidate_pass: bool
+    baseline_range: tuple[int, int] | None = None  # Level range over the confidence region
+    candidate_range: tuple[int, int] | None = None
+    baseline_outcome: str = ""
+    candidate_outcome: str = ""
+
+    def level_claim(self) -> str:
+        """Is the Level unchanged? pass / fail / inconclusive (see the module docstring)."""
+        if self.baseline_level is None and self.candidate_level is None:
+            pair = {self.baseline_outcome, self.candidate_outcome}
+            if pair <= {PASS, FAIL} and len(pair) == 1:
+                return PASS
+            if pair == {PASS, FAIL}:
+                return FAIL
+            return INCONCLUSIVE
+        a, b = self.baseline_range, self.candidate_range
+        if a is None or b is None:
+            return INCONCLUSIVE
+        if a[0] == a[1] == b[0] == b[1]:
+            return PASS
+        if a[1] < b[0] or b[1] < a[0]:
+            return FAIL
+        return INCONCLUSIVE
 
     @property
     def level_changed(self) -> bool:
@@ -74,6 +116,10 @@ class CriterionDifference:
             "level_changed": self.level_changed,
             "baseline_pass": self.baseline_pass,
             "candidate_pass": self.candidate_pass,
+            "baseline_level_range": list(self.baseline_range) if self.baseline_range else None,
+            "candidate_level_range": (list(self.candidate_range) if self.candidate_range
+                                      else None),
+            "level_claim": self.level_claim(),
             "values": [
                 {"name": v.name, "baseline": v.baseline, "candidate": v.candidate,
                  "difference": v.difference, "resolvable": v.resolvable,
@@ -83,8 +129,15 @@ class CriterionDifference:
         }
 
 
-def _sigma(fit: FitResult | None, name: str, value: float) -> float:
-    """1-sigma of a criterion value from the fit's stderrs (NaN when not known)."""
+def _sigma(fit: FitResult | None, name: str, value: float, verdict: Verdict | None = None
+           ) -> float:
+    """1-sigma of a criterion value: the verdict's own (``details['value_stderrs']``: a
+    criterion of a frequency response, from its confidence band) or propagated from the
+    fit's stderrs (NaN when not known)."""
+    own = verdict.details.get("value_stderrs") if verdict is not None else None
+    if fit is None and isinstance(own, Mapping) and name in own:
+        s = float(own[name])
+        return s if math.isfinite(s) else math.nan
     if fit is None:
         return math.nan
     if name in fit.params:
@@ -109,20 +162,22 @@ def criteria_differences(
     candidate_checks: Sequence[Verdict],
     baseline_fit: FitResult | None = None,
     candidate_fit: FitResult | None = None,
+    confidence: float = 0.95,
 ) -> tuple[CriterionDifference, ...]:
-    """Pair the evaluated checks of the two sides by criterion (first of each kind)."""
+    """Pair the evaluated checks of the two sides by criterion (first of each kind); the
+    value intervals are simultaneous over every value of every pair."""
     cand: dict[str, Verdict] = {}
     for v in candidate_checks:
         if v.evaluated:
             cand.setdefault(v.criterion, v)
-    out: list[CriterionDifference] = []
+    pairs: list[tuple[Verdict, Verdict, list[tuple[str, float, float, float]]]] = []
     seen: set[str] = set()
     for b in baseline_checks:
         c = cand.get(b.criterion)
         if c is None or not b.evaluated or b.criterion in seen:
             continue
         seen.add(b.criterion)
-        values = []
+        rows = []
         pass_fail_only = b.level is None and c.level is None  # e.g. MUAD: excursions are noise
         for name, xb in ({} if pass_fail_only else b.values).items():
             xc = c.values.get(name)
@@ -130,13 +185,57 @@ def criteria_differences(
                 continue
             if not (math.isfinite(xb) and math.isfinite(xc)) or (xb == 0 and xc == 0):
                 continue
-            sb, sc = _sigma(baseline_fit, name, xb), _sigma(candidate_fit, name, xc)
-            res = 2.0 * math.hypot(sb, sc)
+            sb = _sigma(baseline_fit, name, xb, b)
+            sc = _sigma(candidate_fit, name, xc, c)
+            rows.append((name, xb, xc, math.hypot(sb, sc)))
+        pairs.append((b, c, rows))
+    n_values = sum(len(rows) for _, _, rows in pairs)
+    mult = sidak_multiplier(confidence, max(n_values, 1))
+    out: list[CriterionDifference] = []
+    for b, c, rows in pairs:
+        values = []
+        for name, xb, xc, sigma in rows:
+            res = mult * sigma
             sig = None if not math.isfinite(res) else abs(xc - xb) > res
-            values.append(ValueDifference(name, xb, xc, xc - xb, res, sig))
+            values.append(ValueDifference(name, xb, xc, xc - xb, res, sig, sigma))
         out.append(CriterionDifference(b.criterion, b.id, c.id, tuple(values), b.level,
-                                       c.level, b.passed, c.passed))
+                                       c.level, b.passed, c.passed, b.level_range,
+                                       c.level_range, b.outcome, c.outcome))
     return tuple(out)
+
+
+def criteria_component(d: CriterionDifference, baseline: str, candidate: str,
+                       allow_level_change: bool, criteria_rel: float | None,
+                       confidence: float, n_values: int) -> Component:
+    """The part of a comparison's claim that this criterion carries: its Level does not
+    change (unless ``allow_level_change``) and, with ``criteria_rel``, no value moves by
+    more than that fraction (equivalence tests, simultaneous over ``n_values``)."""
+    outcomes = []
+    sentence = describe(d, baseline, candidate)
+    if not allow_level_change and d.criterion not in FIT_QUALITY:
+        outcomes.append(d.level_claim())
+    resolve = ""
+    if criteria_rel is not None and d.values:
+        claims = interval_claims([v.name for v in d.values], [v.difference for v in d.values],
+                                 [v.sigma for v in d.values],
+                                 [criteria_rel * abs(v.baseline) for v in d.values],
+                                 confidence, n_intervals=max(n_values, 1))
+        outcomes.append(combine([cl.outcome for cl in claims]))
+        bad = [cl for cl in claims if cl.outcome != PASS]
+        if bad:
+            sentence += " Values " + "; ".join(
+                f"{cl.name} {cl.estimate:+.4g} +/- {cl.multiplier * cl.sigma:.2g} against "
+                f"+/-{cl.tolerance:.3g} ({cl.outcome})" for cl in bad) + "."
+    outcome = combine(outcomes) if outcomes else d.level_claim()
+    if outcome == INCONCLUSIVE:
+        if not allow_level_change and d.level_claim() == INCONCLUSIVE:
+            resolve = (f"more data on both sides, for each side's {d.criterion} Level to be "
+                       "known at the stated confidence")
+        else:
+            resolve = (f"more data on both sides, for the {d.criterion} values to be shown "
+                       f"within {100 * (criteria_rel or 0):g} %")
+    return Component(f"criterion {d.criterion}", outcome, sentence, resolve,
+                     decides=bool(outcomes))
 
 
 def describe(d: CriterionDifference, baseline: str, candidate: str) -> str:
@@ -156,14 +255,19 @@ def describe(d: CriterionDifference, baseline: str, candidate: str) -> str:
     else:
         head = f"{d.criterion} did not move beyond what the data resolve"
     if d.baseline_level is None and d.candidate_level is None:
-        lv = ("passes on both" if d.baseline_pass and d.candidate_pass else
-              f"{'passes' if d.baseline_pass else 'fails'} on {baseline}, "
-              f"{'passes' if d.candidate_pass else 'fails'} on {candidate}")
-    elif d.level_changed:
-        lv = (f"the Level changed from {d.baseline_level} ({baseline}) to "
-              f"{d.candidate_level} ({candidate})")
+        lv = (f"{d.baseline_outcome or ('pass' if d.baseline_pass else 'fail')} on {baseline}, "
+              f"{d.candidate_outcome or ('pass' if d.candidate_pass else 'fail')} on "
+              f"{candidate} at the stated confidence")
+        if d.criterion in FIT_QUALITY:
+            lv += " (the fits' quality: reported, not part of the claim)"
     else:
-        lv = f"Level {d.baseline_level} on both (unchanged)"
+        rb = level_range_text(*d.baseline_range) if d.baseline_range else "not known"
+        rc = level_range_text(*d.candidate_range) if d.candidate_range else "not known"
+        claim = d.level_claim()
+        lv = (f"Level {d.baseline_level} ({baseline}) and {d.candidate_level} ({candidate}) on "
+              f"the estimates; at the stated confidence {rb} and {rc}: "
+              + {PASS: "the Level is the same", FAIL: "the Level changed",
+                 INCONCLUSIVE: "the data cannot show the Level unchanged"}[claim])
     if not parts:
         return f"Criterion {d.criterion} ({baseline} vs {candidate}): {lv}."
     return f"Criterion {head} ({baseline} vs {candidate}): {'; '.join(parts)}; {lv}."

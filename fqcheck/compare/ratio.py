@@ -30,6 +30,8 @@ class ResponseRatio:
     phase_deg: np.ndarray
     gain_sigma_db: np.ndarray | None = None  # 1-sigma random error of gain_db (NaN: unknown)
     phase_sigma_deg: np.ndarray | None = None  # 1-sigma random error of phase_deg
+    # every baseline grid point inside the band and both responses' ranges, coherent or not
+    grid_omega: np.ndarray | None = None
 
 
 def _sigmas(eps: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -56,13 +58,15 @@ def response_ratio(
     hi = min(wb[-1], candidate.omega[-1])
     if band is not None:
         lo, hi = max(lo, band[0]), min(hi, band[1])
-    keep = (wb >= lo) & (wb <= hi) & baseline.coherent(coherence_threshold)
+    in_band = (wb >= lo) & (wb <= hi)
+    keep = in_band & baseline.coherent(coherence_threshold)
     coh_c = _interp_log(wb, candidate.omega, candidate.coherence)
     keep &= coh_c >= coherence_threshold
     w = wb[keep]
+    grid = wb[in_band]
     if w.size == 0:
         empty = np.zeros(0)
-        return ResponseRatio(empty, empty, empty, empty, empty)
+        return ResponseRatio(empty, empty, empty, empty, empty, grid)
     gain_b = baseline.gain_db[keep]
     gain_c = _interp_log(w, candidate.omega, candidate.gain_db)
     phase_b = baseline.phase_deg[keep]
@@ -73,37 +77,4 @@ def response_ratio(
     gs_b, ps_b = _sigmas(baseline.random_error[keep])
     gs_c, ps_c = _sigmas(_interp_log(w, candidate.omega, candidate.random_error))
     return ResponseRatio(w, np.asarray(gain_c - gain_b), np.asarray(dphase),
-                         np.hypot(gs_b, gs_c), np.hypot(ps_b, ps_c))
-
-
-def contiguous_bands(omega: np.ndarray, mask: np.ndarray, *, min_points: int = 2
-                     ) -> list[tuple[float, float]]:
-    """[(first, last) omega] of the runs of True in ``mask``; runs shorter than
-    ``min_points`` are dropped (one stray point is not a band)."""
-    out: list[tuple[float, float]] = []
-    m = np.asarray(mask, dtype=bool)
-    i = 0
-    while i < m.size:
-        if not m[i]:
-            i += 1
-            continue
-        j = i
-        while j + 1 < m.size and m[j + 1]:
-            j += 1
-        if j - i + 1 >= min_points:
-            out.append((float(omega[i]), float(omega[j])))
-        i = j + 1
-    return out
-
-
-def seed_cost(gain_db: np.ndarray, phase_deg: np.ndarray, omega: np.ndarray,
-              band: tuple[float, float], *, K: float = 0.02, n_points: int = 20) -> float:
-    """The seed's Eq. 3 applied to a difference: sum dG^2 + K dphi^2 at ``n_points``
-    log-spaced frequencies over ``band`` (interpolated in log omega); NaN if the
-    difference does not cover the band."""
-    if omega.size < 2 or omega[0] > band[0] * 1.0001 or omega[-1] < band[1] * 0.9999:
-        return float("nan")
-    pts = np.geomspace(band[0], band[1], n_points)
-    dg = _interp_log(pts, omega, gain_db)
-    dp = _interp_log(pts, omega, phase_deg)
-    return float(np.sum(dg**2) + K * np.sum(dp**2))
+                         np.hypot(gs_b, gs_c), np.hypot(ps_b, ps_c), grid)

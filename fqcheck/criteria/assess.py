@@ -131,11 +131,13 @@ def _muad(nominal: Verdict, inputs: CriterionInputs, options: Options,
         muad_envelopes(w, boundaries if boundaries is not None and _has_muad(boundaries)
                        else None),
         required_band=band, grid_omega=mm.grid_omega, confidence=confidence)
+    summary = claim.summary()
     return dataclasses.replace(
         nominal, outcome=claim.outcome, confidence=confidence,
-        outcome_reason=claim.sentence()[0].upper() + claim.sentence()[1:] + ".",
+        outcome_reason=summary[0].upper() + summary[1:] + ".",
         resolve=claim.resolve(),
         details={**nominal.details, "claim_multiplier": claim.multiplier,
+                 "claim_sentence": claim.sentence(),
                  "claim_band": list(band),
                  "gain_sigma_db": np.where(np.isfinite(claim.gain_sigma_db),
                                            claim.gain_sigma_db, np.nan).tolist(),
@@ -326,13 +328,24 @@ def _over_response(nominal: Verdict, criterion: str, inputs: CriterionInputs,
                 else data.coherence >= options.coherence_threshold)
     c = sidak_multiplier(confidence, 2 * max(int(np.count_nonzero(coherent)), 1))
     scores: list[int | bool | None] = [_score(nominal)]
+    spans: dict[str, list[float]] = {k: [float(x)] for k, x in nominal.values.items()
+                                     if isinstance(x, int | float) and math.isfinite(x)}
     for gs in (1.0, -1.0):
         for ps in (1.0, -1.0):
             moved = dataclasses.replace(inputs, response=_shifted(data, c, gs, ps))
-            scores.append(_score(evaluate(criterion, moved, options, boundaries, id)))
+            shifted = evaluate(criterion, moved, options, boundaries, id)
+            scores.append(_score(shifted))
+            for k, x in shifted.values.items():
+                if k in spans and isinstance(x, int | float) and math.isfinite(x):
+                    spans[k].append(float(x))
     known = [s for s in scores if s is not None]
     partial = len(known) < len(scores)
     band = f"the {_pct(confidence)} simultaneous band of the response (c = {c:.2f})"
+    # the values' ranges over the band's extreme curves, and the 1-sigma they imply
+    ranges = {k: (min(v), max(v)) for k, v in spans.items()}
+    details = {**nominal.details, "value_ranges": {k: list(r) for k, r in ranges.items()},
+               "value_stderrs": {k: (r[1] - r[0]) / (2.0 * c) for k, r in ranges.items()},
+               "band_multiplier": c}
     if nominal.level is not None:
         required = nominal.required_level or 1
         best, worst = int(min(known)), int(max(known))
@@ -345,12 +358,12 @@ def _over_response(nominal: Verdict, criterion: str, inputs: CriterionInputs,
             nominal, outcome=outcome, confidence=confidence, level_range=(best, worst),
             outcome_reason=why + ("; not evaluable on part of it." if partial else "."),
             resolve="more data (a longer record or more sweeps) to narrow the response's band"
-            if outcome == INCONCLUSIVE else "")
+            if outcome == INCONCLUSIVE else "", details=details)
     results = [bool(s) for s in known]
     outcome = PASS if all(results) and not partial else FAIL if not any(results) else (
         INCONCLUSIVE)
     return dataclasses.replace(
-        nominal, outcome=outcome, confidence=confidence,
+        nominal, outcome=outcome, confidence=confidence, details=details,
         outcome_reason=f"{'inside' if nominal.passed else 'outside'} on the estimate; "
                        f"{outcome} over {band}.")
 

@@ -120,15 +120,17 @@ def interval_claims(
     sigmas: Sequence[float],
     tolerances: Sequence[float],
     confidence: float,
+    n_intervals: int | None = None,
 ) -> tuple[IntervalClaim, ...]:
     """Equivalence tests of every difference against its tolerance, simultaneously.
 
     Each is a pair of one-sided tests (Schuirmann 1987) on the interval x_hat +/- c sigma,
-    c the Sidak multiplier over all of them: pass when the interval lies within
-    [-tolerance, tolerance], fail when it lies wholly outside, else inconclusive. An
-    unknown sigma (NaN) can show nothing.
+    c the Sidak multiplier over all of them (or over ``n_intervals``, when these are part
+    of a larger simultaneous set): pass when the interval lies within [-tolerance,
+    tolerance], fail when it lies wholly outside, else inconclusive. An unknown sigma
+    (NaN) can show nothing.
     """
-    c = sidak_multiplier(confidence, len(names))
+    c = sidak_multiplier(confidence, len(names) if n_intervals is None else n_intervals)
     out = []
     for name, x, s, tol in zip(names, estimates, sigmas, tolerances, strict=True):
         s = float(s)

@@ -75,9 +75,15 @@ def uncovered_parts(grid_omega: np.ndarray, tested: np.ndarray,
     if inside.size == 0:
         return [band]
     if inside[0] > lo * 1.1:
-        out.insert(0, (lo, float(inside[0])))
+        if out and out[0][0] == inside[0]:
+            out[0] = (lo, out[0][1])  # one part: the band's end and the first grid points
+        else:
+            out.insert(0, (lo, float(inside[0])))
     if inside[-1] < hi / 1.1:
-        out.append((float(inside[-1]), hi))
+        if out and out[-1][1] == inside[-1]:
+            out[-1] = (out[-1][0], hi)
+        else:
+            out.append((float(inside[-1]), hi))
     return out
 
 
@@ -135,6 +141,30 @@ class EnvelopeClaim:
             why.append(f"the {conf} band straddles the {name} envelope {bands_text(b)}")
         return ("inconclusive over " + f"{lo:g}-{hi:g} rad/s: " + "; ".join(why)
                 + f" ({largest})")
+
+    def summary(self) -> str:
+        """The sentence in brief (no full stop): which envelopes, over which span."""
+        if self.omega.size == 0 or self.outcome == PASS:
+            return self.sentence()
+        pct = f"{100 * self.confidence:g} %"
+        worst = (f"{100 * self.worst_fraction:.0f} % of the envelope on the estimate"
+                 if math.isfinite(self.worst_fraction) else "")
+
+        def span(groups: dict[str, list[tuple[float, float]]]) -> str:
+            lo = min(b[0] for bands in groups.values() for b in bands)
+            hi = max(b[1] for bands in groups.values() for b in bands)
+            names = ", ".join(groups)
+            return f"the {names} envelope{'s' if len(groups) > 1 else ''} " + (
+                f"at {_num(lo)} rad/s" if lo == hi else f"between {_num(lo)} and {_num(hi)} rad/s")
+
+        if self.outcome == FAIL:
+            return f"the {pct} band of the difference lies outside {span(self.outside)} ({worst})"
+        parts = []
+        if self.straddling:
+            parts.append(f"the {pct} band of the difference crosses {span(self.straddling)}")
+        if self.uncovered:
+            parts.append(f"no coherent data {bands_text(self.uncovered)}")
+        return "; ".join(parts) + (f" ({worst})" if worst else "")
 
     def resolve(self) -> str:
         """What would resolve an inconclusive claim (empty otherwise)."""

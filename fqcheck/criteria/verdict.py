@@ -66,3 +66,13 @@ class Verdict:
     def __post_init__(self) -> None:
         object.__setattr__(self, "values", MappingProxyType(dict(self.values)))
         object.__setattr__(self, "details", MappingProxyType(dict(self.details)))
+
+    @property
+    def result(self) -> str:
+        """``outcome``; for a verdict not assessed at a confidence, pass/fail on the
+        estimate (inconclusive when not evaluated)."""
+        if self.outcome:
+            return self.outcome
+        if not self.evaluated:
+            return "inconclusive"
+        return "pass" if self.passed else "fail"

@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 
+import numpy as np
+
 from fqcheck import criteria, loes
+from fqcheck.criteria.assess import assess, mismatch_with_errors
 from fqcheck.criteria.boundaries import DEFAULT_SETS, BoundarySet, load_boundaries
+from fqcheck.criteria.confidence import INCONCLUSIVE
 from fqcheck.criteria.inputs import CriterionInputs, FrequencyData, Mismatch, Options
-from fqcheck.criteria.registry import evaluate as evaluate_criterion
 from fqcheck.errors import FqcheckError
 from fqcheck.pipeline.campaign import Campaign
 from fqcheck.spec import Spec
@@ -42,6 +46,20 @@ def _option_ok(name: str, value: object) -> bool:
     return True
 
 
+def parameter_covariance(fit: loes.FitResult) -> tuple[tuple[str, ...], np.ndarray]:
+    """The covariance of every parameter of ``fit``: zero for a fixed one, NaN for a free
+    one without a standard error, the fit's correlations between the others."""
+    names = tuple(fit.params)
+    se = np.array([0.0 if fit.params[n].fixed else fit.params[n].stderr for n in names])
+    cov = np.diag(se * se)
+    order = list(fit.correlation_names)
+    for i, a in enumerate(names):
+        for j, b in enumerate(names):
+            if i != j and a in order and b in order and np.all(np.isfinite(se[[i, j]])):
+                cov[i, j] = fit.correlation[order.index(a), order.index(b)] * se[i] * se[j]
+    return names, cov
+
+
 def check(c: Campaign, index: int) -> criteria.Verdict:
     spec = c.spec
     chk = spec.checks[index]
@@ -70,16 +88,21 @@ def check(c: Campaign, index: int) -> criteria.Verdict:
     dataset = spec.responses[rid].dataset
     cond = spec.datasets[dataset].condition
     params = ({n: (p.value, p.stderr) for n, p in fit.params.items()} if fit is not None else {})
-    mismatch = None
+    mismatch: Mismatch | None = None
     if fit is not None and chk.criterion == "muad" and fit.converged:
         w, dg, dp = loes.mismatch(fit, fr, 0)
-        mismatch = Mismatch(w, dg, dp)
+        eps = np.interp(np.log(w), np.log(fr.omega), fr.random_error) if w.size else w
+        lo, hi = fit.range
+        grid = fr.omega[(fr.omega >= lo * (1 - 1e-12)) & (fr.omega <= hi * (1 + 1e-12))]
+        mismatch = mismatch_with_errors(w, dg, dp, eps, grid)
     output = "theta" if (spec.responses[rid].output or "").lower().startswith("theta") else "q"
     n_alpha = _condition_number(cond, "n_alpha")
     try:
         inputs = CriterionInputs(
             params=params,
-            response=FrequencyData(fr.omega, fr.H, fr.coherence, output=output),
+            param_covariance=parameter_covariance(fit) if fit is not None else None,
+            response=FrequencyData(fr.omega, fr.H, fr.coherence, output=output,
+                                   random_error=fr.random_error),
             V_tas_mps=_condition_number(cond, "V_tas_mps"),
             n_alpha=n_alpha,
             mismatch=mismatch,
@@ -91,8 +114,13 @@ def check(c: Campaign, index: int) -> criteria.Verdict:
         where = (f"datasets.{dataset}.condition.{err.key}" if err.key in ("V_tas_mps", "n_alpha")
                  else key)
         raise spec.error(err.message, where, err.hint, type(err)) from err
+    required = True if chk.required is None else chk.required
+    confidence = spec.settings.confidence
     if fit is not None and not fit.converged:
+        reason = f"fit {fit.name!r} did not converge: {fit.message}"
         return criteria.Verdict(chk.id, chk.criterion, chk.subject, "fit", {}, passed=False,
-                                evaluated=False,
-                                reason=f"fit {fit.name!r} did not converge: {fit.message}")
-    return evaluate_criterion(chk.criterion, inputs, opts, bset, chk.id)
+                                evaluated=False, reason=reason, outcome=INCONCLUSIVE,
+                                confidence=confidence, outcome_reason=f"not evaluated: {reason}",
+                                resolve="a fit that converges", required=required)
+    verdict = assess(chk.criterion, inputs, opts, bset, chk.id, confidence)
+    return dataclasses.replace(verdict, required=required)

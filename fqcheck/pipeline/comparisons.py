@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 from fqcheck import compare, criteria
 from fqcheck.compare.transparency import Side, Tolerances
-from fqcheck.errors import SpecError
 from fqcheck.pipeline.campaign import Campaign
 from fqcheck.pipeline.checks import check
 
@@ -32,18 +33,15 @@ def _checks_of(c: Campaign, ref: str) -> tuple[criteria.Verdict, ...]:
 def _compare(c: Campaign, index: int) -> compare.Comparison:
     spec = c.spec
     cmp = spec.comparisons[index]
-    key = f"comparisons[{index}]"
-    try:
-        tol = Tolerances.from_mapping(cmp.tolerances, spec.settings.coherence_threshold)
-    except (TypeError, ValueError) as exc:
-        known = list(Tolerances.__dataclass_fields__)  # every field is a spec key
-        named = next((k for k in cmp.tolerances if str(k) in str(exc)), None)
-        where = f"{key}.tolerances"  # the message names the tolerance itself
-        line = spec.nearest_line(f"{where}.{named}" if named is not None else where)
-        raise SpecError(f"bad tolerances ({exc})", file=spec.path, line=line, key=where,
-                        hint=f"known tolerances: {', '.join(known)}") from None
-    return compare.compare(
+    t = cmp.tolerances
+    tol = Tolerances(band=t.band, required_band=t.required_band,
+                     coherence_threshold=spec.settings.coherence_threshold,
+                     require_muad=t.require_muad, spread_fraction=t.spread_fraction,
+                     param_rel=t.param_rel, param_abs=t.param_abs,
+                     criteria_rel=t.criteria_rel, allow_level_change=t.allow_level_change)
+    result = compare.compare(
         id=cmp.id, kind=cmp.kind, baseline=_side(c, cmp.baseline),
         candidate=_side(c, cmp.candidate),
         spread=[_side(c, s, with_checks=False) for s in cmp.spread or ()],
-        tolerances=tol)
+        tolerances=tol, confidence=spec.settings.confidence)
+    return dataclasses.replace(result, required=True if cmp.required is None else cmp.required)

@@ -96,7 +96,7 @@ def muad_inside(results: Results, fit_id: str) -> bool | None:
     own MUAD evaluation of every fit; None when not evaluable."""
     for v in results.checks:
         if v.criterion == "muad" and v.subject_kind == "fit" and v.subject == fit_id:
-            return bool(v.passed) if v.evaluated else None
+            return bool(v.passed) if v.evaluated else None  # on the estimate
     return results.muad_by_fit.get(fit_id)
 
 
@@ -156,10 +156,16 @@ def _check(v: Verdict) -> dict[str, Any]:
         "values": {k: round_sig(x) for k, x in v.values.items()},
         "level": v.level,
         "required_level": v.required_level,
-        "level_uncertain": v.level_uncertain,
-        "pass": bool(v.passed),
+        "level_range": list(v.level_range) if v.level_range else None,
+        "outcome": v.result,
+        "pass": v.result == "pass",
+        "pass_on_estimate": bool(v.passed),
+        "confidence": v.confidence,
+        "required": bool(v.required),
         "evaluated": bool(v.evaluated),
         "reason": v.reason,
+        "why": v.outcome_reason,
+        "resolve": v.resolve,
         "margin": None if v.margin is None else round_sig(v.margin),
         "margin_units": v.margin_units,
         "boundaries": [_boundary(b) for b in v.boundaries],
@@ -173,7 +179,12 @@ def _comparison(c: Comparison) -> dict[str, Any]:
         "baseline": c.baseline,
         "candidate": c.candidate,
         "verdict": c.verdict,
+        "confidence": c.confidence,
+        "required": bool(c.required),
         "reasons": list(c.reasons),
+        "resolve": c.resolve,
+        "components": [{"name": p.name, "outcome": p.outcome, "decides": bool(p.decides),
+                        "sentence": p.sentence, "resolve": p.resolve} for p in c.components],
         "inside_muad": c.inside_muad,
         "details": jsonable(dict(sorted(c.details.items()))),
         "param_differences": [
@@ -183,7 +194,10 @@ def _comparison(c: Comparison) -> dict[str, Any]:
                 "candidate": round_sig(d.candidate),
                 "difference": round_sig(d.difference),
                 "resolvable": round_sig(d.resolvable),
+                "sigma": round_sig(d.sigma),
                 "significant": bool(d.significant),
+                "tolerance": None if d.tolerance is None else round_sig(d.tolerance),
+                "outcome": d.outcome,
             }
             for d in c.param_differences
         ],
@@ -191,6 +205,10 @@ def _comparison(c: Comparison) -> dict[str, Any]:
             "omega": jsonable(c.omega),
             "gain_db": jsonable(c.ratio_gain_db),
             "phase_deg": jsonable(c.ratio_phase_deg),
+            "gain_sigma_db": (None if c.ratio_gain_sigma_db is None
+                              else jsonable(c.ratio_gain_sigma_db)),
+            "phase_sigma_deg": (None if c.ratio_phase_sigma_deg is None
+                                else jsonable(c.ratio_phase_sigma_deg)),
         },
     }
 
@@ -284,6 +302,7 @@ def results_to_json(results: Results) -> dict[str, Any]:
         "convention": _convention(results.convention),
         "boundaries": [_boundary(b) for b in all_boundaries(results)],
         "versions": software_versions(results),
+        "claim": [{"id": i, "outcome": o} for i, o in results.claim_outcomes],
         "verdict": results.verdict,
     }
 

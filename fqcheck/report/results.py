@@ -7,13 +7,14 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 
 from fqcheck.compare.comparison import Comparison
+from fqcheck.criteria.confidence import combine
 from fqcheck.criteria.verdict import BoundaryRef, Verdict
 from fqcheck.data.findings import Finding
 from fqcheck.freqresp.records import TimeOffset
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.loes.result import CostConvention, FitResult
 
-RESULTS_SCHEMA_VERSION = 1
+RESULTS_SCHEMA_VERSION = 2
 
 
 @dataclass(frozen=True)
@@ -86,9 +87,13 @@ class Results:
             object.__setattr__(self, name, MappingProxyType(dict(getattr(self, name))))
 
     @property
+    def claim_outcomes(self) -> tuple[tuple[str, str], ...]:
+        """(id, outcome) of every check and comparison that is part of the claim."""
+        return tuple((v.id, v.result) for v in self.checks if v.required) + tuple(
+            (c.id, c.verdict) for c in self.comparisons if c.required)
+
+    @property
     def verdict(self) -> str:
-        """'pass' when every check and every comparison passes."""
-        ok = all(v.passed for v in self.checks) and all(
-            c.verdict == "pass" for c in self.comparisons
-        )
-        return "pass" if ok else "fail"
+        """The campaign's claim: 'fail' when a required check or comparison fails, 'pass'
+        when every one passes, 'inconclusive' otherwise (also when nothing is required)."""
+        return combine([o for _, o in self.claim_outcomes])

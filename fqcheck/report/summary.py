@@ -138,13 +138,15 @@ def level_text(level: int | None) -> str:
 
 
 def status_of(v: Verdict) -> str:
+    """PASS, FAIL or INCONCLUSIVE at the stated confidence; NOT EVALUATED when the check
+    could not be computed (an inconclusive outcome with its reason)."""
     if not v.evaluated:
         return "NOT EVALUATED"
-    return "PASS" if v.passed else "FAIL"
+    return v.result.upper()
 
 
 #: The shape that goes with each verdict word, so a grey print still tells them apart.
-STATUS_MARK = {"PASS": "✓", "FAIL": "✗", "NOT EVALUATED": "?"}
+STATUS_MARK = {"PASS": "✓", "FAIL": "✗", "INCONCLUSIVE": "?", "NOT EVALUATED": "–"}
 
 
 def criterion_title(criterion: str, short: bool = False) -> str:
@@ -246,13 +248,21 @@ def values_text(v: Verdict) -> str:
                      if isinstance(x, int | float) and not isinstance(x, bool))
 
 
+def _level_short(level: int) -> str:
+    return "worse than 3" if level >= BEYOND_LEVEL_3 else str(level)
+
+
 def level_cell(v: Verdict) -> str:
-    """``1 / 1`` (achieved / required) for a Level criterion, "–" otherwise."""
+    """``1 / 1`` (on the estimate / required) for a Level criterion, with the range over
+    the confidence region when it differs (``1 (95 %: 1–2) / 1``); "–" otherwise."""
     if v.level is None:
         return "–"
-    got = "worse than 3" if v.level >= BEYOND_LEVEL_3 else str(v.level)
+    got = _level_short(v.level)
     req = "–" if v.required_level is None else str(v.required_level)
-    return f"{got} / {req}" + (" (?)" if v.level_uncertain else "")
+    if v.level_range is not None and v.level_range[0] != v.level_range[1]:
+        conf = f"{100 * v.confidence:g} %: " if v.confidence else ""
+        got += f" ({conf}{_level_short(v.level_range[0])}–{_level_short(v.level_range[1])})"
+    return f"{got} / {req}"
 
 
 # --- boundaries ------------------------------------------------------------------------

@@ -61,10 +61,12 @@ def _check_row(i: int, v: Verdict, envelopes: plots.Envelopes | None) -> dict[st
     status = status_of(v)
     if not v.evaluated:
         why = v.reason or "the check could not be computed"
+    elif v.outcome_reason:
+        req = f"{level_text(v.required_level)} required; " if v.required_level else ""
+        why = req + v.outcome_reason
     elif v.level is not None:
         req = f"; {level_text(v.required_level)} required" if v.required_level else ""
-        unc = " (Level uncertain within the fit's standard errors)" if v.level_uncertain else ""
-        why = f"{level_text(v.level)}{req}{unc}"
+        why = f"{level_text(v.level)}{req}"
     else:
         why = v.reason or ("within the boundary" if v.passed else "outside the boundary")
     why = _sentence(why)
@@ -97,7 +99,9 @@ def _check_row(i: int, v: Verdict, envelopes: plots.Envelopes | None) -> dict[st
         "status": status,
         "mark": summary.STATUS_MARK[status],
         "css": status.lower().replace(" ", "-"),
+        "required_item": v.required,
         "why": why,
+        "resolve": _sentence(v.resolve) if v.resolve else "",
         "reason": _sentence(v.reason),
         "margin": margin,
         "boundaries": rows,
@@ -255,18 +259,23 @@ def _comparison_view(
         "baseline": c.baseline,
         "candidate": c.candidate,
         "verdict": c.verdict.upper(),
-        "css": "pass" if c.verdict == "pass" else "fail",
+        "css": c.verdict,
+        "required_item": c.required,
         "reasons": list(c.reasons),
+        "resolve": _sentence(c.resolve) if c.resolve else "",
         "key_reason": _key_reason(c),
-        "mark": summary.STATUS_MARK["PASS" if c.verdict == "pass" else "FAIL"],
-        "inside_muad": {True: "inside", False: "outside", None: "not assessed"}[c.inside_muad],
+        "mark": summary.STATUS_MARK[c.verdict.upper()],
+        "inside_muad": {True: "shown inside", False: "not shown inside",
+                        None: "not assessed"}[c.inside_muad],
         "overlay": overlay,
         "ratio": ratio,
         "table": tables.next(f"Parameter differences, {c.id}") if c.param_differences else None,
         "diffs": [
             {"name": d.name, "baseline": fmt(d.baseline), "candidate": fmt(d.candidate),
              "difference": fmt(d.difference, 3), "resolvable": fmt(d.resolvable, 2),
-             "significant": "yes" if d.significant else "no"}
+             "significant": "yes" if d.significant else "no",
+             "tolerance": "–" if d.tolerance is None else fmt(d.tolerance, 3),
+             "outcome": d.outcome or "reported"}
             for d in c.param_differences
         ],
     }
@@ -304,12 +313,36 @@ def _criteria_overlays(c: Comparison, results: Results, figures: Figures) -> lis
 
 
 def _key_reason(c: Comparison) -> str:
-    """The finding a comparison's verdict rests on: the first reason after the claim
-    (the claim itself only restates the verdict)."""
+    """The finding a comparison's verdict rests on: the sentence of the first deciding
+    part with the comparison's outcome (for a pass, the first deciding part)."""
+    deciding = [p for p in c.components if p.decides]
+    for p in deciding:
+        if p.outcome == c.verdict:
+            return p.summary or p.sentence
     for r in c.reasons:
         if not r.startswith("Claim:"):
             return r
     return c.reasons[0] if c.reasons else ""
+
+
+def claim_items(results: Results) -> list[dict[str, str]]:
+    """The required checks and comparisons that did not pass, one sentence why each and
+    what would resolve it: the first page's reasons for a fail or an inconclusive."""
+    out = []
+    for v in results.checks:
+        status = status_of(v)
+        if v.required and status != "PASS":
+            why = v.outcome_reason or v.reason
+            out.append({"id": v.id, "status": status, "css": status.lower().replace(" ", "-"),
+                        "mark": summary.STATUS_MARK[status], "why": _sentence(why),
+                        "resolve": _sentence(v.resolve) if v.resolve else ""})
+    for c in results.comparisons:
+        if c.required and c.verdict != "pass":
+            out.append({"id": c.id, "status": c.verdict.upper(), "css": c.verdict,
+                        "mark": summary.STATUS_MARK[c.verdict.upper()],
+                        "why": _sentence(_key_reason(c)),
+                        "resolve": _sentence(c.resolve) if c.resolve else ""})
+    return out
 
 
 #: (criterion, function of ``fqcheck.report.criteria_charts``, caption)
@@ -423,8 +456,13 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None,
 
     n_pass = sum(r["status"] == "PASS" for r in rows)
     n_fail = sum(r["status"] == "FAIL" for r in rows)
+    n_inc = sum(r["status"] == "INCONCLUSIVE" for r in rows)
     n_ne = sum(r["status"] == "NOT EVALUATED" for r in rows)
     c_pass = sum(c.verdict == "pass" for c in results.comparisons)
+    c_fail = sum(c.verdict == "fail" for c in results.comparisons)
+    outcomes = [o for _, o in results.claim_outcomes]
+    confidence = next((v.confidence for v in results.checks if v.confidence), None) or next(
+        (c.confidence for c in results.comparisons), 0.95)
     when = document_datetime(results)
     return {
         "title": results.title,
@@ -438,9 +476,17 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None,
         "spec_text": results.spec_text,
         "verdict": results.verdict.upper(),
         "verdict_css": results.verdict,
-        "counts": {"checks": len(rows), "pass": n_pass, "fail": n_fail, "not_evaluated": n_ne,
-                   "comparisons": len(results.comparisons), "cmp_pass": c_pass,
-                   "cmp_fail": len(results.comparisons) - c_pass, "fits": len(results.fits)},
+        "counts": {"checks": len(rows), "pass": n_pass, "fail": n_fail, "inconclusive": n_inc,
+                   "not_evaluated": n_ne, "comparisons": len(results.comparisons),
+                   "cmp_pass": c_pass, "cmp_fail": c_fail,
+                   "cmp_inconclusive": len(results.comparisons) - c_pass - c_fail,
+                   "fits": len(results.fits), "required": len(outcomes),
+                   "req_pass": outcomes.count("pass"), "req_fail": outcomes.count("fail"),
+                   "req_inconclusive": outcomes.count("inconclusive"),
+                   "informational": len(rows) + len(results.comparisons) - len(outcomes)},
+        "confidence_pct": f"{100 * confidence:g} %",
+        "claim_items": claim_items(results),
+        "verdict_mark": summary.STATUS_MARK[results.verdict.upper()],
         "cond_keys": cond_keys,
         "conditions": conditions,
         "conditions_table": conditions_table,

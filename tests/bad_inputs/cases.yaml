@@ -1029,7 +1029,41 @@
       f: {response: r, form: second_order, range: [0.3, 30]}
     comparisons:
       - {kind: redesign_transparency, baseline: f, candidate: f, tolerances: {gian_db: 1}}
-  expect: {key: "comparisons[0].tolerances", line: 10, message: "gian_db"}
+  expect: {key: "comparisons[0].tolerances.gian_db", line: 10, message: "unknown key 'gian_db'"}
+- id: comparison_muad_sigma_replaced_by_confidence
+  spec: |
+    fqcheck: 1
+    title: A tolerance that let noise pass a difference
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    comparisons:
+      - {kind: redesign_transparency, baseline: f, candidate: f, tolerances: {muad_sigma: 2}}
+  expect: {key: "comparisons[0].tolerances", line: 10, message: "settings.confidence"}
+- id: settings_confidence_out_of_range
+  spec: |
+    fqcheck: 1
+    title: A confidence of one would never pass anything
+    settings: {confidence: 1.0}
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+  expect: {key: "settings.confidence", line: 3, message: "less than 1"}
+- id: check_required_not_a_boolean
+  spec: |
+    fqcheck: 1
+    title: required must be true or false
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - {criterion: muad, fit: f, required: "no"}
+  expect: {key: "checks[0].required", line: 10, message: "boolean"}
 
 - id: comparison_unknown_kind
   spec: |

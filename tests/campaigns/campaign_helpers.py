@@ -17,6 +17,8 @@ GOLDEN_DROP = (
     "responses", "comparisons.*.ratio", "comparisons.*.reasons", "fqcheck_version",
     "versions", "spec", "purpose", "boundaries", "checks.*.boundaries", "checks.*.reason",
     "fits.*.message", "fits.*.warnings", "findings.*.message", "convention.description",
+    "checks.*.why", "checks.*.resolve", "comparisons.*.resolve",
+    "comparisons.*.components.*.sentence", "comparisons.*.components.*.resolve",
 )
 # (rel, abs) per key, first match wins. Set from what the supported stack can move: the
 # campaigns run with the lowest releases of constraints-min.txt (numpy 1.26, scipy 1.11)

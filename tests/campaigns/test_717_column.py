@@ -110,8 +110,14 @@ def test_every_check_passes_and_the_delay_is_level_1(results_json: dict) -> None
     """End-to-end equivalent delays 0.08-0.09 s (truth) are Level 1 (<= 0.10 s)."""
     delays = [c for c in results_json["checks"] if c["criterion"] == "equivalent_time_delay"]
     assert len(delays) == 6
-    assert all(c["level"] == 1 for c in delays)
-    assert all(c["pass"] for c in results_json["checks"])
+    assert all(c["level"] == 1 and c["level_range"] == [1, 1] for c in delays)
+    assert all(c["outcome"] == "pass" for c in delays)
+    # every fit's HOS/LOES mismatch is inside MUAD in truth (the end-to-end equivalent of
+    # truth.yaml has cost ~1): no check may fail; the turbulent q records cannot show it
+    # at 95 % (random error ~0.35 dB against the 1.3 dB envelope near 2 rad/s)
+    assert not [c["id"] for c in results_json["checks"] if c["outcome"] == "fail"]
+    column = [c for c in results_json["checks"] if c["fit"].startswith("col_")]
+    assert all(c["outcome"] == "pass" for c in column)
 
 
 def test_the_redesigned_column_is_transparent(results_json: dict) -> None:
@@ -123,5 +129,10 @@ def test_the_redesigned_column_is_transparent(results_json: dict) -> None:
         assert column["verdict"] == "pass"
         moved = {d["name"] for d in column["param_differences"] if d["significant"]}
         assert "omega" in moved
-        assert by_id[f"end_to_end_{condition}"]["verdict"] == "pass"
-    assert results_json["verdict"] == "pass"
+        # in truth the end-to-end difference is inside MUAD: never shown false; on these
+        # records (turbulence, two sweeps) not shown either, and the report says how much
+        # more data would show it
+        end = by_id[f"end_to_end_{condition}"]
+        assert end["verdict"] == "inconclusive"
+        assert "record length" in end["resolve"] or "estimate itself" in end["resolve"]
+    assert results_json["verdict"] == "inconclusive"

@@ -47,10 +47,13 @@ def test_short_period_matches_truth(run, air, fit):
 
 
 def test_model_is_valid_against_flight(run):
+    """The model is the generating truth: never shown false. The 10 Hz databus records
+    (noisy, nz coherent only to ~2.7 rad/s) cannot show it inside MUAD over 0.5-6 rad/s
+    at 95 %: inconclusive, saying which band lacks coherence and how much more data."""
     c = comparison(run[0], "model_vs_flight")
-    assert c["verdict"] == "pass"  # the model is the generating truth
-    assert c["inside_muad"] is True
+    assert c["verdict"] == "inconclusive"
     assert not any(d["significant"] for d in c["param_differences"])
+    assert "coherent data from" in c["resolve"] and "record length" in c["resolve"]
 
 
 def test_golden(run):

@@ -41,11 +41,19 @@ def test_fits_match_truth(run, fit, record):
 
 
 def test_almost_identical(run):
+    """Seed: "almost identical flying qualities". In truth the two differ by LASE's small
+    pitch damper only (truth.yaml): never shown false; on these records (turbulence, one
+    pass each) the random error of q (~0.4 dB) cannot show the ratio inside the 1.3 dB
+    envelope at 95 %, so inconclusive, with the record length that would; the CAP Level
+    is the same on both, and shown so."""
     c = comparison(run[0], "str_pitch_rate")
-    assert c["verdict"] == "pass"  # seed: "almost identical flying qualities"
-    assert c["inside_muad"] is True
-    levels = {ch["id"]: ch["level"] for ch in run[0]["checks"]}
-    assert levels["cap:md11"] == levels["cap:md10"]
+    assert c["verdict"] == "inconclusive"
+    assert "record length" in c["resolve"]
+    parts = {p["name"]: p for p in c["components"]}
+    assert parts["parameters"]["outcome"] == "pass"  # within the 10 % tolerance, shown
+    assert parts["criterion cap"]["outcome"] == "pass"
+    levels = {ch["id"]: (ch["level"], ch["level_range"]) for ch in run[0]["checks"]}
+    assert levels["cap:md11"] == levels["cap:md10"] == (2, [2, 2])
 
 
 def test_golden(run):
@@ -128,7 +136,7 @@ def test_same_aircraft_different_noise_no_perceptible_difference(tmp_path):
     assert res.fits["a"].value("omega_sp") == pytest.approx(1.3, rel=0.02)
     assert c.verdict == "pass"
     assert c.reasons[0].startswith("Claim: no perceptible difference")
-    assert c.details["summary"] == "no perceptible difference"
+    assert c.details["summary"] == "no perceptible difference (shown)"
     assert c.inside_muad
     crit = {d["criterion"]: d for d in c.details["criteria"]}
     assert not crit["cap"]["level_changed"]
@@ -140,7 +148,9 @@ def test_fifteen_percent_short_period_change_is_a_difference(tmp_path):
     assert c.verdict == "fail"
     moved = {d.name: d for d in c.param_differences if d.significant}
     assert "omega_sp" in moved and moved["omega_sp"].difference > 0.15
-    assert any(r.startswith("Parameter omega_sp moved") and "beyond" in r for r in c.reasons)
+    # 0.195 +/- 0.02 against the 0.13 allowed (10 %): shown beyond the tolerance
+    assert moved["omega_sp"].outcome == "fail"
+    assert "Decided by:" in c.reasons[0] and "parameters" in c.reasons[0]
     assert any(r.startswith("Criterion cap moved") for r in c.reasons)
     cap = next(d for d in c.details["criteria"] if d["criterion"] == "cap")
     v = {x["name"]: x for x in cap["values"]}

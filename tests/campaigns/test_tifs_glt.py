@@ -56,8 +56,8 @@ def test_tifs_row_differences_from_design_are_reported(run, rec):
     for name in ("tau", "zeta_sp"):
         assert diffs[name]["significant"]
         assert diffs[name]["difference"] > 0  # TIFS: more delay, more damping
-        assert any(r.startswith(f"Parameter {name} moved") and "beyond" in r
-                   for r in c["reasons"])
+        assert diffs[name]["outcome"] == "fail"  # shown beyond the Table 1 tolerance
+    assert "Decided by: parameters" in c["reasons"][0]
     # the model computer's row reproduces the design within the Table 1 tolerances
     assert comparison(run[0], "model_vs_design")["verdict"] == "pass"
 
@@ -67,7 +67,11 @@ def test_model_following_bands(run, rec):
     lo_t, hi_t = rec["model_following"]["above_muad_upper_gain_rad_s"]  # 3.12-7.31 rad/s
     text = " ".join(c["reasons"])
     assert "the error exceeds the upper gain envelope from" in text
-    assert c["verdict"] == "pass"  # accurate over the required 0.3-2.5 rad/s
+    # in truth accurate over the required 0.3-2.5 rad/s (the lead starts at 3.1 rad/s):
+    # never shown false; the TIFS record's random error cannot show it near 2.4 rad/s,
+    # where the lead already uses most of the envelope
+    assert c["verdict"] == "inconclusive"
+    assert "record length" in c["resolve"]
     # the stated exceedance band lies around the truth's (estimate noise: +/-15 %)
     seg = text.split("the error exceeds the upper gain envelope from ")[1]
     lo, hi = float(seg.split(" to ")[0]), float(seg.split(" to ")[1].split(" ")[0])

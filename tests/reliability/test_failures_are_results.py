@@ -63,19 +63,21 @@ def _run(tmp_path: Path, text: str, capsys: pytest.CaptureFixture[str]) -> tuple
 def test_unevaluable_criteria_and_comparison_are_results(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     rc, res = _run(tmp_path, SPEC, capsys)
-    assert rc == cli.EXIT_FAIL
-    assert res["verdict"] == "fail"
+    assert rc == cli.EXIT_FAIL  # not shown: exit 1, the report written
+    assert res["verdict"] == "inconclusive"  # nothing could be shown either way
     checks = {c["id"]: c for c in res["checks"]}
     bw = checks["bandwidth:lag"]
     assert bw["evaluated"] is False and bw["pass"] is False
+    assert bw["outcome"] == "inconclusive" and bw["why"].startswith("not evaluated")
     assert "-180" in bw["reason"]
     assert bw["values"]["omega_bw_phase"] == pytest.approx(1.0, rel=1e-3)
     cap = checks["cap:sp"]
     assert cap["evaluated"] is False and cap["pass"] is False
+    assert cap["outcome"] == "inconclusive"
     assert "V_tas_mps" in cap["reason"]
     (cmp,) = res["comparisons"]
-    assert cmp["verdict"] == "fail"
-    assert any("no common coherent band" in r.lower() for r in cmp["reasons"])
+    assert cmp["verdict"] == "inconclusive"
+    assert any("no coherent data" in r.lower() for r in cmp["reasons"])
 
 
 def test_optimizer_failure_is_a_result(tmp_path: Path, capsys: pytest.CaptureFixture[str],
@@ -96,5 +98,6 @@ def test_optimizer_failure_is_a_result(tmp_path: Path, capsys: pytest.CaptureFix
     assert "SVD did not converge" in fit["message"]
     for c in res["checks"]:
         assert c["evaluated"] is False and c["pass"] is False
+        assert c["outcome"] == "inconclusive"
         assert "did not converge" in c["reason"]
-    assert res["verdict"] == "fail"
+    assert res["verdict"] == "inconclusive"

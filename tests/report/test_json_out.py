@@ -93,7 +93,9 @@ def test_numbers_equal_results_within_rounding(results: Results) -> None:
         np.testing.assert_allclose(out["per_response"][0]["loes_gain_db"], rf.loes_gain_db,
                                    rtol=rtol)
     for v, out in zip(results.checks, doc["checks"], strict=True):
-        assert out["id"] == v.id and out["pass"] is v.passed and out["level"] == v.level
+        assert out["id"] == v.id and out["level"] == v.level
+        assert out["outcome"] == v.result and out["pass"] is (v.result == "pass")
+        assert out["pass_on_estimate"] is v.passed
         assert out[v.subject_kind] == v.subject
         for k, x in v.values.items():
             assert out["values"][k] == pytest.approx(x, rel=rtol)

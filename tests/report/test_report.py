@@ -64,11 +64,11 @@ def test_pdf_sections_verdicts_and_provenance(results: Results, pdf_bytes: bytes
                   "Appendix C Cost convention", "Appendix D Provenance"):
         assert title in text, title
     flat = " ".join(text.split())
-    expected = {(True, True): "✓ PASS", (False, True): "✗ FAIL",
-                (False, False): "? NOT EVALUATED"}
+    expected = {"pass": "✓ PASS", "fail": "✗ FAIL", "inconclusive": "? INCONCLUSIVE"}
     for i, v in enumerate(results.checks, 1):
         title = criterion_title(v.criterion)
-        assert f"{expected[(v.passed, v.evaluated)]} {title} (check {i}, {v.id})" in flat, v.id
+        word = expected[v.result] if v.evaluated else "– NOT EVALUATED"
+        assert f"{word} {title} (check {i}, {v.id})" in flat, v.id
     for c in results.comparisons:
         mark = "✓ PASS" if c.verdict == "pass" else "✗ FAIL"
         assert f"{mark} The redesign transparency comparison of {c.candidate}" in flat
@@ -76,8 +76,8 @@ def test_pdf_sections_verdicts_and_provenance(results: Results, pdf_bytes: bytes
     assert results.spec_sha256 in squashed
     for f in results.inputs:
         assert f.sha256 in squashed
-    n_pass = sum(v.passed for v in results.checks)
-    assert f"{n_pass} of {len(results.checks)} checks pass" in flat
+    n_pass = sum(v.result == "pass" for v in results.checks)
+    assert f"Of the {len(results.checks)} checks, {n_pass} pass" in flat
     assert n_pass == 2  # per condition: 2 MUAD pass; delay and CAP fail; bandwidth n/e
     assert "Level 2; Level 1 required" in flat
 

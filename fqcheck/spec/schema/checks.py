@@ -8,6 +8,7 @@ from pydantic import (
     Discriminator,
     Field,
     Strict,
+    StrictBool,
     Tag,
     field_validator,
     model_validator,
@@ -41,6 +42,8 @@ class Check(StrictModel):
     aircraft_class: AircraftClass | None = None
     required_level: Level | None = None
     options: dict[Text, Any] = {}
+    required: StrictBool | None = Field(
+        None, description="part of the campaign's claim (default true); false: informational")
     id: NonEmpty  # last, so a missing criterion/subject is reported before the auto id
 
     @model_validator(mode="before")
@@ -63,6 +66,43 @@ class Check(StrictModel):
         return self.fit if self.fit is not None else str(self.response)
 
 
+ParamTolerance = NonNegativeNumber | dict[Text, NonNegativeNumber]
+
+
+class ComparisonTolerances(StrictModel):
+    """What a comparison's claim allows (docs/spec.md, comparisons).  Every number is a
+    finite number: a NaN or an infinity can never turn a difference into a pass."""
+
+    band: Annotated[Pair, Field(description="[lo, hi] rad/s: the compared (required) "
+                                             "band")] | None = None
+    required_band: Annotated[Pair, Field(description="model_following: [lo, hi] rad/s "
+                                                      "where following must be accurate")
+                             ] | None = None
+    require_muad: StrictBool = True
+    spread_fraction: NonNegativeNumber = 0.25
+    param_rel: ParamTolerance | None = None
+    param_abs: ParamTolerance | None = None
+    criteria_rel: NonNegativeNumber | None = None
+    allow_level_change: StrictBool = False
+
+    @model_validator(mode="before")
+    @classmethod
+    def _replaced(cls, v: Any) -> Any:
+        if isinstance(v, dict):
+            for old in ("muad_sigma", "muad_min_points"):
+                if old in v:
+                    raise ValueError(
+                        f"'{old}' is no longer a tolerance: the random error is allowed for "
+                        "by settings.confidence (the simultaneous confidence band of the "
+                        "difference, docs/statistics.md), and no point is ignored")
+        return v
+
+    @field_validator("band", "required_band")
+    @classmethod
+    def _band(cls, v: tuple[float, float] | None) -> tuple[float, float] | None:
+        return None if v is None else positive_pair(increasing_pair(v))
+
+
 class Comparison(StrictModel):
     """A-vs-B.  ``baseline``/``candidate`` name fits (or responses; a fit wins if both
     have that id).  ``id`` defaults to ``<kind>:<baseline>:<candidate>``."""
@@ -72,7 +112,9 @@ class Comparison(StrictModel):
     baseline: Id
     candidate: Id
     spread: list[Id] | None = None
-    tolerances: dict[Text, Any] = {}
+    tolerances: ComparisonTolerances = ComparisonTolerances()
+    required: StrictBool | None = Field(
+        None, description="part of the campaign's claim (default true); false: informational")
     id: NonEmpty  # last, like Check.id
 
     @model_validator(mode="before")

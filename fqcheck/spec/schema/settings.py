@@ -65,6 +65,9 @@ Level = Literal[1, 2, 3]
 
 class Settings(StrictModel):
     coherence_threshold: Annotated[float, Strict(), Field(gt=0, lt=1)] = 0.6
+    confidence: Annotated[float, Strict(), Field(ge=0.5, lt=1, description=(
+        "the confidence at which checks and comparisons must show their claims "
+        "(docs/statistics.md)"))] = 0.95
     cost: CostSettings = CostSettings()
     boundaries: NonEmpty = "mil-std-1797a"
     category: Category = "A"
