@@ -6,9 +6,9 @@ conditions for the same aircraft". Measured with its cost (Eq. 3) applied to dif
     C = sum_i dG_i^2 + K sum_i dphi_i^2      (20 log-spaced points over the band)
 
 the claim is C_AB <= f min C_spread. Each cost is bounded over the simultaneous confidence
-band of its difference (every point dG_i +/- c sigma_i): the upper bound takes each term
-at the band's edge farther from zero, the lower bound at the edge nearer to it (zero when
-the band holds zero). Pass when upper(C_AB) <= f lower(min C_spread), fail when
+band of its difference at the 20 points (:meth:`ResponseRatio.band`): the upper bound
+takes each term at the band's edge farther from zero, the lower bound at the edge nearer
+to it (zero when the band holds zero). Pass when upper(C_AB) <= f lower(min C_spread), fail when
 lower(C_AB) > f upper(min C_spread), else inconclusive.
 """
 
@@ -22,7 +22,7 @@ import numpy as np
 
 from fqcheck.compare.comparison import Component
 from fqcheck.compare.ratio import ResponseRatio, response_ratio
-from fqcheck.criteria.confidence import FAIL, INCONCLUSIVE, PASS, sidak_multiplier
+from fqcheck.criteria.confidence import FAIL, INCONCLUSIVE, PASS
 from fqcheck.freqresp.response import FrequencyResponse
 
 K_SEED = 0.02
@@ -49,15 +49,20 @@ def cost_bounds(r: ResponseRatio, band: tuple[float, float], confidence: float
     if w.size < 2 or w[0] > band[0] * 1.1 or w[-1] < band[1] / 1.1:
         return None
     pts = np.geomspace(max(band[0], w[0]), min(band[1], w[-1]), N_POINTS)
+
+    def at(values: np.ndarray | None, default: float) -> np.ndarray | None:
+        return None if values is None else _interp(pts, w, np.nan_to_num(values, nan=default))
+
     dg, dp = _interp(pts, w, r.gain_db), _interp(pts, w, r.phase_deg)
-    gs = _interp(pts, w, np.nan_to_num(r.gain_sigma_db, nan=np.inf)) if (
-        r.gain_sigma_db is not None) else np.zeros(N_POINTS)
-    ps = _interp(pts, w, np.nan_to_num(r.phase_sigma_deg, nan=np.inf)) if (
-        r.phase_sigma_deg is not None) else np.zeros(N_POINTS)
-    c = sidak_multiplier(confidence, 2 * N_POINTS)
-    far_g, far_p = np.abs(dg) + c * gs, np.abs(dp) + c * ps
-    near_g = np.maximum(np.abs(dg) - c * gs, 0.0)
-    near_p = np.maximum(np.abs(dp) - c * ps, 0.0)
+    sub = ResponseRatio(pts, dg, dp, None, None, None, at(r.coherence_baseline, 0.0),
+                        at(r.coherence_candidate, 0.0), at(r.eps_baseline, np.inf),
+                        at(r.eps_candidate, np.inf))
+    b = sub.band(confidence)
+    far_g = np.maximum(np.abs(b.gain_low_db), np.abs(b.gain_high_db))
+    near_g = np.where((b.gain_low_db <= 0) & (b.gain_high_db >= 0), 0.0,
+                      np.minimum(np.abs(b.gain_low_db), np.abs(b.gain_high_db)))
+    far_p = np.abs(dp) + b.phase_half_deg
+    near_p = np.maximum(np.abs(dp) - b.phase_half_deg, 0.0)
     return CostBounds(float(np.sum(dg**2) + K_SEED * np.sum(dp**2)),
                       float(np.sum(near_g**2) + K_SEED * np.sum(near_p**2)),
                       float(np.sum(far_g**2) + K_SEED * np.sum(far_p**2)))

@@ -159,8 +159,15 @@ class _Channel:
 
 
 def _claim(r: ResponseRatio, band: tuple[float, float], confidence: float) -> EnvelopeClaim:
-    return envelope_claim(r.omega, r.gain_db, r.phase_deg, r.gain_sigma_db,
-                          r.phase_sigma_deg, muad_envelopes(r.omega), required_band=band,
+    lo, hi = band
+    inside = (r.omega >= lo * (1 - 1e-12)) & (r.omega <= hi * (1 + 1e-12))
+    # the band's simultaneity is over the points tested: those of the required band
+    sub = ResponseRatio(r.omega[inside], r.gain_db[inside], r.phase_deg[inside], None, None,
+                        None, *(None if a is None else a[inside] for a in (
+                            r.coherence_baseline, r.coherence_candidate, r.eps_baseline,
+                            r.eps_candidate)))
+    return envelope_claim(sub.omega, sub.gain_db, sub.phase_deg, sub.band(confidence),
+                          muad_envelopes(sub.omega), required_band=band,
                           grid_omega=r.grid_omega, confidence=confidence)
 
 
@@ -174,7 +181,6 @@ def _channel_details(ch: _Channel) -> dict[str, object]:
         "outcome": t.outcome,
         "inside_muad": t.outcome == PASS,
         "muad_worst_fraction": t.worst_fraction,
-        "multiplier": t.multiplier,
         "uncovered_bands": [list(b) for b in t.uncovered],
         "outside_bands": {k: [list(b) for b in v] for k, v in t.outside.items()},
         "straddling_bands": {k: [list(b) for b in v] for k, v in t.straddling.items()},

@@ -27,6 +27,7 @@ import math
 import numpy as np
 
 from fqcheck.criteria._common import level_name
+from fqcheck.criteria.bands import ratio_band, relative_radius
 from fqcheck.criteria.boundaries import BoundarySet
 from fqcheck.criteria.confidence import (
     FAIL,
@@ -44,8 +45,6 @@ from fqcheck.criteria.inputs import CriterionInputs, FrequencyData, Mismatch, Op
 from fqcheck.criteria.muad import muad_envelopes
 from fqcheck.criteria.registry import evaluate
 from fqcheck.criteria.verdict import BEYOND_LEVEL_3, Verdict
-
-DB_PER_NEPER = 20.0 / math.log(10.0)
 
 
 def _pct(confidence: float) -> str:
@@ -126,8 +125,14 @@ def _muad(nominal: Verdict, inputs: CriterionInputs, options: Options,
     # the required band: the MUAD band within the grid the mismatch was taken on (for a
     # fit, its range); a grid point without a coherent point withholds the pass
     band = (max(lo, float(np.min(grid))), min(hi, float(np.max(grid))))
+    inside = (w >= band[0] * (1 - 1e-12)) & (w <= band[1] * (1 + 1e-12))
+    n = max(int(np.count_nonzero(inside)), 1)
+    if mm.random_error is None or mm.coherence is None:
+        rho = np.zeros(w.size)
+    else:
+        rho = relative_radius(mm.coherence, mm.random_error, (1.0 - confidence) / n)
     claim = envelope_claim(
-        w, mm.dgain_db, mm.dphase_deg, mm.gain_sigma_db, mm.phase_sigma_deg,
+        w, mm.dgain_db, mm.dphase_deg, ratio_band(mm.dgain_db, np.zeros(w.size), rho),
         muad_envelopes(w, boundaries if boundaries is not None and _has_muad(boundaries)
                        else None),
         required_band=band, grid_omega=mm.grid_omega, confidence=confidence)
@@ -136,13 +141,15 @@ def _muad(nominal: Verdict, inputs: CriterionInputs, options: Options,
         nominal, outcome=claim.outcome, confidence=confidence,
         outcome_reason=summary[0].upper() + summary[1:] + ".",
         resolve=claim.resolve(),
-        details={**nominal.details, "claim_multiplier": claim.multiplier,
-                 "claim_sentence": claim.sentence(),
+        details={**nominal.details, "claim_sentence": claim.sentence(),
                  "claim_band": list(band),
-                 "gain_sigma_db": np.where(np.isfinite(claim.gain_sigma_db),
-                                           claim.gain_sigma_db, np.nan).tolist(),
-                 "phase_sigma_deg": np.where(np.isfinite(claim.phase_sigma_deg),
-                                             claim.phase_sigma_deg, np.nan).tolist()})
+                 "band_gain_low_db": _finite_list(claim.band.gain_low_db),
+                 "band_gain_high_db": _finite_list(claim.band.gain_high_db),
+                 "band_phase_half_deg": _finite_list(claim.band.phase_half_deg)})
+
+
+def _finite_list(a: np.ndarray) -> list[float | None]:
+    return [float(x) if np.isfinite(x) else None for x in np.asarray(a, dtype=float)]
 
 
 def _has_muad(bset: BoundarySet) -> bool:
@@ -299,14 +306,14 @@ def _value_sigma(nominal: Verdict, quantity: str, inputs: CriterionInputs) -> fl
 # --- responses --------------------------------------------------------------------------
 
 
-def _shifted(data: FrequencyData, c: float, gain_sign: float, phase_sign: float
+def _shifted(data: FrequencyData, rho: np.ndarray, gain_sign: float, phase_sign: float
              ) -> FrequencyData:
-    eps = np.asarray(data.random_error, dtype=float)
-    eps = np.where(np.isfinite(eps), eps, np.inf)
-    dg = gain_sign * c * DB_PER_NEPER * eps
-    with np.errstate(invalid="ignore"):
-        dp = phase_sign * c * np.arcsin(np.minimum(eps, 1.0))
-    H = np.asarray(data.H) * 10.0 ** (np.minimum(dg, 60.0) / 20.0) * np.exp(1j * dp)
+    """The response moved to an edge of its confidence circles: |H| (1 +/- rho) and
+    arg H +/- asin(rho); a radius of 1 or more leaves the gain 60 dB off and the phase
+    a quarter turn off (the point can show nothing)."""
+    r = np.minimum(np.nan_to_num(rho, nan=1.0, posinf=1.0), 1.0)
+    scale = 1.0 + r if gain_sign > 0 else np.maximum(1.0 - r, 1e-3)
+    H = np.asarray(data.H) * scale * np.exp(1j * phase_sign * np.arcsin(r))
     return dataclasses.replace(data, H=H)
 
 
@@ -326,13 +333,15 @@ def _over_response(nominal: Verdict, criterion: str, inputs: CriterionInputs,
                         "the response is exact (a model)")
     coherent = (np.ones(len(data.omega), bool) if data.coherence is None
                 else data.coherence >= options.coherence_threshold)
-    c = sidak_multiplier(confidence, 2 * max(int(np.count_nonzero(coherent)), 1))
+    n = max(int(np.count_nonzero(coherent)), 1)
+    coh = np.ones(len(data.omega)) if data.coherence is None else data.coherence
+    rho = relative_radius(coh, data.random_error, (1.0 - confidence) / n)
     scores: list[int | bool | None] = [_score(nominal)]
     spans: dict[str, list[float]] = {k: [float(x)] for k, x in nominal.values.items()
                                      if isinstance(x, int | float) and math.isfinite(x)}
     for gs in (1.0, -1.0):
         for ps in (1.0, -1.0):
-            moved = dataclasses.replace(inputs, response=_shifted(data, c, gs, ps))
+            moved = dataclasses.replace(inputs, response=_shifted(data, rho, gs, ps))
             shifted = evaluate(criterion, moved, options, boundaries, id)
             scores.append(_score(shifted))
             for k, x in shifted.values.items():
@@ -340,12 +349,13 @@ def _over_response(nominal: Verdict, criterion: str, inputs: CriterionInputs,
                     spans[k].append(float(x))
     known = [s for s in scores if s is not None]
     partial = len(known) < len(scores)
-    band = f"the {_pct(confidence)} simultaneous band of the response (c = {c:.2f})"
+    band = f"the {_pct(confidence)} simultaneous band of the response"
     # the values' ranges over the band's extreme curves, and the 1-sigma they imply
+    # (the half-range over the two-sided normal quantile of the same simultaneous level)
+    c = sidak_multiplier(confidence, n)
     ranges = {k: (min(v), max(v)) for k, v in spans.items()}
     details = {**nominal.details, "value_ranges": {k: list(r) for k, r in ranges.items()},
-               "value_stderrs": {k: (r[1] - r[0]) / (2.0 * c) for k, r in ranges.items()},
-               "band_multiplier": c}
+               "value_stderrs": {k: (r[1] - r[0]) / (2.0 * c) for k, r in ranges.items()}}
     if nominal.level is not None:
         required = nominal.required_level or 1
         best, worst = int(min(known)), int(max(known))
@@ -369,11 +379,9 @@ def _over_response(nominal: Verdict, criterion: str, inputs: CriterionInputs,
 
 
 def mismatch_with_errors(omega: np.ndarray, dgain_db: np.ndarray, dphase_deg: np.ndarray,
-                         random_error: np.ndarray, grid_omega: np.ndarray) -> Mismatch:
-    """A Mismatch whose errors are those of the measured response (eps_r at each point):
-    sigma_G = (20 / ln 10) eps_r dB, sigma_phi = arcsin(min(eps_r, 1)) deg (Bendat & Piersol
-    Sec. 9.2); the LOES curve's own uncertainty is not included (docs/statistics.md)."""
-    eps = np.asarray(random_error, dtype=float)
-    with np.errstate(invalid="ignore"):
-        phase = np.degrees(np.arcsin(np.minimum(eps, 1.0)))
-    return Mismatch(omega, dgain_db, dphase_deg, DB_PER_NEPER * eps, phase, grid_omega)
+                         coherence: np.ndarray, random_error: np.ndarray,
+                         grid_omega: np.ndarray) -> Mismatch:
+    """A Mismatch whose errors are those of the measured response (its coherence and eps_r
+    at each point, for the confidence circles of :mod:`fqcheck.criteria.bands`); the LOES
+    curve's own uncertainty is not included (docs/statistics.md)."""
+    return Mismatch(omega, dgain_db, dphase_deg, coherence, random_error, grid_omega)

@@ -1,8 +1,8 @@
 """An envelope claim: a difference (gain dB, phase deg) inside the MUAD envelopes over a band.
 
 The difference x(omega) is known at the coherent grid points of the required band with
-1-sigma errors sigma(omega). Its simultaneous confidence band is x +/- c sigma, c the
-Sidak multiplier over every gain and phase interval tested (:mod:`confidence`). Then
+a simultaneous confidence band (:mod:`fqcheck.criteria.bands`: the F-distribution
+confidence circles of the frequency responses, Bonferroni over every point). Then
 
     fail           at some point the band lies wholly outside an envelope
     pass           every point of the required band has coherent data and the band lies
@@ -23,14 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fqcheck.criteria.confidence import (
-    FAIL,
-    INCONCLUSIVE,
-    PASS,
-    more_data_factor,
-    more_data_text,
-    sidak_multiplier,
-)
+from fqcheck.criteria.bands import DifferenceBand
+from fqcheck.criteria.confidence import FAIL, INCONCLUSIVE, PASS, more_data_text
 
 ENVELOPE_NAMES = ("upper gain", "lower gain", "upper phase", "lower phase")
 _TOL = 1e-9
@@ -93,13 +87,11 @@ class EnvelopeClaim:
 
     outcome: str
     confidence: float
-    multiplier: float  # c: the band is x +/- c sigma
     required_band: tuple[float, float]
     omega: np.ndarray  # the points tested (coherent, inside the required band)
     gain_db: np.ndarray
     phase_deg: np.ndarray
-    gain_sigma_db: np.ndarray
-    phase_sigma_deg: np.ndarray
+    band: DifferenceBand  # the simultaneous confidence band at those points
     uncovered: list[tuple[float, float]]  # parts of the band without coherent data
     outside: dict[str, list[tuple[float, float]]]  # the band wholly outside an envelope
     straddling: dict[str, list[tuple[float, float]]]  # the band across an envelope
@@ -184,6 +176,8 @@ class EnvelopeClaim:
                 more = more_data_text(self.factor)
                 if more:
                     out.append(f"{more}, for the random error to clear the envelopes")
+                elif not np.isfinite(self.factor):
+                    out.append("more data: the random error is too large to bound")
         return "; ".join(out)
 
 
@@ -191,21 +185,20 @@ def envelope_claim(
     omega: np.ndarray,
     gain_db: np.ndarray,
     phase_deg: np.ndarray,
-    gain_sigma_db: np.ndarray | None,
-    phase_sigma_deg: np.ndarray | None,
+    band: DifferenceBand,
     envelopes: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray],
     *,
     required_band: tuple[float, float],
     grid_omega: np.ndarray | None = None,
     confidence: float,
 ) -> EnvelopeClaim:
-    """Judge a difference against envelopes ``(upper_gain_db, lower_gain_db,
-    upper_phase_deg, lower_phase_deg)`` at ``omega`` (see the module docstring).
+    """Judge a difference, with its simultaneous confidence ``band``, against envelopes
+    ``(upper_gain_db, lower_gain_db, upper_phase_deg, lower_phase_deg)`` at ``omega``
+    (see the module docstring).
 
-    ``omega`` holds the coherent points inside ``required_band``; ``grid_omega`` the
-    whole grid they came from (default: ``omega``), so the band's parts without coherent
-    data are found. A NaN sigma counts as unknown (the point can show nothing); a model's
-    zero sigma is exact.
+    ``omega`` holds the coherent points; those inside ``required_band`` are tested.
+    ``grid_omega`` is the whole grid they came from (default: ``omega``), so the band's
+    parts without coherent data are found.
     """
     w = np.asarray(omega, dtype=float)
     lo, hi = required_band
@@ -213,34 +206,26 @@ def envelope_claim(
     w = w[sel]
     g = np.asarray(gain_db, dtype=float)[sel]
     p = np.asarray(phase_deg, dtype=float)[sel]
+    b = band.select(sel)
     n = w.size
-
-    def sig(a: np.ndarray | None) -> np.ndarray:
-        if a is None:
-            return np.zeros(n)
-        s = np.asarray(a, dtype=float)[sel]
-        return np.where(np.isfinite(s), s, np.inf)
-
-    sg, sp = sig(gain_sigma_db), sig(phase_sigma_deg)
     ug, lg, up, lp = (np.asarray(e, dtype=float)[sel] for e in envelopes)
-    c = sidak_multiplier(confidence, 2 * max(n, 1))
     grid = w if grid_omega is None else np.asarray(grid_omega, dtype=float)
     uncovered = uncovered_parts(grid, w, required_band)
 
-    est = {"upper gain": g, "lower gain": g, "upper phase": p, "lower phase": p}
-    sd = {"upper gain": sg, "lower gain": sg, "upper phase": sp, "lower phase": sp}
-    env = {"upper gain": ug, "lower gain": lg, "upper phase": up, "lower phase": lp}
-    sign = {"upper gain": 1.0, "lower gain": -1.0, "upper phase": 1.0, "lower phase": -1.0}
+    # per envelope: the estimate, the band's edge nearer to the envelope side and the far
+    # edge, all as excursions beyond the envelope (positive: outside)
+    p_lo, p_hi = p - b.phase_half_deg, p + b.phase_half_deg
+    exc = {"upper gain": (g - ug, b.gain_low_db - ug, b.gain_high_db - ug),
+           "lower gain": (lg - g, lg - b.gain_high_db, lg - b.gain_low_db),
+           "upper phase": (p - up, p_lo - up, p_hi - up),
+           "lower phase": (lp - p, lp - p_hi, lp - p_lo)}
     outside_mask, straddle_mask, est_out_mask = {}, {}, {}
     with np.errstate(invalid="ignore"):
         for name in ENVELOPE_NAMES:
-            # excursion beyond the envelope, positive outside: near and far edges of the band
-            exc = sign[name] * (est[name] - env[name])
-            near = exc - c * sd[name]
-            far = exc + c * sd[name]
+            est, near, far = exc[name]
             outside_mask[name] = near > _TOL
-            straddle_mask[name] = (far > _TOL) & ~outside_mask[name]
-            est_out_mask[name] = exc > _TOL
+            straddle_mask[name] = ~(far <= _TOL) & ~outside_mask[name]
+            est_out_mask[name] = est > _TOL
     any_out = np.zeros(n, dtype=bool)
     any_straddle = np.zeros(n, dtype=bool)
     for name in ENVELOPE_NAMES:
@@ -255,12 +240,14 @@ def envelope_claim(
     else:
         outcome = PASS
 
+    # more data: the band's half-width falls as 1/sqrt(averages); for it to clear the
+    # envelope the record must grow by (half-width / margin)^2 at the worst point
     factor = 1.0
     for name in ENVELOPE_NAMES:
-        idx = np.flatnonzero(straddle_mask[name])
-        for j in idx:
-            margin = float(-sign[name] * (est[name][j] - env[name][j]))
-            factor = max(factor, more_data_factor(float(sd[name][j]), c, margin))
+        est, _, far = exc[name]
+        for j in np.flatnonzero(straddle_mask[name]):
+            margin, width = float(-est[j]), float(far[j] - est[j])
+            factor = max(factor, (width / margin) ** 2 if margin > 0 else np.inf)
 
     with np.errstate(divide="ignore", invalid="ignore"):
         frac_g = np.where(g >= 0, g / ug, g / lg)
@@ -277,8 +264,8 @@ def envelope_claim(
         return {k: runs(w, m) for k, m in masks.items() if m.any()}
 
     return EnvelopeClaim(
-        outcome=outcome, confidence=confidence, multiplier=c, required_band=required_band,
-        omega=w, gain_db=g, phase_deg=p, gain_sigma_db=sg, phase_sigma_deg=sp,
+        outcome=outcome, confidence=confidence, required_band=required_band,
+        omega=w, gain_db=g, phase_deg=p, band=b,
         uncovered=uncovered, outside=bands(outside_mask), straddling=bands(straddle_mask),
         estimate_outside=bands(est_out_mask),
         worst_fraction=float(frac[i]) if n else math.nan, worst_what=what,

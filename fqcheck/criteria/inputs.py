@@ -89,14 +89,15 @@ class FrequencyData:
 @dataclass(frozen=True)
 class Mismatch:
     """HOS/LOES mismatch: gain in dB and phase in deg at omega (rad/s), with the measured
-    response's 1-sigma random error of each (NaN: unknown; None: not given) and the whole
-    grid the points came from (``grid_omega``: coherent or not, for the band's coverage)."""
+    response's coherence and normalised random error at those points (None: not given,
+    the mismatch is taken as exact) and the whole grid the points came from
+    (``grid_omega``: coherent or not, for the band's coverage)."""
 
     omega: np.ndarray
     dgain_db: np.ndarray
     dphase_deg: np.ndarray
-    gain_sigma_db: np.ndarray | None = None
-    phase_sigma_deg: np.ndarray | None = None
+    coherence: np.ndarray | None = None
+    random_error: np.ndarray | None = None
     grid_omega: np.ndarray | None = None
 
     def __post_init__(self) -> None:
@@ -104,7 +105,7 @@ class Mismatch:
         if self.grid_omega is not None:
             object.__setattr__(self, "grid_omega",
                                _vector("mismatch.grid_omega", self.grid_omega, float))
-        for name in ("gain_sigma_db", "phase_sigma_deg"):
+        for name in ("coherence", "random_error"):
             if getattr(self, name) is None:
                 continue
             arr = _vector(f"mismatch.{name}", getattr(self, name), float)

@@ -92,9 +92,10 @@ def check(c: Campaign, index: int) -> criteria.Verdict:
     if fit is not None and chk.criterion == "muad" and fit.converged:
         w, dg, dp = loes.mismatch(fit, fr, 0)
         eps = np.interp(np.log(w), np.log(fr.omega), fr.random_error) if w.size else w
+        coh = np.interp(np.log(w), np.log(fr.omega), fr.coherence) if w.size else w
         lo, hi = fit.range
         grid = fr.omega[(fr.omega >= lo * (1 - 1e-12)) & (fr.omega <= hi * (1 + 1e-12))]
-        mismatch = mismatch_with_errors(w, dg, dp, eps, grid)
+        mismatch = mismatch_with_errors(w, dg, dp, coh, eps, grid)
     output = "theta" if (spec.responses[rid].output or "").lower().startswith("theta") else "q"
     n_alpha = _condition_number(cond, "n_alpha")
     try:

@@ -77,13 +77,15 @@ def _q_over_f(omega_sp: float) -> TransferFunctionModel:
 
 
 def _record(path: Path, omega_sp: float, seed: int) -> None:
-    """An exponential sweep 0.3-12 rad/s (120 s) with hand remnant; q with sensor noise."""
+    """Four exponential sweeps 0.3-12 rad/s (120 s each) with hand remnant; q with sensor
+    noise. Four, not one: at 95 % simultaneous confidence the few averages of a single
+    sweep leave the envelope claim inconclusive (docs/statistics.md)."""
     rng = np.random.default_rng(seed)
-    t = np.arange(0.0, 130.0, 1.0 / FS_HZ)
+    t = np.arange(0.0, 490.0, 1.0 / FS_HZ)
     w0, w1, T = 0.3, 12.0, 120.0
-    tt = np.clip(t - 5.0, 0.0, T)
+    tt = np.mod(np.clip(t - 5.0, 0.0, 4 * T), T)
     phase = w0 * T / np.log(w1 / w0) * (np.exp(tt / T * np.log(w1 / w0)) - 1.0)
-    active = (t >= 5.0) & (t <= 5.0 + T)
+    active = (t >= 5.0) & (t <= 5.0 + 4 * T)
     force = np.where(active, 10.0 * np.sin(phase), 0.0)
     force += np.convolve(rng.normal(0, 0.5, t.size), np.ones(10) / 10, mode="same")
     q = _q_over_f(omega_sp).simulate(t, force)

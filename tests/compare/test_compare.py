@@ -11,6 +11,7 @@ import yaml
 
 from fqcheck import freqresp
 from fqcheck.compare import Side, Tolerances, compare, criteria_differences, response_ratio
+from fqcheck.criteria.bands import normal_band
 from fqcheck.criteria.confidence import sidak_multiplier
 from fqcheck.criteria.envelope import envelope_claim
 from fqcheck.criteria.muad import muad_envelopes
@@ -23,10 +24,12 @@ ROOT = Path(__file__).resolve().parents[2]
 W = freqresp.log_grid(0.1, 10.0, 61)
 
 
-def _fr(name, num, den, delay=0.0, eps=0.0, coherence=None):
+def _fr(name, num, den, delay=0.0, eps=0.0, coherence=None, n_d=20.0):
+    """A model's response carrying the random error eps of an estimate from n_d averages
+    (its coherence then follows: eps^2 = (1 - g2) / (2 n_d g2)), or a given coherence."""
     fr = freqresp.model_response(TransferFunctionModel(num, den, delay), W, name=name)
     if eps or coherence is not None:
-        coh = fr.coherence if coherence is None else coherence
+        coh = np.full(W.size, 1.0 / (1.0 + 2 * n_d * eps**2)) if coherence is None else coherence
         fr = FrequencyResponse(fr.name, fr.input, fr.output, fr.omega, fr.H, coh,
                                np.full(W.size, eps))
     return fr
@@ -52,8 +55,9 @@ def test_ratio_random_error_combines_both_sides():
 
 
 def _muad_claim(w, gain, phase, gs=None, ps=None):
-    return envelope_claim(w, gain, phase, gs, ps, muad_envelopes(w), required_band=(w[0], w[-1]),
-                          confidence=0.95)
+    band = normal_band(gain, gs, ps, sidak_multiplier(0.95, 2 * len(w)))
+    return envelope_claim(w, gain, phase, band, muad_envelopes(w),
+                          required_band=(w[0], w[-1]), confidence=0.95)
 
 
 def test_tifs_lead_exceeds_upper_gain_where_the_generator_says():

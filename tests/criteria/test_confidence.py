@@ -9,6 +9,13 @@ import numpy as np
 import pytest
 from scipy import stats
 
+from fqcheck.criteria.bands import (
+    effective_averages,
+    frf_band,
+    normal_band,
+    ratio_band,
+    relative_radius,
+)
 from fqcheck.criteria.confidence import (
     FAIL,
     INCONCLUSIVE,
@@ -27,12 +34,15 @@ FLAT = (np.full(40, 1.0), np.full(40, -1.0), np.full(40, 10.0), np.full(40, -10.
 
 
 def claim(gain, gain_sigma, phase=None, phase_sigma=None, **kw):
+    """The envelope claim of a difference with normal errors, the Sidak band x +/- c sigma
+    over the 80 gain and phase intervals."""
     g = np.broadcast_to(np.asarray(gain, float), W.shape)
     p = np.zeros(40) if phase is None else np.broadcast_to(np.asarray(phase, float), W.shape)
     gs = np.broadcast_to(np.asarray(gain_sigma, float), W.shape)
     ps = np.full(40, 0.1) if phase_sigma is None else np.broadcast_to(
         np.asarray(phase_sigma, float), W.shape)
-    return envelope_claim(W, g, p, gs, ps, FLAT, required_band=(0.3, 10.0),
+    band = normal_band(g, gs, ps, sidak_multiplier(0.95, 80))
+    return envelope_claim(W, g, p, band, FLAT, required_band=(0.3, 10.0),
                           confidence=kw.pop("confidence", 0.95), **kw)
 
 
@@ -48,7 +58,6 @@ def test_sidak_multiplier_closed_form():
 
 def test_inside_outside_and_straddling_the_envelope():
     c = sidak_multiplier(0.95, 80)  # 40 gain + 40 phase intervals
-    assert c == pytest.approx(claim(0.5, 0.05).multiplier)
     # inside: 0.5 + c * 0.1 = 0.83 < 1
     assert claim(0.5, 0.1).outcome == PASS
     # the band's far edge just reaches past the envelope: 0.5 + c * 0.16 > 1
@@ -78,14 +87,16 @@ def test_at_the_envelope_exactly():
 def test_missing_coherent_data_in_the_required_band_withholds_the_pass():
     keep = np.ones(40, bool)
     keep[5:8] = False
-    c = envelope_claim(W[keep], np.zeros(37), np.zeros(37), np.full(37, 0.01),
-                       np.full(37, 0.1), tuple(e[keep] for e in FLAT),
+    c = envelope_claim(W[keep], np.zeros(37), np.zeros(37),
+                       normal_band(np.zeros(37), np.full(37, 0.01), np.full(37, 0.1), 3.0),
+                       tuple(e[keep] for e in FLAT),
                        required_band=(0.3, 10.0), grid_omega=W, confidence=0.95)
     assert c.outcome == INCONCLUSIVE
     assert c.uncovered == [(W[5], W[7])]
     assert "no coherent data" in c.sentence() and "coherent data" in c.resolve()
     # a required band beyond the data's grid is uncovered too
-    c2 = envelope_claim(W, np.zeros(40), np.zeros(40), np.full(40, 0.01), np.full(40, 0.1),
+    c2 = envelope_claim(W, np.zeros(40), np.zeros(40),
+                        normal_band(np.zeros(40), np.full(40, 0.01), np.full(40, 0.1), 3.0),
                         FLAT, required_band=(0.1, 10.0), confidence=0.95)
     assert c2.outcome == INCONCLUSIVE and c2.uncovered[0][0] == 0.1
 
@@ -167,3 +178,53 @@ def test_more_data_factor_and_combine():
     assert combine([PASS, INCONCLUSIVE]) == INCONCLUSIVE
     assert combine([INCONCLUSIVE, FAIL, PASS]) == FAIL
     assert combine([]) == INCONCLUSIVE
+
+
+def test_confidence_circle_large_sample_limit_and_edges():
+    eps = np.array([0.01, 0.05])
+    coh = np.array([0.99, 0.9])
+    n = effective_averages(coh, eps)
+    np.testing.assert_allclose(n, (1 - coh) / (2 * coh * eps**2))
+    big = relative_radius(np.full(2, 0.999), np.full(2, 1e-4), 0.05)  # n_d = 50 000
+    np.testing.assert_allclose(big, 1e-4 * math.sqrt(-2 * math.log(0.05)), rtol=1e-3)
+    exact = relative_radius(np.ones(3), np.zeros(3), 0.01)
+    assert np.all(exact == 0.0)
+    hopeless = relative_radius(np.array([0.0, 0.5, 0.9]), np.array([np.inf, np.nan, 0.9]), 0.05)
+    assert np.all(np.isinf(hopeless[:2])) and math.isinf(hopeless[2])  # n_d < 1: nothing
+    b = ratio_band(np.zeros(1), np.array([0.1]), np.array([0.2]))
+    assert b.gain_low_db[0] == pytest.approx(20 * math.log10(0.8 / 1.1))
+    assert b.gain_high_db[0] == pytest.approx(20 * math.log10(1.2 / 0.9))
+    assert b.phase_half_deg[0] == pytest.approx(math.degrees(math.asin(0.1) + math.asin(0.2)))
+
+
+@pytest.mark.parametrize("n_d", [3, 8, 30])
+def test_confidence_circle_covers_the_true_response(n_d):
+    """H1 from n_d windows of Gaussian input and output noise (the model behind Bendat &
+    Piersol Eq. 9.90): the circle from the estimate's own coherence and random error covers
+    the true H in at least 95 % of the runs, also for few averages, where a normal band
+    of the same nominal level does not."""
+    rng = np.random.default_rng(n_d)
+    H, runs = 1.5 * np.exp(-0.7j), 4000
+    x = (rng.standard_normal((runs, n_d)) + 1j * rng.standard_normal((runs, n_d))) / math.sqrt(2)
+    noise = 0.6 * (rng.standard_normal((runs, n_d)) + 1j * rng.standard_normal((runs, n_d)))
+    y = H * x + noise / math.sqrt(2)
+    gxx = np.sum(np.abs(x) ** 2, axis=1)
+    gyy = np.sum(np.abs(y) ** 2, axis=1)
+    gxy = np.sum(np.conj(x) * y, axis=1)
+    h = gxy / gxx
+    coh = np.abs(gxy) ** 2 / (gxx * gyy)
+    eps = np.sqrt(1 - coh) / (np.sqrt(coh) * np.sqrt(2 * n_d))
+    rho = relative_radius(coh, eps, 0.05)
+    covered = np.abs(h - H) <= rho * np.abs(h)
+    assert covered.mean() >= 0.95 - 3 * math.sqrt(0.05 * 0.95 / runs)
+    if n_d == 3:
+        normal = np.abs(h - H) <= eps * math.sqrt(-2 * math.log(0.05)) * np.abs(h)
+        assert normal.mean() < 0.93  # the heavy tails the F quantile carries
+
+
+def test_a_ratio_band_of_two_measured_responses_counts_both_sides():
+    coh, eps = np.full(10, 0.95), np.full(10, 0.02)
+    both = frf_band(coh, eps, coh, eps, np.zeros(10), 0.95)
+    one = frf_band(np.ones(10), np.zeros(10), coh, eps, np.zeros(10), 0.95)
+    assert np.all(both.gain_high_db > one.gain_high_db)  # two circles, each at alpha / 20
+    assert np.all(one.gain_low_db < 0) and np.all(one.phase_half_deg > 0)
