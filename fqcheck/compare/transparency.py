@@ -45,6 +45,7 @@ from fqcheck.compare.criteria_diff import criteria_component, criteria_differenc
 from fqcheck.compare.parameters import parameter_differences, parameters_component
 from fqcheck.compare.ratio import ResponseRatio, response_ratio
 from fqcheck.compare.spread import spread_component
+from fqcheck.compare.units import harmonise
 from fqcheck.criteria.confidence import (
     DEFAULT_CONFIDENCE,
     FAIL,
@@ -227,6 +228,9 @@ def compare(
     if kind not in KINDS:
         raise ValueError(f"unknown comparison kind {kind!r}; known: {', '.join(KINDS)}")
     confidence = check_confidence(confidence)
+    unit_notes: list[str] = []
+    candidate = harmonise(baseline, candidate, unit_notes)
+    spread = [harmonise(baseline, s, unit_notes, f"spread[{i}]") for i, s in enumerate(spread)]
     tol = tolerances or Tolerances()
     compared = tol.band if tol.band is not None else _default_band(baseline, candidate)
     required = (tol.required_band if kind == "model_following" and tol.required_band
@@ -289,7 +293,8 @@ def compare(
         head += " Decided by: " + "; ".join(p.name for p in deciders) + "."
     resolve = "; ".join(f"{p.name}: {p.resolve}" for p in deciding
                         if p.outcome == INCONCLUSIVE and p.resolve)
-    reasons = [head, *(p.sentence for p in parts), MUAD_NOTE]
+    reasons = [head, *(p.sentence for p in parts), *(f"Units: {n}." for n in unit_notes),
+               MUAD_NOTE]
     if kind in ("redesign_transparency", "same_type_rating"):
         details["summary"] = {PASS: "no perceptible difference (shown)",
                               FAIL: "a difference beyond the claim (shown)",

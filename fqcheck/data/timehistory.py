@@ -11,12 +11,17 @@ import numpy as np
 
 @dataclass(frozen=True)
 class Channel:
-    """One recorded signal, already scaled to ``units`` and corrected for sensor delay."""
+    """One recorded signal, already scaled to ``units`` and corrected for sensor delay.
+
+    ``units`` are the canonical units the values are in (``fqcheck.data.units``; "" when
+    the spec did not state them), ``recorded_units`` those the file holds them in.
+    """
 
     name: str
     values: np.ndarray
     units: str = ""
     delay_s: float = 0.0  # sensor/synchronisation delay that was removed from this channel
+    recorded_units: str = ""
 
     def __post_init__(self) -> None:
         arr = np.asarray(self.values, dtype=float)

@@ -18,6 +18,7 @@ from fqcheck.data.timehistory import TimeHistory
 from fqcheck.errors import DataError
 from fqcheck.freqresp.composite import composite, default_windows
 from fqcheck.freqresp.estimate import estimate, phase_error_deg, random_error
+from fqcheck.freqresp.grid import merge_points
 from fqcheck.freqresp.lpm import lpm
 from fqcheck.freqresp.miso import ConditionedResponses, conditioned
 from fqcheck.freqresp.quality import findings
@@ -54,6 +55,7 @@ __all__ = [
     "log_grid",
     "lowpass",
     "lpm",
+    "merge_points",
     "model_response",
     "phase_error_deg",
     "random_error",
@@ -112,6 +114,7 @@ def identify(
     overlap: float = 0.8,
     name: str = "",
     method: str = "composite",
+    include: np.ndarray | Sequence[float] | None = None,
 ) -> FrequencyResponse:
     """Frequency response of channel ``output`` to channel ``input`` of ``history``.
 
@@ -120,6 +123,9 @@ def identify(
     (never across a join), mean removed in every window. ``method="lpm"``: the Local
     Polynomial Method on each segment's DFT (:func:`lpm`; ``windows_s`` and ``overlap``
     do not apply). ``omega`` defaults to :func:`log_grid` over :func:`default_band`.
+    ``include``: frequencies merged into the grid (``grid.merge_points``), e.g. a fit's
+    ``loes.cost_frequencies``, so that the fit uses the estimate there as ``fqcheck run``
+    does.
     """
     if method not in ("composite", "lpm"):
         raise DataError(f"method must be 'composite' or 'lpm', got {method!r}", key="method")
@@ -135,6 +141,8 @@ def identify(
     longest = max(b - a for a, b in segs) / fs
     if omega is None:
         omega = log_grid(*default_band(fs, history.duration_s, longest))
+    omega = merge_points(np.asarray(omega, dtype=float),
+                         None if include is None else np.asarray(include, dtype=float))
     if method == "lpm":
         fr = lpm(
             history[input],

@@ -4,7 +4,7 @@
     res = fit([fr], "second_order", (0.3, 30))
 """
 
-from fqcheck.loes.cost import convention
+from fqcheck.loes.cost import convention, cost_frequencies
 from fqcheck.loes.fitting import fit
 from fqcheck.loes.forms import FORMS, Form, custom_form, get_form
 from fqcheck.loes.mismatch import mismatch
@@ -21,6 +21,7 @@ __all__ = [
     "PhugoidResult",
     "ResponseFit",
     "convention",
+    "cost_frequencies",
     "custom_form",
     "fit",
     "fit_phugoid",

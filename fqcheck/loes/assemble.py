@@ -95,6 +95,11 @@ def assemble(prob: Problem, sol: Solution, name: str, form_name: str, threshold:
                              "the data barely separate them")
     notes += physics_notes(prob, values)
     for mm in prob.measured:
+        if mm.n_interpolated:
+            notes.append(f"response {mm.label!r}: {mm.n_interpolated} of {len(mm.omega)} cost "
+                         "points are not on the response's grid and were interpolated "
+                         "between its points (identify with include=loes.cost_frequencies("
+                         "range, convention) to fit the estimate itself, as fqcheck run does)")
         if mm.n_dropped:
             notes.append(f"response {mm.label!r}: {mm.n_dropped} of {prob.conv.n_points} cost "
                          "points lie outside the coherent data and were dropped")
@@ -125,6 +130,8 @@ def assemble(prob: Problem, sol: Solution, name: str, form_name: str, threshold:
         message=message, n_starts=n_starts, n_best_basin=n_best, ill_posed=ill,
         correlation=np.asarray(corr), correlation_names=tuple(free),
         warnings=tuple(dict.fromkeys(notes)), coherence_threshold=threshold,
+        forms=tuple(forms), form_values=tuple({k: float(v) for k, v in vp.items()}  # type: ignore[arg-type]
+                                              for vp in vals_per),
     )
 
 

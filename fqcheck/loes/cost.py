@@ -79,6 +79,7 @@ class Measured:
     sigma_phase_deg: np.ndarray
     weight: np.ndarray  # norm * W_i
     n_dropped: int = 0
+    n_interpolated: int = 0  # cost points not on the response's grid (interpolated)
 
 
 def coherent_points(fr: FrequencyResponse, threshold: float
@@ -93,6 +94,17 @@ def coherent_points(fr: FrequencyResponse, threshold: float
     ph = np.degrees(np.unwrap(np.angle(H[idx])))
     ph += 360.0 * np.round((fr.phase_deg[idx[0]] - ph[0]) / 360.0)
     return idx, fr.omega[idx], 20.0 * np.log10(np.abs(H[idx])), ph
+
+
+def cost_frequencies(fit_range: tuple[float, float] | list[float],
+                     convention: CostConvention | None = None) -> np.ndarray:
+    """The ``n_points`` cost frequencies of a fit, log-spaced over ``fit_range`` (rad/s,
+    both ends included).  Identify the response at them (``freqresp.identify(...,
+    include=cost_frequencies(...))``) and the fit uses the estimate there, not an
+    interpolation: the pipeline does so for every fit."""
+    lo, hi = check_range((fit_range[0], fit_range[1]))
+    n = (convention or CostConvention()).n_points
+    return np.asarray(np.logspace(np.log10(lo), np.log10(hi), n))
 
 
 def check_range(fit_range: tuple[float, float]) -> tuple[float, float]:
@@ -130,9 +142,13 @@ def prepare(fr: FrequencyResponse, label: str, fit_range: tuple[float, float],
     first, last = np.flatnonzero(inside)[[0, -1]]
     sel = slice(max(first - 1, 0), min(last + 2, len(w)))
     w, g, ph, idx = w[sel], g[sel], ph[sel], idx[sel]
-    pts = np.logspace(np.log10(lo), np.log10(hi), conv.n_points)
+    pts = cost_frequencies((lo, hi), conv)
     keep = (pts >= w[0] * (1 - 1e-12)) & (pts <= w[-1] * (1 + 1e-12))
     pts = pts[keep]
+    # cost points the response was not estimated at are interpolated (a notebook fit on
+    # the default grid; the pipeline estimates every response at its fits' cost points)
+    on_grid = np.min(np.abs(np.log(fr.omega[:, None] / pts[None, :])), axis=0) <= 1e-12
+    n_interp = int(np.count_nonzero(~on_grid))
     lw, lp = np.log(w), np.log(pts)
     coh = np.interp(lp, lw, fr.coherence[idx])
     eps = np.interp(lp, lw, fr.random_error[idx])
@@ -143,7 +159,7 @@ def prepare(fr: FrequencyResponse, label: str, fit_range: tuple[float, float],
         label=label, omega=pts,
         gain_db=np.interp(lp, lw, g), phase_deg=np.interp(lp, lw, ph), coherence=coh,
         sigma_gain_db=DB_PER_EPS * eps, sigma_phase_deg=DEG_PER_EPS * eps,
-        weight=weight, n_dropped=int(conv.n_points - n),
+        weight=weight, n_dropped=int(conv.n_points - n), n_interpolated=n_interp,
     )
 
 

@@ -42,6 +42,7 @@ class Parameter:
     min: float = -np.inf
     max: float = np.inf
     initial: float | None = None  # user's initial value, if any
+    gain_units: str = ""  # a gain's units (the response's gain units times s^(n - d))
 
     @property
     def mode(self) -> str:
@@ -56,7 +57,7 @@ class Parameter:
 
     @property
     def units(self) -> str:
-        return UNITS.get(self.kind, "")
+        return self.gain_units if self.kind == "gain" else UNITS.get(self.kind, "")
 
     def to_x(self, v: float) -> float:
         m = self.mode

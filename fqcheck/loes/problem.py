@@ -109,7 +109,7 @@ def build(responses: Sequence[FrequencyResponse], forms: list[Form], labels: lis
                     key="form")
     params: dict[str, Parameter] = {}
     maps: list[dict[str, str]] = []
-    for form, lab in zip(forms, labels, strict=True):
+    for form, lab, r in zip(forms, labels, responses, strict=True):
         mp: dict[str, str] = {}
         shared = set(form.denominator_params)
         for p in form.param_names:
@@ -118,7 +118,9 @@ def build(responses: Sequence[FrequencyResponse], forms: list[Form], labels: lis
             if full not in params:
                 kind = form.kind(p)
                 lo, hi = form.default_bounds.get(p, DEFAULT_BOUNDS[kind])
-                params[full] = Parameter(full, kind, min=lo, max=hi)
+                params[full] = Parameter(full, kind, min=lo, max=hi,
+                                         gain_units=gain_units(form, r) if kind == "gain"
+                                         else "")
         maps.append(mp)
 
     def resolve(key: str, what: str) -> list[str]:
@@ -160,6 +162,26 @@ def build(responses: Sequence[FrequencyResponse], forms: list[Form], labels: lis
     prob = Problem(forms, labels, measured, conv, params, maps, check_range(fit_range))
     prob.free = [n for n, p in params.items() if p.vary]
     return prob
+
+
+def gain_units(form: Form, response: FrequencyResponse) -> str:
+    """Units of the form's gain K: H ~ K s^(n - d) at high frequency (n, d the orders of
+    the numerator and denominator), so K is in the response's gain units times
+    time^(d - n), e.g. '(deg/s)/lbf/s' for pitch_rate_sp; '' when the response's units
+    are not stated."""
+    from fqcheck.data.units import ratio
+
+    g = ratio(response.output_units, response.input_units)
+    if not g:
+        return ""
+    def order(f: object) -> int:
+        return 2 if isinstance(f, Quadratic) else 1
+
+    p = sum(order(f) for f in form.numerator) - sum(order(f) for f in form.denominator)
+    if p == 0:
+        return g
+    op, q = ("/", -p) if p < 0 else ("*", p)
+    return f"{g}{op}s" + (f"^{q}" if q != 1 else "")
 
 
 def _number(v: object, key: str) -> float:

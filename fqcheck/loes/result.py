@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
+from typing import Any
 
 import numpy as np
 
@@ -114,6 +115,10 @@ class FitResult:
     correlation_names: tuple[str, ...] = ()
     warnings: tuple[str, ...] = ()
     coherence_threshold: float = 0.6  # points below it were not used in the fit
+    # the fitted form of each response and its parameter values by the form's names
+    # (for transfer functions: fqcheck.interop.transfer_function)
+    forms: tuple[Any, ...] = field(default=(), repr=False, compare=False)
+    form_values: tuple[Mapping[str, float], ...] = field(default=(), repr=False, compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "params", MappingProxyType(dict(self.params)))

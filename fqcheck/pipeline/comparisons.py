@@ -6,6 +6,7 @@ import dataclasses
 
 from fqcheck import compare, criteria
 from fqcheck.compare.transparency import Side, Tolerances
+from fqcheck.errors import DataError
 from fqcheck.pipeline.campaign import Campaign
 from fqcheck.pipeline.checks import check
 
@@ -39,9 +40,13 @@ def _compare(c: Campaign, index: int) -> compare.Comparison:
                      require_muad=t.require_muad, spread_fraction=t.spread_fraction,
                      param_rel=t.param_rel, param_abs=t.param_abs,
                      criteria_rel=t.criteria_rel, allow_level_change=t.allow_level_change)
-    result = compare.compare(
-        id=cmp.id, kind=cmp.kind, baseline=_side(c, cmp.baseline),
-        candidate=_side(c, cmp.candidate),
-        spread=[_side(c, s, with_checks=False) for s in cmp.spread or ()],
-        tolerances=tol, confidence=spec.settings.confidence)
+    try:
+        result = compare.compare(
+            id=cmp.id, kind=cmp.kind, baseline=_side(c, cmp.baseline),
+            candidate=_side(c, cmp.candidate),
+            spread=[_side(c, s, with_checks=False) for s in cmp.spread or ()],
+            tolerances=tol, confidence=spec.settings.confidence)
+    except DataError as err:  # units of different quantities: bad input, located
+        key = f"comparisons[{index}].{err.key or 'candidate'}"
+        raise spec.error(err.message, key, err.hint, DataError) from err
     return dataclasses.replace(result, required=True if cmp.required is None else cmp.required)

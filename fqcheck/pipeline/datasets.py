@@ -6,6 +6,7 @@ import numpy as np
 
 from fqcheck import freqresp, loes
 from fqcheck.data import Channel, TimeHistory
+from fqcheck.data import units as units_
 from fqcheck.errors import FqcheckError
 from fqcheck.pipeline.campaign import Campaign, sha256
 from fqcheck.report.results import InputFile
@@ -49,7 +50,8 @@ def _with_own_time_channels(c: Campaign, ds_id: str, h: TimeHistory) -> TimeHist
             raise c.spec.error(f"channel {n!r} (own time column {ch.time!r}): {err.message}",
                                f"datasets.{ds_id}.channels.{n}.time", err.hint,
                                type(err)) from err
-        channels[n] = Channel(n, values, units=ch.units, delay_s=ch.delay)
+        channels[n] = Channel(n, values, units=c.spec.units_of(ds_id, n)[0], delay_s=ch.delay,
+                              recorded_units=ch.units)
     return TimeHistory(name=h.name, time_s=h.time_s, sample_rate_hz=h.sample_rate_hz,
                        channels=channels, segments=h.segments, source=h.source,
                        condition=h.condition)
@@ -71,9 +73,12 @@ def _simulate(c: Campaign, ds_id: str, ds: SimulateDataset) -> TimeHistory:
         y[a:b] = model.simulate(source.time_s[a:b], seg_u)
     if sim.noise_std:
         y = y + np.random.default_rng(sim.seed).normal(0.0, sim.noise_std, y.shape)
+    out_units, to_canonical = units_.to_canonical(sim.output_units, c.spec.settings.units)
+    if to_canonical != 1.0:
+        y = y * to_canonical
     channels = {
         sim.input.channel: source.channels[sim.input.channel],
-        sim.output: Channel(sim.output, y, units=""),
+        sim.output: Channel(sim.output, y, units=out_units, recorded_units=sim.output_units),
     }
     return TimeHistory(name=ds_id, time_s=source.time_s, sample_rate_hz=source.sample_rate_hz,
                        channels=channels, segments=source.segments,

@@ -4,18 +4,21 @@ from __future__ import annotations
 
 import numpy as np
 
-from fqcheck import freqresp
+from fqcheck import freqresp, loes
 from fqcheck.data import TimeHistory
+from fqcheck.data import units as units_
 from fqcheck.errors import FqcheckError
+from fqcheck.freqresp import units as fr_units
+from fqcheck.freqresp.grid import merge_points
 from fqcheck.pipeline.campaign import Campaign, convention
 from fqcheck.spec import Spec
+from fqcheck.spec.schema import ModelDataset
 
 
 def _cost_points(spec: Spec, rid: str) -> np.ndarray:
     """The cost frequencies of every fit of response ``rid``: putting them on the
     response's grid makes the fit see the estimate itself, not an interpolation."""
-    pts = [np.logspace(np.log10(f.range[0]), np.log10(f.range[1]),
-                       convention(spec, fid).n_points)
+    pts = [loes.cost_frequencies(f.range, convention(spec, fid))
            for fid, f in spec.fits.items() if rid in f.response_ids]
     return np.concatenate(pts) if pts else np.zeros(0)
 
@@ -31,13 +34,8 @@ def _grid(c: Campaign, rid: str, band: tuple[float, float] | None) -> np.ndarray
                            "empty frequency grid", f"responses.{rid}.omega")
     n = int(np.ceil(g.points_per_decade * np.log10(hi / lo))) + 1
     grid = freqresp.log_grid(lo, hi, max(n, 2))
-    extra = _cost_points(c.spec, rid)
-    extra = extra[(extra >= lo) & (extra <= hi)]
-    if extra.size == 0:
-        return grid
     # a grid point within 0.1 % of a cost point gives way to it
-    dist = np.min(np.abs(np.log(grid[:, None] / extra[None, :])), axis=1)
-    return np.unique(np.concatenate([grid[dist > 1e-3], extra]))
+    return merge_points(grid, _cost_points(c.spec, rid))
 
 
 def identify_responses(c: Campaign) -> None:
@@ -45,9 +43,9 @@ def identify_responses(c: Campaign) -> None:
     for rid, r in spec.responses.items():
         key = f"responses.{rid}"
         if r.dataset in c.models:
-            c.responses[rid] = freqresp.model_response(
+            c.responses[rid] = _model_in_canonical_units(c, rid, freqresp.model_response(
                 c.models[r.dataset], _grid(c, rid, None), name=rid,
-                input=r.input or "input", output=r.output or "output")
+                input=r.input or "input", output=r.output or "output"))
             continue
         h = c.histories[r.dataset]
         if r.input is None or r.output is None:
@@ -67,6 +65,18 @@ def identify_responses(c: Campaign) -> None:
                 raise
             raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
                              type(err)) from err
+
+
+def _model_in_canonical_units(c: Campaign, rid: str,
+                              fr: freqresp.FrequencyResponse) -> freqresp.FrequencyResponse:
+    """A model's response in the canonical units of the units its dataset states (a model
+    whose units are not stated keeps them so)."""
+    ds = c.spec.datasets[c.spec.responses[rid].dataset]
+    assert isinstance(ds, ModelDataset)
+    stated = fr_units.with_units(fr, ds.units.input, ds.units.output)
+    target = [units_.canonical(u, c.spec.settings.units) for u in (ds.units.input,
+                                                                   ds.units.output)]
+    return fr_units.convert(stated, *target)
 
 
 def _conditioned(c: Campaign, rid: str, h: TimeHistory,

@@ -241,9 +241,11 @@ def _loes_on(fit: FitResult, i: int, omega: np.ndarray) -> tuple[np.ndarray, np.
 
 
 def _units_label(fr: FrequencyResponse) -> str:
-    if fr.output_units and fr.input_units:
-        return f" [{fr.output_units}/{fr.input_units}]"
-    return ""
+    """' re 1 (deg/s)/lbf' for the gain axis ('' when the units are not stated)."""
+    from fqcheck.freqresp.units import gain_units
+
+    g = gain_units(fr)
+    return f" re 1 {g}" if g else ""
 
 
 @_styled
@@ -396,7 +398,8 @@ def comparison_bode_figure(
             thin = {"color": style["color"], "linestyle": ":", "linewidth": 1.0}
             ax_g.plot(dense, lg, **thin, label=f"{label} LOES")
             ax_p.plot(dense, lp, **thin)
-    ax_g.set_ylabel("gain, dB")
+    first = next((fr for _, fr, _, _, _ in sides if fr is not None), None)
+    ax_g.set_ylabel("gain, dB" + (_units_label(first) if first is not None else ""))
     ax_p.set_ylabel("phase, deg")
     ax_c.set_ylabel("coherence γ²")
     ax_c.set_ylim(0.0, 1.05)

@@ -24,6 +24,7 @@ REPORTED = {
     "scipy": "scipy",
     "control": "control",
     "pydantic": "pydantic",
+    "pint": "Pint",
     "pyyaml": "PyYAML",
     "jinja2": "Jinja2",
     "matplotlib": "matplotlib",

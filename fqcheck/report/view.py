@@ -153,7 +153,12 @@ def _loes_tables(results: Results, tables: Counter) -> list[dict[str, Any]]:
         names: list[str] = []
         for f in fits:
             names += [n for n in f.params if n not in names]
-        units = {n: p.units for f in fits for n, p in f.params.items() if p.units}
+        seen: dict[str, set[str]] = {}
+        for f in fits:
+            for n, par in f.params.items():
+                seen.setdefault(n, set()).add(par.units)
+        # a column's units in its head when every fit of the table has the same ones
+        units = {n: u.pop() for n, u in seen.items() if len(u) == 1 and next(iter(u))}
         rows = []
         for f in fits:
             cells = []

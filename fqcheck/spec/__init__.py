@@ -7,6 +7,6 @@
 ``docs/spec.md`` documents every key.
 """
 
-from fqcheck.spec.loader import Spec, json_schema, load_spec
+from fqcheck.spec.loader import Spec, json_schema, load_spec, load_spec_text
 
-__all__ = ["Spec", "json_schema", "load_spec"]
+__all__ = ["Spec", "json_schema", "load_spec", "load_spec_text"]

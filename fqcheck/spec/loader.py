@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 from pydantic import BaseModel, PrivateAttr, ValidationError
 
+from fqcheck.data import units as units_
 from fqcheck.data.readers import load_time_history, open_table
 from fqcheck.data.timehistory import TimeHistory
 from fqcheck.errors import DataError, FqcheckError, SpecError
@@ -43,6 +44,7 @@ class Spec(SpecDocument):
     """
 
     _path: Path = PrivateAttr(default=Path())
+    _display: str = PrivateAttr(default="")  # how errors name the spec (its path as given)
     _text: str = PrivateAttr(default="")
     _sha256: str = PrivateAttr(default="")
     _lines: Mapping[KeyPath, int] = PrivateAttr(default_factory=dict)
@@ -76,8 +78,8 @@ class Spec(SpecDocument):
     def error(self, message: str, key: str, hint: str | None = None,
               cls: type[FqcheckError] = SpecError) -> FqcheckError:
         """An error located at ``key`` of this spec (for problems found later by the pipeline)."""
-        return cls(_one_line(message), file=self._path, line=self.nearest_line(key), key=key,
-                   hint=_one_line(hint) if hint else None)
+        return cls(_one_line(message), file=self._display or self._path,
+                   line=self.nearest_line(key), key=key, hint=_one_line(hint) if hint else None)
 
     def locate(self, err: FqcheckError, dataset: str) -> FqcheckError:
         """Re-locate an error raised while reading ``dataset``'s data file into the spec.
@@ -89,8 +91,8 @@ class Spec(SpecDocument):
         data_file = ds.file if isinstance(ds, FileDataset) else (err.file or "")
         key = f"datasets.{dataset}" + (f".{err.key}" if err.key else "")
         message = err.message + (f" in data file {data_file}" if data_file else "")
-        new = type(err)(message, file=self._path, line=self.nearest_line(key), key=key,
-                        hint=err.hint)
+        new = type(err)(message, file=self._display or self._path,
+                        line=self.nearest_line(key), key=key, hint=err.hint)
         new.__cause__ = err
         return new
 
@@ -119,7 +121,8 @@ class Spec(SpecDocument):
                 self.data_path(dataset), name=dataset, time=ds.time,
                 channels={n: c for n, c in ds.channels.items() if c.time is None},
                 segments=ds.segments, sample_rate_hz=ds.sample_rate_hz,
-                format=self.data_format(dataset), condition=ds.condition)
+                format=self.data_format(dataset), condition=ds.condition,
+                canonical_units=self.settings.units)
         except FqcheckError as err:
             raise self.locate(err, dataset) from err
 
@@ -127,8 +130,9 @@ class Spec(SpecDocument):
                               history: TimeHistory) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """A channel with its own ``time`` column (``read_dataset`` leaves it out).
 
-        Returns (its time stamps s, its values = scale * column, the file time of every
-        sample of ``history``), all on the file's clock; rows where the channel's time is
+        Returns (its time stamps s, its values = scale * column converted to the canonical
+        units (``units_of``), the file time of every sample of ``history``), all on the
+        file's clock; rows where the channel's time is
         blank/NaN are not its samples, a blank value at a stamped time is a DataError.
         ``history.time_s`` runs on across joined segments, so each segment's file times
         are rebuilt as in ``load_time_history``: the first stamp at or after the segment
@@ -173,7 +177,14 @@ class Spec(SpecDocument):
                               len(t_file) - 1)] for s0, _ in ds.segments])
         for (a, b), t0 in zip(history.segments, starts, strict=True):
             new_t[a:b] = t0 + np.arange(b - a) * dt
-        return t[stamped], x[stamped] * c.scale, new_t
+        return t[stamped], x[stamped] * (c.scale * self.units_of(dataset, channel)[1]), new_t
+
+    def units_of(self, dataset: str, channel: str) -> tuple[str, float]:
+        """(canonical units, factor from the stated units) of a file dataset's channel."""
+        ds = self.datasets[dataset]
+        if not isinstance(ds, FileDataset):
+            raise KeyError(f"dataset {dataset!r} has no data file")
+        return units_.to_canonical(ds.channels[channel].units, self.settings.units)
 
     def channels_of(self, dataset: str) -> tuple[str, ...]:
         return crossref.channel_names(self, dataset)
@@ -254,7 +265,38 @@ def load_spec(
     except UnicodeDecodeError as exc:
         raise SpecError(f"the spec is not UTF-8 text (bad byte at offset {exc.start})",
                         file=fname, line=raw[: exc.start].count(b"\n") + 1) from None
+    return _load_text(text, raw, p, fname, known_forms=known_forms,
+                      known_criteria=known_criteria, check_files=check_files)
 
+
+def load_spec_text(
+    text: str,
+    path: str | Path,
+    *,
+    name: str | None = None,
+    known_forms: Mapping[str, Sequence[str]] | None = None,
+    known_criteria: Sequence[str] | None = None,
+    check_files: bool = True,
+) -> Spec:
+    """A spec from its YAML ``text``, as if it were the file ``path`` (relative data paths
+    resolve against its directory).  Errors name ``name`` (default: ``path``)."""
+    if len(text.encode("utf-8")) > MAX_SPEC_BYTES:
+        raise SpecError(f"the spec is more than {MAX_SPEC_BYTES} bytes", file=name or path)
+    return _load_text(text, text.encode("utf-8"), Path(path), str(name or path),
+                      known_forms=known_forms, known_criteria=known_criteria,
+                      check_files=check_files)
+
+
+def _load_text(
+    text: str,
+    raw: bytes,
+    p: Path,
+    fname: str,
+    *,
+    known_forms: Mapping[str, Sequence[str]] | None,
+    known_criteria: Sequence[str] | None,
+    check_files: bool,
+) -> Spec:
     data, lines = load_yaml(text, fname)
     if not isinstance(data, dict):
         raise SpecError(f"the spec must be a mapping of keys (fqcheck, title, datasets, ...), "
@@ -277,6 +319,7 @@ def load_spec(
                   m.group(1) == "fits"]
             for fid, f in spec.fits.items()}
     spec._path = p.absolute()
+    spec._display = fname if fname != str(p) else ""
     spec._text = text
     spec._sha256 = hashlib.sha256(raw).hexdigest()
     spec._lines = types.MappingProxyType(dict(lines))
@@ -413,6 +456,10 @@ def _describe(err: Mapping[str, Any], path: KeyPath, data: Any,
         return ("a dataset needs exactly one of file (measured), model (analytic) or simulate",
                 crossref.did_you_mean(next(iter(v), ""), ("file", "model", "simulate"))
                 if v else None)
+    if typ == "units_error":
+        ctx = err.get("ctx") or {}
+        return str(ctx.get("message", err["msg"])), (str(ctx.get("hint")) or None
+                                                     if ctx.get("hint") else None)
     if typ == "model_kind":
         return ("a model is either a transfer function {num, den, delay} or a state space "
                 "{A, B, C, D, delay, input, output}, not both or neither"), None
@@ -472,4 +519,4 @@ def _from_validation_error(exc: ValidationError, data: Any, lines: Mapping[KeyPa
                      hint=_one_line(hint) if hint else None)
 
 
-__all__ = ["Spec", "json_schema", "load_spec"]
+__all__ = ["Spec", "json_schema", "load_spec", "load_spec_text"]

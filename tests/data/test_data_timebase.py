@@ -37,7 +37,9 @@ def test_scale_delay_and_segments(tmp_path: Path) -> None:
     t_used = np.concatenate([np.arange(10, 26), np.arange(50, 61)]) / 50.0
     # shifted earlier by 0.03 s: x(t + 0.03) = t + 0.03, a half-sample delay interpolated exactly
     np.testing.assert_allclose(th["x"], 3.0 * (t_used + 0.03), atol=1e-12)
-    np.testing.assert_allclose(th["y"], 2 * t_used, atol=1e-12)
+    # y in m is converted to the canonical length unit, in (1 in = 0.0254 m exactly)
+    np.testing.assert_allclose(th["y"], 2 * t_used / 0.0254, rtol=1e-14)
+    assert th.units("y") == "in" and th.channels["y"].recorded_units == "m"
     assert th.channels["x"].delay_s == 0.03 and th.units("x") == "deg"
     # continuous time base across the joint
     np.testing.assert_allclose(np.diff(th.time_s), 0.02, atol=1e-12)

@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from fqcheck.data import units as units_
 from fqcheck.data.readers.table import open_table
 from fqcheck.data.timehistory import Channel, TimeHistory
 from fqcheck.errors import DataError
@@ -81,16 +82,28 @@ def load_time_history(
     sample_rate_hz: float | None = None,
     format: str | None = None,
     condition: Mapping[str, object] | None = None,
+    canonical_units: Mapping[str, str] | None = None,
 ) -> TimeHistory:
     """Read, check and assemble one dataset.  ``channels`` maps a channel name to a
     ChannelSpec or anything with ``column, units, scale, delay`` (attributes or keys).
     ``time=None`` builds the time base from ``sample_rate_hz`` (t = k / rate).
+    Every channel with stated ``units`` is converted to the canonical units of its
+    dimension (``fqcheck.data.units.to_canonical``; ``canonical_units`` overrides the
+    default set, {kind: units}); ``Channel.units`` are then the canonical units.
     Errors are DataErrors with ``file`` the data file and ``key`` relative to the
-    dataset (``time``, ``channels.q.column``, ``segments[1]``, ``sample_rate_hz``)."""
+    dataset (``time``, ``channels.q.column``, ``channels.q.units``, ``segments[1]``,
+    ``sample_rate_hz``)."""
     p = Path(path)
     specs = {n: _channel(n, c) for n, c in channels.items()}
     if not specs:
         raise DataError("no channels to read", file=p, key="channels")
+    converted: dict[str, tuple[str, float]] = {}
+    for n, c in specs.items():
+        try:
+            converted[n] = units_.to_canonical(c.units, canonical_units)
+        except units_.UnitsError as exc:
+            raise DataError(exc.message, file=p, key=f"channels.{n}.units",
+                            hint=exc.hint) from None
     raw: dict[str, np.ndarray] = {}
     with open_table(p, format) as table:
         if time is not None:
@@ -164,8 +177,9 @@ def load_time_history(
         x = raw[n]
         _check_finite(p, n, x, t, ranges, c.delay, rate)
         shifted = np.interp(t + c.delay, t, x) if c.delay else x
-        values = np.concatenate([shifted[a:b] for a, b in ranges]) * c.scale
-        out[n] = Channel(n, values, units=c.units, delay_s=c.delay)
+        unit, to_unit = converted[n]
+        values = np.concatenate([shifted[a:b] for a, b in ranges]) * (c.scale * to_unit)
+        out[n] = Channel(n, values, units=unit, delay_s=c.delay, recorded_units=c.units)
 
     lengths = [b - a for a, b in ranges]
     offsets = np.concatenate([[0], np.cumsum(lengths)]).astype(int)

@@ -46,6 +46,7 @@ from fqcheck.spec.schema.datasets import (
     Matrix,
     ModelDataset,
     ModelSpec,
+    ModelUnits,
     Segment,
     SimulateDataset,
     Simulation,
@@ -67,6 +68,7 @@ from fqcheck.spec.schema.settings import (
     OmegaOverride,
     Settings,
 )
+from fqcheck.spec.schema.units import CanonicalUnits, UnitsText
 
 __all__ = [
     "COMPARISON_KINDS",
@@ -78,6 +80,7 @@ __all__ = [
     "SCHEMA_VERSION",
     "UNION_TAGS",
     "AircraftClass",
+    "CanonicalUnits",
     "Category",
     "ChannelSpec",
     "Check",
@@ -96,6 +99,7 @@ __all__ = [
     "Matrix",
     "ModelDataset",
     "ModelSpec",
+    "ModelUnits",
     "NonEmpty",
     "NonNegativeNumber",
     "Number",
@@ -118,4 +122,5 @@ __all__ = [
     "Text",
     "TimingCheck",
     "TransferFunctionSpec",
+    "UnitsText",
 ]

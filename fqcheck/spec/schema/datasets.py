@@ -26,6 +26,7 @@ from fqcheck.spec.schema.base import (
     StrictModel,
     Text,
 )
+from fqcheck.spec.schema.units import UnitsText
 
 Condition = dict[str, Number | Text]
 
@@ -39,7 +40,7 @@ class ChannelSpec(StrictModel):
     """
 
     column: NonEmpty
-    units: Text = ""
+    units: UnitsText = ""
     scale: Number = 1.0
     delay: Number = 0.0
     time: NonEmpty | None = None
@@ -191,10 +192,18 @@ ModelSpec = Annotated[
 ]
 
 
+class ModelUnits(StrictModel):
+    """The units a model's input and output are written in (``units: {input, output}``)."""
+
+    input: UnitsText = ""
+    output: UnitsText = ""
+
+
 class ModelDataset(StrictModel):
     """An analytic model evaluated as a frequency response."""
 
     model: ModelSpec
+    units: ModelUnits = ModelUnits()
     condition: Condition = {}
     description: Text = ""
 
@@ -210,6 +219,7 @@ class Simulation(StrictModel):
     model: ModelSpec
     input: SimulationInput
     output: Id
+    output_units: UnitsText = ""
     noise_std: NonNegativeNumber = 0.0
     seed: StrictInt = 0
 

@@ -14,6 +14,7 @@ from pydantic import (
 )
 
 from fqcheck.spec.schema.base import NonEmpty, NonNegativeNumber, PositiveNumber, StrictModel
+from fqcheck.spec.schema.units import CanonicalUnits
 
 
 class CostSettings(StrictModel):
@@ -74,6 +75,7 @@ class Settings(StrictModel):
     aircraft_class: AircraftClass = "III"
     required_level: Level = 1
     omega: OmegaGrid = OmegaGrid()
+    units: CanonicalUnits = {}  # {kind: units} replacing entries of the canonical set
 
     @field_validator("required_level", mode="before")
     @classmethod
