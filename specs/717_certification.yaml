@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/fqcheck-spec.schema.json
 # Boeing 717 original certification: CAP, short-period damping, equivalent time delay and
 # bandwidth / phase delay in climb, cruise, approach and landing.
 # Seed paper, 'Boeing 717 / Original Certification': "sweeps were performed in four flight

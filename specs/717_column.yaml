@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/fqcheck-spec.schema.json
 # Boeing 717 control column redesign: is the new column transparent to pilots?
 # Seed paper, 'Boeing 717 / Control Column Redesign'. Example data: examples/717_column
 # (generated; the truth of every record is in examples/717_column/README.md and truth.yaml).

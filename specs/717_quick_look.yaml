@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/fqcheck-spec.schema.json
 # A quick look at a test point that should be re-flown: one short sweep in turbulence,
 # with a column-force transducer that clips. Example data: examples/717_quick_look
 # (generated; truth in its README.md and truth.yaml). The report's data-quality

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/fqcheck-spec.schema.json
 # MD-11 bare airframe from 10 Hz databus data, and the simulation model against flight.
 # Seed paper, 'MD-11 Low-Altitude Stability Enhancement (LASE) / Model Validation'.
 # Example data: examples/md11_bare_airframe (generated; the truth of every record is in

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/fqcheck-spec.schema.json
 # MD-11 with LASE vs MD-10 at the same flight condition: same type rating.
 # Seed paper, 'MD-10/MD-11 Same Type Rating'. Example data: examples/md11_md10_str
 # (generated; the truth of every record is in examples/md11_md10_str/README.md and truth.yaml).

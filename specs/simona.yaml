@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/fqcheck-spec.schema.json
 # TU Delft SIMONA Research Simulator: control column and motion-system delay.
 # Seed paper, 'Delft University of Technology SIMONA Research Simulator'. Example data:
 # examples/simona (generated; the truth of every record is in examples/simona/README.md

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/fqcheck-spec.schema.json
 # TIFS Generic Large Transport (GLT) experiment: model and TIFS responses, model following.
 # Seed paper, 'TIFS Experiments' (Table 1, Figs. 2-4). Example data: examples/tifs_glt
 # (generated; the truth of every record is in examples/tifs_glt/README.md and truth.yaml).

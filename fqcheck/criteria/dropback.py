@@ -18,9 +18,9 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy import signal
 
 from fqcheck.criteria._common import (
     as_polygon,
@@ -35,6 +35,9 @@ from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
 from fqcheck.criteria.inputs import CriterionInputs, Options
 from fqcheck.criteria.verdict import Verdict
 from fqcheck.errors import SpecError
+
+if TYPE_CHECKING:
+    from scipy import signal
 
 ID = "dropback"
 TITLE = "Gibson attitude dropback and pitch-rate overshoot (DB/q_ss, q_m/q_ss)"
@@ -52,6 +55,8 @@ def dropback_closed_form(inv_T_theta2: float, zeta_sp: float, omega_sp: float,
 
 def _rational(inv_T_theta2: float, zeta_sp: float, omega_sp: float) -> signal.TransferFunction:
     # unit steady state: (T_theta2 s + 1) / (s^2/w^2 + 2 zeta s/w + 1)
+    from scipy import signal  # imported here: `fqcheck validate` loads no scipy
+
     return signal.TransferFunction([1.0 / inv_T_theta2, 1.0],
                                    [1.0 / omega_sp**2, 2.0 * zeta_sp / omega_sp, 1.0])
 
@@ -66,6 +71,8 @@ def peak_rate_ratio(inv_T_theta2: float, zeta_sp: float, omega_sp: float) -> flo
     """q_m/q_ss: peak of the unit step response of the rational part (delay only shifts)."""
     ts = _settling_time(zeta_sp, omega_sp)
     t = np.linspace(0.0, 15.0 * ts, 6001)
+    from scipy import signal
+
     _, y = signal.step(_rational(inv_T_theta2, zeta_sp, omega_sp), T=t)
     return float(max(np.max(y), 1.0))
 
@@ -88,6 +95,8 @@ def simulate_step_release(
     t_end = t_on + hold + 15.0 * ts + tau
     t = np.arange(0, round(t_end / dt) + 1) * dt
     u = ((t >= t_on + tau - dt / 2) & (t < t_on + tau + hold - dt / 2)).astype(float)
+    from scipy import signal
+
     _, q, _ = signal.lsim(_rational(inv_T_theta2, zeta_sp, omega_sp), U=u, T=t, interp=False)
     theta = np.concatenate(([0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * dt)))
     return t, q, theta, t_on + hold

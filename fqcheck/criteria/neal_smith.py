@@ -25,7 +25,6 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 from fqcheck.criteria._common import (
     as_number,
@@ -118,6 +117,8 @@ def pilot_closure(omega: np.ndarray, G: np.ndarray, G_bw: complex, w_bw: float,
 
     best = phis[i]
     if hi > lo:
+        from scipy.optimize import minimize_scalar  # here: `fqcheck validate` loads no scipy
+
         opt = minimize_scalar(f, bounds=(lo, hi), method="bounded",
                               options={"xatol": 1e-3})
         if opt.fun < f(best):

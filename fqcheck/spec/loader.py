@@ -223,11 +223,16 @@ class Spec(SpecDocument):
         return self._fit_order
 
 
+JSON_SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
+SCHEMA_FILE = "docs/fqcheck-spec.schema.json"  # the committed copy the specs' modeline names
+
+
 def json_schema() -> dict[str, Any]:
-    """The spec's JSON Schema (for ``fqcheck schema`` and editors)."""
+    """The spec's JSON Schema (for ``fqcheck schema`` and editors): draft 2020-12, as
+    pydantic writes it, with ``$schema`` naming the dialect."""
     schema = SpecDocument.model_json_schema()
     schema["title"] = "fqcheck campaign spec, version 1"
-    return schema
+    return {"$schema": JSON_SCHEMA_DIALECT, **schema}
 
 
 def load_spec(
