@@ -23,6 +23,7 @@ from fqcheck.data.readers import load_time_history, open_table
 from fqcheck.data.timehistory import TimeHistory
 from fqcheck.errors import DataError, FqcheckError, SpecError
 from fqcheck.spec import crossref
+from fqcheck.spec.expand import expand, origin_of
 from fqcheck.spec.schema import (
     UNION_TAGS,
     CostSettings,
@@ -49,6 +50,7 @@ class Spec(SpecDocument):
     _sha256: str = PrivateAttr(default="")
     _lines: Mapping[KeyPath, int] = PrivateAttr(default_factory=dict)
     _fit_order: tuple[str, ...] = PrivateAttr(default=())
+    _origins: Mapping[KeyPath, str] = PrivateAttr(default_factory=dict)
 
     @property
     def path(self) -> Path:
@@ -78,8 +80,9 @@ class Spec(SpecDocument):
     def error(self, message: str, key: str, hint: str | None = None,
               cls: type[FqcheckError] = SpecError) -> FqcheckError:
         """An error located at ``key`` of this spec (for problems found later by the pipeline)."""
-        return cls(_one_line(message), file=self._display or self._path,
-                   line=self.nearest_line(key), key=key, hint=_one_line(hint) if hint else None)
+        return cls(_one_line(message) + _from(self._origins, _to_path(key, self._lines)),
+                   file=self._display or self._path, line=self.nearest_line(key), key=key,
+                   hint=_one_line(hint) if hint else None)
 
     def locate(self, err: FqcheckError, dataset: str) -> FqcheckError:
         """Re-locate an error raised while reading ``dataset``'s data file into the spec.
@@ -90,7 +93,8 @@ class Spec(SpecDocument):
         ds = self.datasets.get(dataset)
         data_file = ds.file if isinstance(ds, FileDataset) else (err.file or "")
         key = f"datasets.{dataset}" + (f".{err.key}" if err.key else "")
-        message = err.message + (f" in data file {data_file}" if data_file else "")
+        message = (err.message + (f" in data file {data_file}" if data_file else "")
+                   + _from(self._origins, _to_path(key, self._lines)))
         new = type(err)(message, file=self._display or self._path,
                         line=self.nearest_line(key), key=key, hint=err.hint)
         new.__cause__ = err
@@ -306,14 +310,16 @@ def _load_text(
     if not isinstance(data, dict):
         raise SpecError(f"the spec must be a mapping of keys (fqcheck, title, datasets, ...), "
                         f"not a {_kind(data)}", file=fname, line=lines.get((), 1))
+    data, lines, origins = expand(data, lines, fname)
     try:
         spec = Spec.model_validate(data)
     except ValidationError as exc:
-        raise _from_validation_error(exc, data, lines, fname) from None
+        raise _from_validation_error(exc, data, lines, fname, origins) from None
 
     def where(key: str, message: str, hint: str | None) -> SpecError:
-        return SpecError(_one_line(message), file=fname,
-                         line=_nearest(lines, _to_path(key, lines)), key=key,
+        path = _to_path(key, lines)
+        return SpecError(_one_line(message) + _from(origins, path), file=fname,
+                         line=_nearest(lines, path), key=key,
                          hint=_one_line(hint) if hint else None)
 
     crossref.check(spec, p, where, known_forms=known_forms, known_criteria=known_criteria,
@@ -328,6 +334,7 @@ def _load_text(
     spec._text = text
     spec._sha256 = hashlib.sha256(raw).hexdigest()
     spec._lines = types.MappingProxyType(dict(lines))
+    spec._origins = types.MappingProxyType(dict(origins))
     spec._fit_order = tuple(crossref.order(deps, where))
     return spec
 
@@ -495,8 +502,15 @@ def _first(groups: Mapping[tuple[KeyPath, bool], list[Mapping[str, Any]]],
     return min(items, key=lambda kv: _nearest(lines, kv[0][0]) or 0)
 
 
+def _from(origins: Mapping[KeyPath, str], path: KeyPath) -> str:
+    """' (from test_matrix.points[3] (line 40), rule ...)' for a generated key, else ''."""
+    origin = origin_of(origins, path)
+    return f" (from {origin})" if origin else ""
+
+
 def _from_validation_error(exc: ValidationError, data: Any, lines: Mapping[KeyPath, int],
-                           fname: str) -> SpecError:
+                           fname: str, origins: Mapping[KeyPath, str] | None = None
+                           ) -> SpecError:
     groups: dict[tuple[KeyPath, bool], list[Mapping[str, Any]]] = {}
     e: Mapping[str, Any]
     for e in exc.errors(include_url=False):
@@ -517,6 +531,7 @@ def _from_validation_error(exc: ValidationError, data: Any, lines: Mapping[KeyPa
     more = len(groups) - 1
     if more:
         message += f" (and {more} more error{'s' if more > 1 else ''})"
+    message += _from(origins or {}, path)
     line = _nearest(lines, path)
     if key_error:  # the bad id is in the message; the key is the section holding it
         path = path[:-1]

@@ -58,6 +58,7 @@ from fqcheck.spec.schema.document import (
     UNION_TAGS,
     SpecDocument,
 )
+from fqcheck.spec.schema.scaling import ChannelOverride, ChannelSets, DatasetDefaults, TestMatrix
 from fqcheck.spec.schema.settings import (
     AircraftClass,
     Category,
@@ -82,6 +83,8 @@ __all__ = [
     "AircraftClass",
     "CanonicalUnits",
     "Category",
+    "ChannelOverride",
+    "ChannelSets",
     "ChannelSpec",
     "Check",
     "Comparison",
@@ -90,6 +93,7 @@ __all__ = [
     "CostSettings",
     "CustomForm",
     "Dataset",
+    "DatasetDefaults",
     "FileDataset",
     "FilterRemoved",
     "Fit",
@@ -119,6 +123,7 @@ __all__ = [
     "SpecDocument",
     "StateSpaceSpec",
     "StrictModel",
+    "TestMatrix",
     "Text",
     "TimingCheck",
     "TransferFunctionSpec",

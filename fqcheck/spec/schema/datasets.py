@@ -63,6 +63,7 @@ class FileDataset(StrictModel):
     format: Literal["csv", "mat", "hdf5", "parquet"] | None = None
     time: NonEmpty | None = "time"
     sample_rate_hz: PositiveNumber | None = None
+    channel_set: Id | None = None  # where the channels came from (channel_sets; expanded)
     channels: Annotated[dict[Id, ChannelSpec], Field(min_length=1)]
     segments: list[Segment] | None = None
     condition: Condition = {}

@@ -24,6 +24,7 @@ from fqcheck.spec.schema.datasets import (
     StateSpaceSpec,
     TransferFunctionSpec,
 )
+from fqcheck.spec.schema.scaling import ChannelSets, DatasetDefaults, TestMatrix
 from fqcheck.spec.schema.settings import Settings
 
 
@@ -37,6 +38,9 @@ class SpecDocument(StrictModel):
     data_date: Text = ""
     allow_outside_paths: StrictBool = False
     settings: Settings = Settings()
+    channel_sets: ChannelSets = {}
+    dataset_defaults: DatasetDefaults = DatasetDefaults()
+    test_matrix: TestMatrix | None = None
     datasets: Annotated[dict[Id, Dataset], Field(min_length=1)]
     responses: dict[Id, Response] = {}
     fits: dict[Id, Fit] = {}
@@ -51,7 +55,8 @@ class SpecDocument(StrictModel):
         # "fits:" with nothing under it is an empty section, not an error
         if isinstance(v, dict):
             empty: dict[str, Any] = {"responses": {}, "fits": {}, "phugoid": {}, "checks": [],
-                                     "comparisons": [], "timing_checks": [], "settings": {}}
+                                     "comparisons": [], "timing_checks": [], "settings": {},
+                                     "channel_sets": {}, "dataset_defaults": {}}
             return {k: (empty[k] if k in empty and val is None else val) for k, val in v.items()}
         return v
 
