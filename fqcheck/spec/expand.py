@@ -230,8 +230,9 @@ class _Expander:
                 raise self.error((*rp, 0), f"a test point's id is a string, got {ds_id!r}")
             cols = list(m["columns"])
             if ds_id in datasets:
+                first = self.lines.get(("datasets", ds_id))
                 raise self.error((*rp, cols.index("id")), f"dataset {ds_id!r} is also "
-                                 f"given under datasets (line {self.lines.get(('datasets', ds_id))})")
+                                 f"given under datasets (line {first})")
             ds: dict[str, Any] = self.fmt(copy.deepcopy(template), row, ("test_matrix",
                                                                          "dataset"))
             dst: KeyPath = ("datasets", ds_id)
