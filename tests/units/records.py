@@ -24,12 +24,13 @@ GAP_S = 5.0
 N_SWEEPS = 4
 
 
-def sweep_record(seed: int) -> dict[str, np.ndarray]:
-    """{time, force_lbf, q_deg_s}: two sweeps separated by a rest, q with noise."""
+def sweep_record(seed: int, gap_s: float = GAP_S) -> dict[str, np.ndarray]:
+    """{time, force_lbf, q_deg_s}: the sweeps with ``gap_s`` of rest before, between and
+    after them, q with noise."""
     t_sweep = np.arange(round(SWEEP_S * RATE_HZ)) / RATE_HZ
     f0, f1 = 0.03, 2.0
     sweep = 10.0 * signal.chirp(t_sweep, f0, SWEEP_S, f1, method="logarithmic", phi=-90)
-    rest = np.zeros(round(GAP_S * RATE_HZ))
+    rest = np.zeros(round(gap_s * RATE_HZ))
     force = np.concatenate([rest, *([sweep, rest] * N_SWEEPS)])
     t = np.arange(force.size) / RATE_HZ
     _, q, _ = signal.lsim(signal.lti(NUM, DEN), force, t)
@@ -37,8 +38,13 @@ def sweep_record(seed: int) -> dict[str, np.ndarray]:
     return {"time": t, "force_lbf": force, "q_deg_s": q}
 
 
-SEGMENTS = [[GAP_S + k * (GAP_S + SWEEP_S), (k + 1) * (GAP_S + SWEEP_S) - 0.02]
+def segments(gap_s: float = GAP_S) -> list[list[float]]:
+    """[t0, t1] of every sweep, s."""
+    return [[gap_s + k * (gap_s + SWEEP_S), (k + 1) * (gap_s + SWEEP_S) - 0.02]
             for k in range(N_SWEEPS)]
+
+
+SEGMENTS = segments()
 
 
 def write_record(path: Path, seed: int, q_units: str = "deg/s", force_units: str = "lbf") -> Path:
