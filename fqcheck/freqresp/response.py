@@ -57,6 +57,11 @@ class FrequencyResponse:
         """Phase of H in degrees, unwrapped along omega (starting branch in (-180, 180])."""
         return np.asarray(np.degrees(np.unwrap(np.angle(self.H))))
 
+    def _repr_html_(self) -> str:
+        from fqcheck.freqresp.display import response_html
+
+        return response_html(self)
+
     def coherent(self, threshold: float) -> np.ndarray:
         """Boolean mask of the points whose coherence is at least ``threshold``."""
         return np.asarray(self.coherence >= threshold)

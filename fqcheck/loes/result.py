@@ -125,3 +125,8 @@ class FitResult:
 
     def value(self, name: str) -> float:
         return self.params[name].value
+
+    def _repr_html_(self) -> str:
+        from fqcheck.loes.display import fit_html
+
+        return fit_html(self)

@@ -92,6 +92,11 @@ class Results:
         return tuple((v.id, v.result) for v in self.checks if v.required) + tuple(
             (c.id, c.verdict) for c in self.comparisons if c.required)
 
+    def _repr_html_(self) -> str:
+        from fqcheck.report.display import results_html
+
+        return results_html(self)
+
     @property
     def verdict(self) -> str:
         """The campaign's claim: 'fail' when a required check or comparison fails, 'pass'
