@@ -39,7 +39,8 @@ def response_html(fr: FrequencyResponse, coherence_threshold: float = 0.6) -> st
                f"{escape(fr.input)} ({escape(fr.source)}), gain in dB re 1 "
                f"{escape(g) if g else '(units not stated)'}; {n} points over {band}, {ok} "
                f"with coherence &ge; {coherence_threshold:g}")
-    idx = np.unique(np.linspace(0, n - 1, min(N_ROWS, n)).astype(int)) if n else []
+    idx: list[int] = (np.unique(np.linspace(0, n - 1, min(N_ROWS, n)).astype(int)).tolist()
+                      if n else [])
     gain, phase = fr.gain_db, fr.phase_deg
     rows = [[_num(fr.omega[i]), _num(gain[i], 4), _num(phase[i], 4), _num(fr.coherence[i], 3),
              _num(fr.random_error[i], 2)] for i in idx]
