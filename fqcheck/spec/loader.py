@@ -22,7 +22,7 @@ from fqcheck.data import units as units_
 from fqcheck.data.readers import load_time_history, open_table
 from fqcheck.data.timehistory import TimeHistory
 from fqcheck.errors import DataError, FqcheckError, SpecError
-from fqcheck.spec import crossref
+from fqcheck.spec import crossref, unitcheck
 from fqcheck.spec.expand import expand, origin_of
 from fqcheck.spec.schema import (
     UNION_TAGS,
@@ -324,6 +324,7 @@ def _load_text(
 
     crossref.check(spec, p, where, known_forms=known_forms, known_criteria=known_criteria,
                    check_files=check_files)
+    unitcheck.check(spec, where)
     deps = {fid: [(m.group(2), f"fits.{fid}.fixed.{k}")
                   for k, v in f.fixed.items()
                   if isinstance(v, str) and (m := crossref.REF_RE.match(v)) and

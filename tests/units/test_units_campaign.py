@@ -96,12 +96,35 @@ def test_units_not_stated_show_the_unit_slip(campaign: Path) -> None:
 def test_different_quantities_are_refused(campaign: Path, capsys: pytest.CaptureFixture[str]
                                           ) -> None:
     p = _spec(campaign, "wrong", rad_units="g")
-    assert main(["run", str(p), "--out", str(campaign / "out")]) == 2
-    err = capsys.readouterr().err.strip()
-    assert err.count("\n") == 0
-    assert "wrong.yaml:" in err and "comparisons[0].candidate" in err
-    assert "different quantities" in err
+    for args in (["validate", str(p)], ["run", str(p), "--out", str(campaign / "out")]):
+        assert main(args) == 2
+        err = capsys.readouterr().err.strip()
+        assert err.count("\n") == 0
+        assert "wrong.yaml:" in err and "comparisons[0].candidate" in err
+        assert "different quantities" in err and "[angle] / [time]" in err
     assert not (campaign / "out").exists()
+
+
+def test_the_run_refuses_different_quantities_the_spec_cannot_see() -> None:
+    """compare() itself (the library path) converts and refuses."""
+    from fqcheck import compare, freqresp
+    from fqcheck.data.models import TransferFunctionModel
+    from fqcheck.errors import DataError
+    from fqcheck.freqresp import units as fr_units
+
+    w = np.logspace(-1, 1, 40)
+    m = TransferFunctionModel((1.0,), (1.0, 1.0), 0.0)
+    a = fr_units.with_units(freqresp.model_response(m, w, name="a"), "lbf", "deg/s")
+    b = fr_units.convert(fr_units.with_units(freqresp.model_response(m, w, name="b"),
+                                             "lbf", "deg/s"), "N", "rad/s")
+    c = fr_units.with_units(freqresp.model_response(m, w, name="c"), "lbf", "g")
+    same = compare.compare(id="x", kind="model_validation", baseline=compare.Side("a", a),
+                           candidate=compare.Side("b", b))
+    assert np.max(np.abs(same.ratio_gain_db)) < 1e-12  # converted back: the same system
+    assert any("converted from" in r for r in same.reasons)
+    with pytest.raises(DataError, match="different quantities"):
+        compare.compare(id="y", kind="model_validation", baseline=compare.Side("a", a),
+                        candidate=compare.Side("c", c))
 
 
 def test_a_bad_unit_names_file_line_key_and_a_suggestion(campaign: Path,
