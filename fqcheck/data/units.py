@@ -217,7 +217,8 @@ def ratio(output_units: str, input_units: str) -> str:
     """Units of a gain output/input, e.g. '(deg/s)/lbf'; '' when either is not stated."""
     if not (output_units and input_units):
         return ""
-    if output_units in DIMENSIONLESS and input_units in DIMENSIONLESS:
+    if output_units == input_units or (output_units in DIMENSIONLESS
+                                       and input_units in DIMENSIONLESS):
         return "1"
     if input_units in DIMENSIONLESS:
         return output_units
