@@ -245,7 +245,7 @@ def _units_label(fr: FrequencyResponse) -> str:
     from fqcheck.freqresp.units import gain_units
 
     g = gain_units(fr)
-    return f" re 1 {g}" if g else ""
+    return f" re 1 {g}" if g and g != "1" else ""
 
 
 @_styled

@@ -55,7 +55,7 @@ def test_fit_to_transfer_function_reproduces_the_fit_and_the_generating_system()
     fit = loes.fit(_model_fr(), "second_order", (0.3, 30))
     sys, delay = interop.transfer_function(fit)
     assert isinstance(sys, control.TransferFunction)
-    h = np.asarray(control.frequency_response(sys, W).complex).ravel() * np.exp(-1j * W * delay)
+    h = np.asarray(sys(1j * W)).ravel() * np.exp(-1j * W * delay)
     # the transfer function is the fit's own LOES: rounding only
     assert np.max(np.abs(h / fit.evaluate(W, 0) - 1)) < 1e-12
     assert not any("interpolated" in w for w in fit.warnings)
@@ -70,7 +70,7 @@ def test_pade_option_folds_the_delay_in() -> None:
     sys, delay = interop.transfer_function(fit, pade=6)
     assert delay == 0.0
     exact = fit.evaluate(W, 0)
-    h = np.asarray(control.frequency_response(sys, W).complex).ravel()
+    h = np.asarray(sys(1j * W)).ravel()
     # a (6, 6) Pade approximant of e^(-0.012 s) is all-pass: the gain is exact and the
     # phase error below 1e-9 deg up to omega tau = 0.38 (measured 2e-14)
     assert np.max(np.abs(np.abs(h) / np.abs(exact) - 1)) < 1e-10
@@ -107,7 +107,7 @@ def test_a_model_dataset_given_as_a_python_control_system(tmp_path: Path) -> Non
     res = api.run(spec, base_dir=tmp_path)
     for rid, delay in (("tf", 0.0), ("ss", 0.0), ("d", 0.1)):
         fr = res.responses[rid]
-        want = np.asarray(control.frequency_response(tf, fr.omega).complex).ravel()
+        want = np.asarray(tf(1j * fr.omega)).ravel()
         want = want * np.exp(-1j * fr.omega * delay)
         assert np.max(np.abs(fr.H / want - 1)) < 1e-12, rid
     assert "num:" in res.spec_text  # the mapping's YAML text is what the Results carry
