@@ -1,16 +1,18 @@
-"""Shared machinery of the criteria: Level from per-level ranges, margins, stderr checks.
+"""Shared machinery of the criteria: Verdicts from per-Level boundaries, margins, stderrs.
 
 Conventions (docs/criteria.md):
 
 - A ``level_n`` boundary is the region where the Level is n *or better*; the Level is the
   smallest n whose boundaries all hold. When a Level-3 boundary exists and fails, the Level
   is BEYOND_LEVEL_3; when the set stops at Level 2, failing it is Level 3 ("not Level 2").
+  A criterion with no Level-1 boundary for the options is not evaluated.
 - Boundaries are inclusive (a value on the boundary meets it; relative tolerance 1e-9).
 - The margin is measured against the *required* Level's boundaries, positive inside:
   among the quantities checked, the one closest in relative terms (inside) or the worst
   violated (outside), in that quantity's units.
 - ``level_uncertain``: the Level is re-evaluated at every combination of +/- 1 stderr of
   the inputs that carry one; True when any differs from the nominal Level.
+- Advisory, alternatives: ``_levels.finish``.
 """
 
 from __future__ import annotations
@@ -20,13 +22,41 @@ import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
-from fqcheck.criteria.boundaries import BoundarySet
+from fqcheck.criteria._levels import (
+    LevelSet,
+    Limit,
+    LimitSpec,
+    as_polygon,
+    as_range,
+    candidate_keys,
+    class_chain,
+    finish,
+    in_range,
+    keys_for,
+    level_alternatives,
+    range_margin,
+    unselected_phases,
+)
+from fqcheck.criteria._polygons import point_in_polygon, polygon_margin
+from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
 from fqcheck.criteria.inputs import CriterionInputs, Options
 from fqcheck.criteria.verdict import BEYOND_LEVEL_3, BoundaryRef, Verdict
 from fqcheck.errors import SpecError
 
-REL_TOL = 1e-9
+__all__ = [
+    "G0", "LevelSet", "Limit", "LimitSpec", "Quantity", "applicability", "as_number",
+    "as_polygon", "as_range", "base_from", "boundaries_for", "candidate_keys", "class_chain",
+    "finish", "in_range", "keys_for", "level_name", "level_uncertainty", "missing",
+    "not_evaluated", "point_in_polygon", "polygon_level", "polygon_margin", "polygon_regions",
+    "range_margin", "range_verdict", "region_levels", "stderr_corners",
+]
+
 G0 = 9.80665  # standard gravity, m/s^2
+
+
+def boundaries_for(options: Options, boundaries: BoundarySet | None) -> BoundarySet:
+    """The caller's boundaries, or the shipped sets of ``options.standard``."""
+    return boundaries if boundaries is not None else default_boundaries(options.standard)
 
 
 def level_name(level: int | None) -> str:
@@ -71,119 +101,18 @@ def missing(inputs: CriterionInputs, names: Iterable[str]) -> list[str]:
     return out
 
 
-def candidate_keys(prefix: str, options: Options, level: int, quantity: str) -> list[str]:
-    """Most specific first: prefix.CAT.CLASS.level_n.q, prefix.CAT.level_n.q,
-    prefix.CLASS.level_n.q, prefix.level_n.q."""
-    c, k, tail = options.category, options.aircraft_class, f"level_{level}.{quantity}"
-    return [f"{prefix}.{c}.{k}.{tail}", f"{prefix}.{c}.{tail}", f"{prefix}.{k}.{tail}",
-            f"{prefix}.{tail}"]
-
-
-def as_range(ref: BoundaryRef) -> tuple[float | None, float | None]:
-    v = ref.value
-    if not (isinstance(v, tuple) and len(v) == 2 and not isinstance(v[0], tuple)):
-        raise SpecError(f"expected a range [lo, hi], got {v!r}", key=ref.name)
-    return v
-
-
-def as_polygon(ref: BoundaryRef) -> tuple[tuple[float, float], ...]:
-    v = ref.value
-    if not (isinstance(v, tuple) and len(v) >= 3 and all(isinstance(p, tuple) for p in v)):
-        raise SpecError(f"expected a polygon [[x, y], ...], got {v!r}", key=ref.name)
-    return v
-
-
 def as_number(ref: BoundaryRef) -> float:
     if not isinstance(ref.value, float):
         raise SpecError(f"expected a number, got {ref.value!r}", key=ref.name)
     return ref.value
 
 
-def range_margin(x: float, rng: tuple[float | None, float | None]) -> tuple[float, float]:
-    """(signed margin in x's units, the bound it is measured to); positive inside."""
-    lo, hi = rng
-    best = (math.inf, math.nan)
-    for bound, m in ((lo, None if lo is None else x - lo), (hi, None if hi is None else hi - x)):
-        if bound is None or m is None:
-            continue
-        if m < best[0]:
-            best = (m, bound)
-    return best
-
-
-def _tol(bound: float) -> float:
-    return REL_TOL * max(abs(bound), 1.0)
-
-
-def in_range(x: float, rng: tuple[float | None, float | None]) -> bool:
-    if math.isnan(x):
-        return False
-    lo, hi = rng
-    return (lo is None or x >= lo - _tol(lo)) and (hi is None or x <= hi + _tol(hi))
-
-
 @dataclass(frozen=True)
 class Quantity:
-    """A checked quantity: its name in the boundary keys and values, units, label."""
+    """A checked quantity: its name in the boundary keys and values, and its units."""
 
     name: str
     units: str
-
-
-@dataclass
-class RangeLevels:
-    """Per-level ranges found in a boundary set: {level: {quantity: BoundaryRef}}."""
-
-    levels: dict[int, dict[str, BoundaryRef]]
-
-    @classmethod
-    def find(
-        cls, bset: BoundarySet, prefix: str, options: Options, quantities: Sequence[str]
-    ) -> RangeLevels:
-        levels: dict[int, dict[str, BoundaryRef]] = {}
-        for n in (1, 2, 3):
-            found = {}
-            for q in quantities:
-                ref = bset.get(*candidate_keys(prefix, options, n, q))
-                if ref is not None:
-                    as_range(ref)
-                    found[q] = ref
-            if found:
-                levels[n] = found
-        return cls(levels)
-
-    def refs(self) -> tuple[BoundaryRef, ...]:
-        return tuple(r for n in sorted(self.levels) for r in self.levels[n].values())
-
-    def level(self, values: Mapping[str, float]) -> int:
-        for n in sorted(self.levels):
-            if all(in_range(values[q], as_range(r)) for q, r in self.levels[n].items()):
-                return n
-        if not self.levels:
-            return BEYOND_LEVEL_3
-        worst = max(self.levels)
-        return BEYOND_LEVEL_3 if worst >= 3 else worst + 1
-
-    def margin(
-        self, values: Mapping[str, float], required: int, units: Mapping[str, str]
-    ) -> tuple[float | None, str, dict[str, float]]:
-        """Margin to the required Level's boundaries (see module doc) and per quantity."""
-        checks = self.levels.get(required)
-        if not checks:
-            return None, "", {}
-        per: dict[str, float] = {}
-        best: tuple[float, float, str] | None = None  # (rel, margin, quantity)
-        for q, ref in checks.items():
-            m, bound = range_margin(values[q], as_range(ref))
-            if not math.isfinite(m):
-                continue
-            per[q] = m
-            rel = m / max(abs(bound), 1e-12) if bound != 0 else m
-            if best is None or rel < best[0]:
-                best = (rel, m, q)
-        if best is None:
-            return None, "", per
-        return best[1], f"{units.get(best[2], '')} ({best[2]})".strip(), per
 
 
 def stderr_corners(
@@ -215,6 +144,38 @@ def level_uncertainty(
     return any(o != nominal for o in outcomes), outcomes
 
 
+def base_from(inputs: CriterionInputs, names: Iterable[str]) -> dict[str, tuple[float, float]]:
+    return {n: (inputs.value(n), inputs.stderr(n)) for n in names}  # type: ignore[misc]
+
+
+def _selection(options: Options) -> str:
+    phase = f", flight phase {options.flight_phase}" if options.flight_phase else ""
+    return f"Category {options.category}, Class {options.aircraft_class}{phase}"
+
+
+def applicability(bset: BoundarySet, prefix: str, criterion: str, options: Options,
+                  levels: LevelSet) -> str | None:
+    """Why the boundaries found cannot give a Level (None when they can): a flight phase
+    with rows of its own not named, no boundaries, no Level-1 boundary (a plain Class II
+    where the tables split II-C and II-L)."""
+    phases = unselected_phases(bset, prefix, options)
+    if phases:
+        return (f"the {criterion} boundaries have rows of their own for flight phase(s) "
+                f"{', '.join(phases)} in Category {options.category} (Class "
+                f"{options.aircraft_class}); set flight_phase to say which applies.")
+    if 1 not in levels.levels:
+        hint = ""
+        if options.aircraft_class == "II" and any(
+                f".{c}." in k for k in bset.entries if k.startswith(prefix + ".")
+                for c in ("II-C", "II-L")):
+            hint = (" The tables split Class II into II-C (carrier-based) and II-L "
+                    "(land-based) here: set aircraft_class to one of them.")
+        what = "no" if not levels.levels else "no Level 1"
+        return (f"the boundary set has {what} {criterion} boundaries for "
+                f"{_selection(options)}.{hint}")
+    return None
+
+
 def range_verdict(
     *,
     id: str,
@@ -226,26 +187,33 @@ def range_verdict(
     base: Mapping[str, tuple[float, float]],
     quantities: Callable[[Mapping[str, float]], dict[str, float]],
     checked: Sequence[Quantity],
+    extra_specs: Sequence[LimitSpec] = (),
+    extra_units: Mapping[str, str] | None = None,
+    adjust: Callable[[LevelSet, Mapping[str, float]], LevelSet] | None = None,
     extra_details: Mapping[str, object] | None = None,
 ) -> Verdict:
-    """A Level criterion of per-level ranges on quantities computed from ``base`` inputs."""
-    names = [q.name for q in checked]
-    levels = RangeLevels.find(bset, prefix, options, names)
+    """A Level criterion of per-level boundaries on quantities computed from ``base``
+    inputs: ranges ``<prefix>...level_n.<q>`` for ``checked``, plus ``extra_specs``
+    (other prefixes, regions). ``adjust(levels, quantities)`` may move boundaries that
+    depend on the point itself (e.g. the Dutch roll |phi/beta| increase)."""
+    specs = [LimitSpec(prefix, q.name, (q.name,)) for q in checked] + list(extra_specs)
+    found = LevelSet.find(bset, options, specs)
     nominal_in = {k: v for k, (v, _) in base.items()}
     values = quantities(nominal_in)
-    if not levels.levels:
-        return not_evaluated(
-            id, criterion, inputs, options,
-            f"the boundary set has no {criterion} boundaries for Category {options.category}, "
-            f"Class {options.aircraft_class}.",
-            values=values,
-        )
+    why = applicability(bset, prefix, criterion, options, found)
+    if why is not None:
+        return not_evaluated(id, criterion, inputs, options, why, values=values)
+
+    def levels_at(q: Mapping[str, float]) -> LevelSet:
+        return adjust(found, q) if adjust is not None else found
 
     def level_of(v: Mapping[str, float]) -> int:
-        return levels.level(quantities(v))
+        q = quantities(v)
+        return levels_at(q).level(q)
 
+    levels = levels_at(values)
     level = levels.level(values)
-    units = {q.name: q.units for q in checked}
+    units = {q.name: q.units for q in checked} | dict(extra_units or {})
     margin, margin_units, per = levels.margin(values, options.required_level, units)
     uncertain, corner_levels = level_uncertainty(base, level_of, level)
     stderrs = {k: s for k, (_, s) in base.items() if math.isfinite(s)}
@@ -253,6 +221,7 @@ def range_verdict(
         "label": inputs.label,
         "category": options.category,
         "aircraft_class": options.aircraft_class,
+        "flight_phase": options.flight_phase,
         "inputs": {k: v for k, (v, _) in base.items()},
         "stderrs": stderrs,
         "margins": per,
@@ -261,7 +230,7 @@ def range_verdict(
     }
     if margin is not None and not math.isfinite(margin):
         margin = None
-    return Verdict(
+    v = Verdict(
         id=id,
         criterion=criterion,
         subject=inputs.subject,
@@ -277,87 +246,11 @@ def range_verdict(
         reason=f"{level_name(level)} (required: Level {options.required_level})",
         details=details,
     )
+    return finish(v, levels.deciding(values, level), options,
+                  level_alternatives(levels, values, options.required_level, level))
 
 
-def base_from(inputs: CriterionInputs, names: Iterable[str]) -> dict[str, tuple[float, float]]:
-    return {n: (inputs.value(n), inputs.stderr(n)) for n in names}  # type: ignore[misc]
-
-
-# --- polygons ------------------------------------------------------------------------------
-
-
-def point_in_polygon(x: float, y: float, poly: Sequence[tuple[float, float]]) -> bool:
-    """Inside or on the boundary (even-odd rule; edges count as inside)."""
-    if on_polygon_edge(x, y, poly):
-        return True
-    inside = False
-    n = len(poly)
-    for i in range(n):
-        x1, y1 = poly[i]
-        x2, y2 = poly[(i + 1) % n]
-        if (y1 > y) != (y2 > y):
-            xc = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
-            if xc > x:
-                inside = not inside
-    return inside
-
-
-def on_polygon_edge(x: float, y: float, poly: Sequence[tuple[float, float]]) -> bool:
-    n = len(poly)
-    for i in range(n):
-        (x1, y1), (x2, y2) = poly[i], poly[(i + 1) % n]
-        dx, dy = x2 - x1, y2 - y1
-        scale = max(abs(dx), abs(dy), 1e-300)
-        cross = (x - x1) * dy - (y - y1) * dx
-        if abs(cross) <= 1e-9 * scale * max(abs(x) + abs(y), scale, 1.0):
-            t = ((x - x1) * dx + (y - y1) * dy) / (dx * dx + dy * dy)
-            if -1e-9 <= t <= 1 + 1e-9:
-                return True
-    return False
-
-
-def _axis_crossings(c: float, poly: Sequence[tuple[float, float]], axis: int) -> list[float]:
-    """Where the line (x = c if axis 0 else y = c) crosses the polygon, along the other axis."""
-    out = []
-    n = len(poly)
-    a, b = axis, 1 - axis
-    for i in range(n):
-        p, q = poly[i], poly[(i + 1) % n]
-        if (p[a] - c) * (q[a] - c) <= 0 and p[a] != q[a]:
-            t = (c - p[a]) / (q[a] - p[a])
-            out.append(p[b] + t * (q[b] - p[b]))
-        elif p[a] == q[a] == c:
-            out.extend([p[b], q[b]])
-    return out
-
-
-def polygon_margin(
-    x: float, y: float, poly: Sequence[tuple[float, float]], names: tuple[str, str],
-    units: tuple[str, str],
-) -> tuple[float | None, str, dict[str, float]]:
-    """The smallest move along one axis that crosses the polygon boundary, signed (+ inside),
-    in that axis's units; the axis is chosen by the smaller relative move. For a point
-    outside whose axis line misses the polygon, the move to the polygon's extent along
-    that axis is used (a lower bound of the move needed)."""
-    inside = point_in_polygon(x, y, poly)
-    sign = 1.0 if inside else -1.0
-    per: dict[str, float] = {}
-    best: tuple[float, float, int] | None = None
-    for axis, (v, other) in enumerate(((x, y), (y, x))):
-        # moving along `axis` means holding the other coordinate: crossings of that line
-        crossings = _axis_crossings(other, poly, 1 - axis)
-        if not crossings:
-            if inside:
-                continue
-            crossings = [min(p[axis] for p in poly), max(p[axis] for p in poly)]
-        d = min(abs(cx - v) for cx in crossings)
-        per[names[axis]] = sign * d
-        rel = d / max(abs(v), 1e-12)
-        if best is None or rel < best[0]:
-            best = (rel, sign * d, axis)
-    if best is None:
-        return None, "", per
-    return best[1], f"{units[best[2]]} ({names[best[2]]})", per
+# --- Level regions in a plane (bandwidth, Neal-Smith) -------------------------------------
 
 
 def polygon_regions(bset: BoundarySet, prefix: str, options: Options
@@ -373,11 +266,12 @@ def polygon_regions(bset: BoundarySet, prefix: str, options: Options
     return out
 
 
+def region_levels(regions: Mapping[int, BoundaryRef], axes: tuple[str, str]) -> LevelSet:
+    return LevelSet({n: (Limit(ref, axes),) for n, ref in regions.items()})
+
+
 def polygon_level(x: float, y: float, regions: Mapping[int, BoundaryRef]) -> int:
     """The best Level whose polygon holds (x, y); outside all: one worse than the worst
     polygon given (BEYOND_LEVEL_3 when the Level 3 polygon is given)."""
-    for n in sorted(regions):
-        if point_in_polygon(x, y, as_polygon(regions[n])):
-            return n
-    worst = max(regions)
-    return BEYOND_LEVEL_3 if worst >= 3 else worst + 1
+    return region_levels(regions, ("x", "y")).level({"x": x, "y": y})
+

@@ -1,12 +1,14 @@
 """Bandwidth and phase delay of pitch attitude theta/F, straight from a frequency response.
 
-Definitions (criteria.md s5, [1src]; Hoh / MIL-STD-1797A):
+Definitions (Hoh; MIL-STD-1797A App. A 4.2.1.2 (D); the Dryden BandwidthEst.m and
+NASA-CR-179654 pp. 8-9 give the same):
 
 - w_180: the lowest frequency where the phase of theta/F is -180 deg;
 - w_BW,phase: where the phase is -135 deg (phase margin 45 deg);
 - w_BW,gain: below w_180, where the gain is 6 dB above the gain at w_180 (gain margin 6 dB);
 - w_BW: rate-response types the lesser of the two, attitude-command types the phase
-  bandwidth [unverified]; gain-limited (w_BW,gain < w_BW,phase) is a PIO warning;
+  bandwidth (no source found for the attitude rule; it is the option's documented choice);
+  gain-limited (w_BW,gain < w_BW,phase) is a PIO warning;
 - tau_p = -(phi(2 w_180) + 180) / (57.3 * 2 w_180) [s], phase in deg, w in rad/s, with the
   exact 180/pi for 57.3 (0.007 % apart), so that the Gibson phase rate between w_180 and
   2 w_180 is exactly 720 tau_p deg/Hz. Note: for theta/F = K e^(-tau s)/s this gives
@@ -15,8 +17,9 @@ Definitions (criteria.md s5, [1src]; Hoh / MIL-STD-1797A):
 theta/F = (q/F)/(j w) when the response is of pitch rate. Only points with coherence
 >= ``options.coherence_threshold`` (default 0.6) are used; the phase is unwrapped over them
 (first point on the branch (-270, 90] deg) and every crossing is interpolated linearly in
-log w. Level regions in the (w_BW, tau_p) plane are [unverified] data (set
-``bandwidth-unverified``); supply your own polygons for a real check.
+log w. Level regions in the (w_BW, tau_p) plane: Category A only, the NASA Dryden
+toolbox's curves (set ``bandwidth-dryden``, tagged unverified, so a check on them is
+advisory); supply your own polygons for a real check or for Categories B and C.
 """
 
 from __future__ import annotations
@@ -27,23 +30,27 @@ from dataclasses import dataclass
 import numpy as np
 
 from fqcheck.criteria._common import (
-    as_polygon,
+    boundaries_for,
+    finish,
+    level_alternatives,
     level_name,
     not_evaluated,
     polygon_level,
-    polygon_margin,
     polygon_regions,
+    region_levels,
 )
-from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
+from fqcheck.criteria.boundaries import BoundarySet
 from fqcheck.criteria.inputs import CriterionInputs, FrequencyData, Options
 from fqcheck.criteria.verdict import BoundaryRef, Verdict
 
 ID = "bandwidth"
 TITLE = "Pitch attitude bandwidth and phase delay (w_BW, tau_p), gain-limited PIO flag"
 REFERENCES = (
-    "Hoh bandwidth criterion, MIL-STD-1797A (definitions) [1src]",
-    "Level regions in the (w_BW, tau_p) plane [unverified]",
+    "MIL-STD-1797A App. A 4.2.1.2 (D) (definitions)",
+    "Hoh and Hodgkinson, AGARD-CP-333 (Category A regions, NASA Dryden digitisation)",
 )
+PREFIXES = ("bandwidth",)
+__all__ = ["bandwidth_parameters", "evaluate", "level_regions", "polygon_level"]
 DEG_PER_RAD = 180.0 / math.pi
 
 
@@ -159,7 +166,7 @@ def evaluate(
     id: str = ID,
 ) -> Verdict:
     options = options or Options()
-    bset = boundaries or default_boundaries()
+    bset = boundaries_for(options, boundaries)
     if inputs.response is None:
         return not_evaluated(id, ID, inputs, options,
                              "bandwidth needs a frequency response (q/F or theta/F); none given.")
@@ -196,25 +203,25 @@ def evaluate(
     if not regions:
         return not_evaluated(
             id, ID, inputs, options,
-            f"the boundary set has no bandwidth Level regions for Category {options.category}; "
-            "supply polygons bandwidth.<CAT>.level_<n>.region.",
+            f"the boundary set has no bandwidth Level regions for Category {options.category} "
+            "(none found in any source); supply polygons bandwidth.<CAT>.level_<n>.region.",
             values=values, details=details)
-    level = polygon_level(w_bw, bp.tau_p, regions)
-    req = regions.get(options.required_level)
-    margin, munits = (None, "")
-    if req is not None:
-        margin, munits, per = polygon_margin(w_bw, bp.tau_p, as_polygon(req),
-                                             ("omega_bw", "tau_p"), ("rad/s", "s"))
+    levels = region_levels(regions, ("omega_bw", "tau_p"))
+    point = {"omega_bw": w_bw, "tau_p": bp.tau_p}
+    level = levels.level(point)
+    margin, munits, per = levels.margin(point, options.required_level,
+                                        {"omega_bw": "rad/s", "tau_p": "s"})
+    if per:
         details["margins"] = per
     reason = f"{level_name(level)} (required: Level {options.required_level})"
-    if any(r.confidence == "unverified" for r in regions.values()):
-        reason += "; the Level regions are UNVERIFIED"
     if warnings:
         reason += "; " + "; ".join(warnings)
-    return Verdict(
+    v = Verdict(
         id=id, criterion=ID, subject=inputs.subject, subject_kind=inputs.subject_kind,
         values=values, passed=level <= options.required_level, level=level,
-        required_level=options.required_level, margin=margin, margin_units=munits,
-        boundaries=tuple(regions[n] for n in sorted(regions)), level_uncertain=None,
-        reason=reason, details=details,
+        required_level=options.required_level, margin=margin,
+        margin_units=munits if margin is not None else "",
+        boundaries=levels.refs(), level_uncertain=None, reason=reason, details=details,
     )
+    return finish(v, levels.deciding(point, level), options,
+                  level_alternatives(levels, point, options.required_level, level))

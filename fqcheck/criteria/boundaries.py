@@ -1,22 +1,32 @@
-"""Boundary sets: criterion numbers as data, each with its source and confidence.
+"""Boundary sets: criterion numbers as data, each traced to its document.
 
 A shipped set is a YAML file in ``fqcheck/criteria/boundaries/``::
 
-    set: mil-std-1797a
+    set: mil-f-8785c
     title: ...
+    document: MIL-F-8785C          # set-level defaults for the entries below
+    edition: 5 November 1980
     boundaries:
-      equivalent_time_delay.level_1:
-        value: 0.10          # a limit, a range [lo, hi] (null = open) or a polygon [[x, y], ...]
-        units: s
-        source: MIL-STD-1797A App. A (criteria.md s4)
-        confidence: 1src     # seed | 2src | 1src | derived | unverified (| spec)
+      dutch_roll.B.level_1.zeta_d:
+        value: [0.08, null]        # a limit, a range [lo, hi] (null = open), a polygon
+        units: "-"                 #   [[x, y], ...] or a coefficient vector
+        ref: 3.3.1.1, Table VI     # paragraph / table / figure of the document
+        confirmed_by: [8785C-T, 8785C-V]   # ids of boundaries/_sources.yaml
+        confidence: 2src           # 2src | 1src | seed | derived | unverified (| spec)
         note: optional remark
+        alternatives:              # disputed readings, each named, with its own source
+          - {name: ..., value: ..., document: ..., ref: ..., confirmed_by: [...], ...}
 
-Keys are dotted: ``<criterion>.<category>.<class>.level_<n>.<quantity>`` with the category
-and class parts present only where the number depends on them; a lookup tries the most
-specific key first. Sets combine left to right (later sets override earlier keys), and a
-caller's own numbers (company criteria) override with ``BoundarySet.with_overrides``; those
-entries carry ``set = "spec"``.
+Keys are dotted: ``<criterion>.<selector>.level_<n>.<quantity>``; the selector is any of a
+flight phase (``CO``), a category (``A``) and a class (``IV``, ``II-C``), most specific
+first (``_common.candidate_keys``). An entry's ``source`` (the one-line citation) is
+composed from document, edition, ref and confirmed_by unless given. Sets combine left to
+right (later sets override earlier keys); a caller's own numbers (company criteria)
+override with ``BoundarySet.with_overrides`` and carry ``set = "spec"``.
+
+Editions: ``STANDARDS`` maps a ``settings.standard`` to its sets. The selected document's
+set comes last, so its numbers win wherever both documents give one; numbers only the
+other document gives stay in force and cite that document.
 """
 
 from __future__ import annotations
@@ -24,7 +34,7 @@ from __future__ import annotations
 import functools
 import math
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib import resources
 from types import MappingProxyType
 
@@ -35,9 +45,23 @@ from fqcheck.errors import SpecError
 
 CONFIDENCE_TAGS = ("seed", "2src", "1src", "derived", "unverified", "spec")
 SPEC_SET = "spec"
+SOURCES_FILE = "_sources.yaml"
 
 Range = tuple[float | None, float | None]
 Polygon = tuple[tuple[float, float], ...]
+
+_ENTRY_FIELDS = {"value", "units", "source", "confidence", "note", "document", "edition", "ref",
+                 "confirmed_by", "alternatives"}
+_SET_DEFAULTS = ("source", "document", "edition", "confirmed_by", "confidence")
+
+
+@functools.lru_cache(maxsize=1)
+def secondary_sources() -> Mapping[str, Mapping[str, str]]:
+    """The secondary sources by id: {id: {"what": ..., "where": ...}}."""
+    res = resources.files("fqcheck.criteria").joinpath("boundaries", SOURCES_FILE)
+    data = yaml.safe_load(res.read_text(encoding="utf-8"))
+    return MappingProxyType({str(k): MappingProxyType(dict(v))
+                             for k, v in data["sources"].items()})
 
 
 def _number(key: str, x: object) -> float:
@@ -76,32 +100,89 @@ def _parse_value(key: str, v: object) -> float | Range | Polygon | tuple[float, 
     return _number(key, v)
 
 
-def _entry(set_name: str, key: str, raw: object, default_source: str | None) -> BoundaryRef:
+def citation(document: str, edition: str, ref: str, confirmed_by: Iterable[str]) -> str:
+    """``MIL-F-8785C (5 November 1980) 3.3.1.1, Table VI; confirmed by 8785C-T, 8785C-V``."""
+    head = document + (f" ({edition})" if edition else "")
+    if ref:
+        head = f"{head} {ref}" if head else ref
+    by = list(confirmed_by)
+    return head + (f"; confirmed by {', '.join(by)}" if by else "")
+
+
+def _confirmed(key: str, raw: object) -> tuple[str, ...]:
+    if raw is None:
+        return ()
+    if not isinstance(raw, list | tuple) or not all(isinstance(s, str) for s in raw):
+        raise SpecError("must be a list of source ids", key=key)
+    known = secondary_sources()
+    for s in raw:
+        if s not in known:
+            raise SpecError(f"unknown source id {s!r} (known: {', '.join(known)})", key=key)
+    return tuple(raw)
+
+
+def _entry(set_name: str, key: str, raw: object, defaults: Mapping[str, object],
+           variant: str = "") -> BoundaryRef:
     if not isinstance(raw, Mapping):
         raise SpecError("expected a mapping with value, source, confidence", key=key)
-    unknown = set(raw) - {"value", "units", "source", "confidence", "note"}
+    allowed = _ENTRY_FIELDS | ({"name"} if variant else set())
+    unknown = set(raw) - allowed
     if unknown:
         raise SpecError(f"unknown field(s) {sorted(unknown)}", key=key)
     if "value" not in raw:
         raise SpecError("missing 'value'", key=key)
-    source = raw.get("source", default_source)
+    merged = {**{k: v for k, v in defaults.items() if v is not None}, **raw}
+    document = str(merged.get("document", "") or "")
+    edition = str(merged.get("edition", "") or "")
+    ref = str(merged.get("ref", "") or "")
+    confirmed_by = _confirmed(f"{key}.confirmed_by", merged.get("confirmed_by"))
+    source = raw.get("source")
+    if source is None and (document or ref):
+        source = citation(document, edition, ref, confirmed_by)
+    if source is None:
+        source = defaults.get("source")
     if not isinstance(source, str) or not source.strip():
-        raise SpecError("missing 'source' (where the number comes from)", key=f"{key}.source")
-    conf = raw.get("confidence")
+        raise SpecError("missing 'source' (where the number comes from): give a source or "
+                        "document and ref", key=f"{key}.source")
+    conf = merged.get("confidence")
     if conf not in CONFIDENCE_TAGS:
         raise SpecError(
             f"confidence must be one of {', '.join(CONFIDENCE_TAGS)}, got {conf!r}",
             key=f"{key}.confidence",
         )
-    return BoundaryRef(
+    ref_obj = BoundaryRef(
         set=set_name,
         name=key,
         value=_parse_value(f"{key}.value", raw["value"]),
         source=source,
         confidence=str(conf),
-        units=str(raw.get("units", "")),
+        units=str(merged.get("units", "")),
         note=str(raw.get("note", "")),
+        document=document,
+        edition=edition,
+        ref=ref,
+        confirmed_by=confirmed_by,
+        variant=variant,
     )
+    alts = raw.get("alternatives")
+    if alts is None:
+        return ref_obj
+    if variant:
+        raise SpecError("an alternative cannot have alternatives", key=key)
+    if not isinstance(alts, list) or not alts:
+        raise SpecError("must be a non-empty list of alternatives", key=f"{key}.alternatives")
+    parsed = []
+    for i, alt in enumerate(alts):
+        where = f"{key}.alternatives[{i}]"
+        name = alt.get("name") if isinstance(alt, Mapping) else None
+        if not isinstance(name, str) or not name:
+            raise SpecError("every alternative needs a 'name'", key=where)
+        # an alternative inherits units only; its document and sources are its own
+        parsed.append(_entry(set_name, key, alt, {"units": ref_obj.units}, variant=name))
+    names = [a.variant for a in parsed]
+    if len(set(names)) != len(names):
+        raise SpecError(f"alternative names repeat: {names}", key=f"{key}.alternatives")
+    return replace(ref_obj, alternatives=tuple(parsed))
 
 
 @dataclass(frozen=True)
@@ -125,13 +206,9 @@ class BoundarySet:
         bounds = data.get("boundaries")
         if not isinstance(bounds, Mapping) or not bounds:
             raise SpecError("missing or empty 'boundaries'", key="boundaries", file=where or None)
-        default_source = data.get("source")
+        defaults = {k: data.get(k) for k in _SET_DEFAULTS}
         try:
-            entries = {
-                str(k): _entry(name, str(k), v, default_source if isinstance(
-                    default_source, str) else None)
-                for k, v in bounds.items()
-            }
+            entries = {str(k): _entry(name, str(k), v, defaults) for k, v in bounds.items()}
         except SpecError as exc:
             raise exc.located(file=where or None) from None
         return cls(name=name, entries=entries)
@@ -164,18 +241,20 @@ class BoundarySet:
             raw: dict[str, object]
             raw = dict(v) if isinstance(v, Mapping) else {"value": v}
             old = self.entries.get(key)
-            raw.setdefault("source", "spec-supplied (company criteria)")
+            if "source" not in raw and not ("document" in raw or "ref" in raw):
+                raw["source"] = "spec-supplied (company criteria)"
             raw.setdefault("confidence", "spec")
             if old is not None:
                 raw.setdefault("units", old.units)
-            new[key] = _entry(SPEC_SET, key, raw, None)
+            new[key] = _entry(SPEC_SET, key, raw, {})
         return BoundarySet(name=f"{self.name}+spec", entries=new)
 
 
 def available_sets() -> tuple[str, ...]:
-    """Names of the shipped boundary sets (file stems)."""
+    """Names of the shipped boundary sets (file stems; ``_*.yaml`` are not sets)."""
     folder = resources.files("fqcheck.criteria").joinpath("boundaries")
-    return tuple(sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml")))
+    return tuple(sorted(p.name[:-5] for p in folder.iterdir()
+                        if p.name.endswith(".yaml") and not p.name.startswith("_")))
 
 
 @functools.lru_cache(maxsize=32)
@@ -193,16 +272,26 @@ def _load_one(name: str) -> BoundarySet:
     return bset
 
 
-# The sets that together cover every criterion; alternatives (e.g. *-alternative) are opt-in.
-DEFAULT_SETS = (
-    "mil-std-1797a",
-    "mil-f-8785c",
-    "transport-tu144",
-    "bandwidth-unverified",
-    "gibson",
-    "neal-smith-unverified",
-    "muad",
-)
+#: ``settings.standard`` -> the two editions' sets, the selected document last (it wins).
+STANDARDS: Mapping[str, tuple[str, ...]] = MappingProxyType({
+    "MIL-STD-1797A": ("mil-f-8785c", "mil-std-1797a"),
+    "MIL-F-8785C": ("mil-std-1797a", "mil-f-8785c"),
+})
+DEFAULT_STANDARD = "MIL-STD-1797A"
+#: Criteria neither MIL edition tabulates here: secondary sets, the same under both.
+COMMON_SETS = ("bandwidth-dryden", "gibson", "neal-smith-dryden", "muad")
+
+
+def edition_sets(standard: str = DEFAULT_STANDARD) -> tuple[str, ...]:
+    """The shipped sets for a ``settings.standard``, in combining order."""
+    if standard not in STANDARDS:
+        raise SpecError(f"unknown standard {standard!r} (known: {', '.join(STANDARDS)})",
+                        key="standard")
+    return (*STANDARDS[standard], *COMMON_SETS)
+
+
+# The sets that together cover every criterion under the default standard.
+DEFAULT_SETS = edition_sets(DEFAULT_STANDARD)
 
 
 def load_boundaries(
@@ -221,6 +310,7 @@ def load_boundaries(
     return result
 
 
-def default_boundaries() -> BoundarySet:
-    """Every default set combined: what a criterion uses when the caller names nothing."""
-    return load_boundaries(DEFAULT_SETS)
+@functools.lru_cache(maxsize=4)
+def default_boundaries(standard: str = DEFAULT_STANDARD) -> BoundarySet:
+    """Every set of ``standard`` combined: what a criterion uses when the caller names none."""
+    return load_boundaries(edition_sets(standard))

@@ -1,9 +1,12 @@
-"""CAP: Control Anticipation Parameter with short-period damping (MIL-STD-1797A).
+"""CAP: Control Anticipation Parameter with short-period damping and frequency floors.
 
 CAP = omega_sp^2 / (n/alpha)  [1/(g s^2)], n/alpha = (V_tas / g) (1/T_theta2) [g/rad],
-g = 9.80665 m/s^2 [criteria.md s4, 2src]; a measured nz/alpha (``inputs.n_alpha``) is used
-instead when given. Level n holds when CAP and zeta_sp both lie in the Level-n box of the
-flight-phase category (Level 3: zeta_sp only).
+g = 9.80665 m/s^2 (Dryden CapCrit.m ``cap = w^2./nzAlpha``); a measured nz/alpha
+(``inputs.n_alpha``) is used instead when given. Level n holds when every Level-n boundary
+of the short-period figure holds: the CAP lines and zeta_sp limits (``cap...level_n.cap``,
+``...zeta_sp``; MIL-F-8785C 3.2.2.1.1 Figures 1-3 and Table IV, MIL-STD-1797A App. A
+4.2.1.2), the n/alpha floor (``cap...level_n.n_alpha``, Figure 3) and the omega_sp floors
+(the ``omega_sp...`` keys, Figures 1 and 3).
 """
 
 from __future__ import annotations
@@ -13,19 +16,23 @@ from collections.abc import Mapping
 
 from fqcheck.criteria._common import (
     G0,
+    LimitSpec,
     Quantity,
     base_from,
+    boundaries_for,
     missing,
     not_evaluated,
     range_verdict,
 )
-from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
+from fqcheck.criteria.boundaries import BoundarySet
 from fqcheck.criteria.inputs import CriterionInputs, Options
 from fqcheck.criteria.verdict import Verdict
 
 ID = "cap"
 TITLE = "Control anticipation parameter and short-period damping (CAP vs zeta_sp)"
-REFERENCES = ("MIL-STD-1797A App. A (CAP, zeta_sp) [2src]",)
+REFERENCES = ("MIL-F-8785C 3.2.2.1.1, Figures 1-3; 3.2.2.1.2, Table IV",
+              "MIL-STD-1797A App. A 4.2.1.2 (CAP, zeta_sp, omega_sp vs n/alpha)")
+PREFIXES = ("cap", "omega_sp")
 UNITS = {"cap": "1/(g s^2)", "zeta_sp": "-", "omega_sp": "rad/s", "n_alpha": "g/rad"}
 
 
@@ -65,7 +72,7 @@ def evaluate(
     id: str = ID,
 ) -> Verdict:
     options = options or Options()
-    bset = boundaries or default_boundaries()
+    bset = boundaries_for(options, boundaries)
     miss = missing(inputs, ["zeta_sp", "omega_sp"])
     if miss:
         return not_evaluated(id, ID, inputs, options,
@@ -98,7 +105,10 @@ def evaluate(
     return range_verdict(
         id=id, criterion=ID, inputs=inputs, options=options, bset=bset, prefix="cap",
         base=base, quantities=quantities,
-        checked=[Quantity("cap", UNITS["cap"]), Quantity("zeta_sp", UNITS["zeta_sp"])],
+        checked=[Quantity("cap", UNITS["cap"]), Quantity("zeta_sp", UNITS["zeta_sp"]),
+                 Quantity("n_alpha", UNITS["n_alpha"])],
+        extra_specs=[LimitSpec("omega_sp", "omega_sp", ("omega_sp",))],
+        extra_units={"omega_sp": UNITS["omega_sp"]},
         extra_details={
             "n_alpha_source": na_source,
             "value_stderrs": {"cap": cap * cap_rel, "zeta_sp": base["zeta_sp"][1],

@@ -2,16 +2,18 @@
 
 q/F = K (s + 1/T_theta2) e^(-tau s) / (s^2 + 2 zeta_sp omega_sp s + omega_sp^2).
 
-Closed form (criteria.md s6, [derived]): DB/q_ss = T_theta2 - 2 zeta_sp/omega_sp - tau,
+Closed form (derived, checked by the simulation below):
+DB/q_ss = T_theta2 - 2 zeta_sp/omega_sp - tau,
 where DB is the attitude at the moment the input is released minus the final attitude,
 after a step held until the response is steady. (During the hold theta -> q_ss (t - L)
 with L = 2 zeta/omega + tau - T_theta2, while the final attitude is q_ss times the hold
 time, so DB = -q_ss L.) The peak-rate ratio q_m/q_ss comes from the simulated step.
 Also simulated: the step-and-release itself (scipy lsim), DB read from the attitude history.
 
-Satisfactory precision-tracking region in (DB/q_ss, q_m/q_ss): (0,1), (0,3), (0.06,3),
-(0.3,1) [1src]. A pass/fail criterion: Verdict.level is None; level_uncertain says whether
-the outcome could change within +/- 1 stderr of the LOES parameters.
+Satisfactory precision-tracking region in (DB/q_ss, q_m/q_ss): (0,1), (0,3), (0.055,3),
+(0.3,1) (Gibson, AGARD-CP-333; as TU Delft's AE4301 code and Hendarko, ICAS 2002, give it).
+A pass/fail criterion: Verdict.level is None; level_uncertain says whether the outcome
+could change within +/- 1 stderr of the LOES parameters.
 """
 
 from __future__ import annotations
@@ -25,21 +27,25 @@ from scipy import signal
 from fqcheck.criteria._common import (
     as_polygon,
     base_from,
+    boundaries_for,
+    finish,
     level_uncertainty,
     missing,
     not_evaluated,
     point_in_polygon,
     polygon_margin,
 )
-from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
+from fqcheck.criteria._levels import alternative_outcomes
+from fqcheck.criteria.boundaries import BoundarySet
 from fqcheck.criteria.inputs import CriterionInputs, Options
-from fqcheck.criteria.verdict import Verdict
+from fqcheck.criteria.verdict import BoundaryRef, Verdict
 from fqcheck.errors import SpecError
 
 ID = "dropback"
 TITLE = "Gibson attitude dropback and pitch-rate overshoot (DB/q_ss, q_m/q_ss)"
-REFERENCES = ("Gibson dropback, satisfactory precision-tracking region [1src]",
-              "DB/q_ss = T_theta2 - 2 zeta_sp/omega_sp - tau [derived]")
+REFERENCES = ("Gibson, AGARD-CP-333 (1982): dropback satisfactory region",
+              "DB/q_ss = T_theta2 - 2 zeta_sp/omega_sp - tau (derived, checked by simulation)")
+PREFIXES = ("dropback",)
 KEY = "dropback.satisfactory.region"
 PARAMS = ("inv_T_theta2", "zeta_sp", "omega_sp", "tau")
 
@@ -107,7 +113,7 @@ def evaluate(
     id: str = ID,
 ) -> Verdict:
     options = options or Options()
-    bset = boundaries or default_boundaries()
+    bset = boundaries_for(options, boundaries)
     miss = missing(inputs, PARAMS)
     if miss:
         return not_evaluated(id, ID, inputs, options,
@@ -140,7 +146,12 @@ def evaluate(
     uncertain, _ = level_uncertainty(base, inside, passed)
     margin, munits, per = polygon_margin(x, y, poly, ("db_over_qss", "qm_over_qss"), ("s", "-"))
     where = "inside" if passed else "outside"
-    return Verdict(
+
+    def outcome(name: str, alt: BoundaryRef) -> tuple[int | None, bool]:
+        return None, point_in_polygon(x, y, as_polygon(alt))
+
+    alternatives = alternative_outcomes([ref], outcome, (None, passed))
+    v = Verdict(
         id=id, criterion=ID, subject=inputs.subject, subject_kind=inputs.subject_kind,
         values={"db_over_qss": x, "db_over_qss_simulated": db_sim, "qm_over_qss": y,
                 "T_theta2": 1.0 / v0["inv_T_theta2"]},  # type: ignore[operator]
@@ -150,3 +161,4 @@ def evaluate(
         details={"label": inputs.label, "x": x, "y": y, "margins": per,
                  "stderrs": {k: s for k, (_, s) in base.items() if math.isfinite(s)}},
     )
+    return finish(v, [ref], options, alternatives)

@@ -1,5 +1,5 @@
 """Equivalent time delay of the pitch LOES: tau <= 0.10 / 0.20 / 0.25 s for Levels 1 / 2 / 3
-(MIL-STD-1797A App. A, criteria.md s4 [1src, high confidence]).
+(MIL-STD-1797A App. A 4.2.1.2; SIDPAC milstd.m, and the same numbers on the roll axis).
 
 The LOES delay is ``tau`` (the seed's T_theta is accepted as an alias).
 """
@@ -8,14 +8,21 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from fqcheck.criteria._common import Quantity, missing, not_evaluated, range_verdict
-from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
+from fqcheck.criteria._common import (
+    Quantity,
+    boundaries_for,
+    missing,
+    not_evaluated,
+    range_verdict,
+)
+from fqcheck.criteria.boundaries import BoundarySet
 from fqcheck.criteria.inputs import CriterionInputs, Options
 from fqcheck.criteria.verdict import Verdict
 
 ID = "equivalent_time_delay"
 TITLE = "Equivalent time delay (pitch LOES)"
-REFERENCES = ("MIL-STD-1797A App. A equivalent time delay [1src]",)
+REFERENCES = ("MIL-STD-1797A App. A 4.2.1.2 (equivalent time delay)",)
+PREFIXES = ("equivalent_time_delay",)
 ALIASES = ("tau", "T_theta")
 
 
@@ -26,7 +33,7 @@ def evaluate(
     id: str = ID,
 ) -> Verdict:
     options = options or Options()
-    bset = boundaries or default_boundaries()
+    bset = boundaries_for(options, boundaries)
     name = next((n for n in ALIASES if not missing(inputs, [n])), None)
     if name is None:
         return not_evaluated(id, ID, inputs, options,

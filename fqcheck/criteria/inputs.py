@@ -24,8 +24,18 @@ import numpy as np
 from fqcheck.errors import DataError, SpecError
 
 CATEGORIES = ("A", "B", "C")
-CLASSES = ("I", "II", "III", "IV")
+#: Aircraft classes (MIL-F-8785C 1.3): II-C carrier-based, II-L land-based; plain II where
+#: the tables do not tell them apart.
+CLASSES = ("I", "II", "II-C", "II-L", "III", "IV")
+#: Flight phases and their categories (MIL-F-8785C 1.3.2; the same codes in MIL-STD-1797A).
+FLIGHT_PHASES = {
+    "CO": "A", "GA": "A", "WD": "A", "AR": "A", "RC": "A", "RR": "A", "TF": "A", "AS": "A",
+    "FF": "A",
+    "CL": "B", "CR": "B", "LO": "B", "RT": "B", "D": "B", "ED": "B", "DE": "B", "AD": "B",
+    "TO": "C", "CT": "C", "PA": "C", "WO": "C", "L": "C",
+}
 RESPONSE_TYPES = ("rate", "attitude")
+STANDARDS = ("MIL-STD-1797A", "MIL-F-8785C")
 
 
 def _vector(name: str, a: object, dtype: type) -> np.ndarray:
@@ -157,11 +167,15 @@ class CriterionInputs:
 
 @dataclass(frozen=True)
 class Options:
-    """Criterion options: flight-phase ``category`` (A, B, C), ``aircraft_class`` (I-IV),
-    ``required_level`` (1-3), ``coherence_threshold`` (bandwidth, phase rate; gamma^2),
-    ``response_type`` ("rate": w_BW = lesser of gain and phase bandwidth; "attitude": phase
-    bandwidth), ``muad_band`` (rad/s), ``neal_smith_omega_bw`` (rad/s; None: from the
-    boundary set for the category) and ``pilot_delay_s`` (Neal-Smith pilot delay).
+    """Criterion options: flight-phase ``category`` (A, B, C), ``aircraft_class`` (I, II,
+    II-C, II-L, III, IV), ``flight_phase`` (a code of ``FLIGHT_PHASES``, or None; it must
+    lie in ``category``), ``standard`` (the edition whose boundaries are used when the
+    caller gives none), ``required_level`` (1-3), ``coherence_threshold`` (bandwidth, phase
+    rate; gamma^2), ``response_type`` ("rate": w_BW = lesser of gain and phase bandwidth;
+    "attitude": phase bandwidth), ``muad_band`` (rad/s), ``neal_smith_omega_bw`` (rad/s;
+    None: from the boundary set for the category), ``pilot_delay_s`` (Neal-Smith pilot
+    delay) and ``enforce_unverified`` (a check on an unverified boundary counts instead of
+    being advisory).
     """
 
     category: str = "A"
@@ -172,6 +186,9 @@ class Options:
     muad_band: tuple[float, float] = (0.1, 10.0)
     neal_smith_omega_bw: float | None = None
     pilot_delay_s: float = 0.3
+    flight_phase: str | None = None
+    standard: str = "MIL-STD-1797A"
+    enforce_unverified: bool = False
 
     def __post_init__(self) -> None:
         cat = str(self.category).upper()
@@ -181,10 +198,25 @@ class Options:
         cls = str(self.aircraft_class).upper()
         if cls not in CLASSES:
             raise SpecError(
-                f"must be one of I, II, III, IV, got {self.aircraft_class!r}",
+                f"must be one of {', '.join(CLASSES)}, got {self.aircraft_class!r}",
                 key="aircraft_class",
             )
         object.__setattr__(self, "aircraft_class", cls)
+        if self.flight_phase is not None:
+            phase = str(self.flight_phase).upper()
+            if phase not in FLIGHT_PHASES:
+                raise SpecError(f"must be one of {', '.join(FLIGHT_PHASES)}, got "
+                                f"{self.flight_phase!r}", key="flight_phase")
+            if FLIGHT_PHASES[phase] != cat:
+                raise SpecError(f"flight phase {phase} is Category {FLIGHT_PHASES[phase]}, "
+                                f"not {cat}", key="flight_phase")
+            object.__setattr__(self, "flight_phase", phase)
+        if self.standard not in STANDARDS:
+            raise SpecError(f"must be one of {', '.join(STANDARDS)}, got {self.standard!r}",
+                            key="standard")
+        if not isinstance(self.enforce_unverified, bool):
+            raise SpecError(f"must be true or false, got {self.enforce_unverified!r}",
+                            key="enforce_unverified")
         if self.required_level not in (1, 2, 3) or isinstance(self.required_level, bool):
             raise SpecError(
                 f"must be 1, 2 or 3, got {self.required_level!r}", key="required_level"

@@ -1,16 +1,19 @@
-"""MUAD: maximum unnoticeable added dynamics (MIL-STD-1797A; Wood & Hodgkinson).
+"""MUAD: maximum unnoticeable added dynamics (MIL-STD-1797A App. A; Wood & Hodgkinson).
 
 The HOS/LOES mismatch (gain dB, phase deg) must lie inside four envelopes over the overlap
-of ``options.muad_band`` (default 0.1-10 rad/s) and the data (criteria.md s3):
+of ``options.muad_band`` (default 0.1-10 rad/s, the LOES matching band of MIL-STD-1797A)
+and the data; as the NASA Dryden LoesBound.m codes them:
 
-    upper gain   |(3.16 s^2 + 31.61 s + 22.79) / (s^2 + 27.14 s + 1.84)|             [2src]
-    lower gain   |(0.095 s^2 + 9.92 s + 2.15) / (s^2 + 11.6 s + 4.95)|               [2src]
-    upper phase  arg[(68.89 s^2 + 1100.12 s - 275.22) / (s^2 + 39.94 s + 9.99)] + 0.0059 w
-    lower phase  arg[(475.32 s^2 + 184100 s + 29460) / (s^2 + 11.66 s + 0.039)] - 0.0072 w
+    upper gain   |(3.16 s^2 + 31.61 s + 22.79) / (s^2 + 27.14 s + 1.84)|
+    lower gain   |(0.095 s^2 + 9.92 s + 2.15) / (s^2 + 11.6 s + 4.95)|
+    upper phase  arg[(68.89 s^2 + 1100.12 s - 275.22) / (s^2 + 39.94 s + 9.99)]
+    lower phase  arg[(475.32 s^2 + 184100 s + 29460) / (s^2 + 11.66 s + 0.039)]
 
 at s = j w; only the gain of the gain envelopes and the phase of the phase envelopes are
-used. The e^(+0.0059 s), e^(-0.0072 s) terms are [unverified]. The coefficients are data
-(boundary set ``muad``) and can be replaced. A pass/fail criterion: Verdict.level is None.
+used. The coefficients are data (boundary set ``muad``) and can be replaced; a set may add
+a delay factor e^(c s) to a phase envelope as ``muad.<upper|lower>_phase.exponent_s`` = c
+(fqcheck shipped c = +0.0059 / -0.0072 s until no source was found for them). A pass/fail
+criterion: Verdict.level is None.
 """
 
 from __future__ import annotations
@@ -19,7 +22,8 @@ import math
 
 import numpy as np
 
-from fqcheck.criteria._common import as_number, not_evaluated
+from fqcheck.criteria._common import as_number, finish, not_evaluated
+from fqcheck.criteria._levels import alternative_outcomes
 from fqcheck.criteria.boundaries import BoundarySet, load_boundaries
 from fqcheck.criteria.inputs import CriterionInputs, Options
 from fqcheck.criteria.verdict import BoundaryRef, Verdict
@@ -27,10 +31,9 @@ from fqcheck.errors import SpecError
 
 ID = "muad"
 TITLE = "MUAD envelopes on the HOS/LOES mismatch"
-REFERENCES = (
-    "MIL-STD-1797A MUAD envelopes; Wood & Hodgkinson [2src]",
-    "phase-envelope delay terms e^(+0.0059 s), e^(-0.0072 s) [unverified]",
-)
+REFERENCES = ("MIL-STD-1797A App. A, MUAD envelopes (Wood and Hodgkinson; NASA Dryden "
+              "LoesBound.m)",)
+PREFIXES = ("muad",)
 ENVELOPES = ("upper_gain", "lower_gain", "upper_phase", "lower_phase")
 
 
@@ -118,13 +121,21 @@ def evaluate(
         )
     w = mm.omega[sel]
     dg, dp = mm.dgain_db[sel], mm.dphase_deg[sel]
-    ug, lg, up, lp = _envelopes(w, refs)
-    # excursion beyond an envelope (positive = outside), per point
-    g_exc = np.maximum(dg - ug, lg - dg)
-    p_exc = np.maximum(dp - up, lp - dp)
-    tol_g, tol_p = 1e-9, 1e-9
-    outside = (g_exc > tol_g) | (p_exc > tol_p)
+
+    def excursions(r: dict[str, BoundaryRef]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(gain, phase excursion beyond an envelope, + = outside; outside) per point."""
+        ug, lg, up, lp = _envelopes(w, r)
+        g = np.maximum(dg - ug, lg - dg)
+        p = np.maximum(dp - up, lp - dp)
+        return g, p, (g > 1e-9) | (p > 1e-9)
+
+    g_exc, p_exc, outside = excursions(refs)
     passed = not bool(np.any(outside))
+
+    def outcome(name: str, alt: BoundaryRef) -> tuple[int | None, bool]:
+        return None, not bool(np.any(excursions({**refs, name: alt})[2]))
+
+    alternatives = alternative_outcomes(refs.values(), outcome, (None, passed))
     ig, ip = int(np.argmax(g_exc)), int(np.argmax(p_exc))
     gain_margin, phase_margin = float(-g_exc[ig]), float(-p_exc[ip])
     # the verdict's margin: the tighter of the two, each normalised by a typical envelope width
@@ -151,7 +162,7 @@ def evaluate(
                   f"worst phase {p_exc[ip]:+.2f} deg at {w[ip]:.3g} rad/s; + = outside).")
     if w.min() > lo * (1 + 1e-9) or w.max() < hi * (1 - 1e-9):
         reason += f" The data cover only {span} of the {lo:g}-{hi:g} rad/s band."
-    return Verdict(
+    v = Verdict(
         id=id, criterion=ID, subject=inputs.subject, subject_kind=inputs.subject_kind,
         values=values, passed=passed, level=None, required_level=None,
         margin=margin, margin_units=units, boundaries=tuple(refs.values()),
@@ -165,3 +176,4 @@ def evaluate(
                     "[seed]",
         },
     )
+    return finish(v, list(refs.values()), options, alternatives)

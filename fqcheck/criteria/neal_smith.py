@@ -1,6 +1,8 @@
-"""Neal-Smith: pilot-in-the-loop closure of pitch attitude (criteria.md s6, [1src]).
+"""Neal-Smith: pilot-in-the-loop closure of pitch attitude (Neal and Smith, AFFDL-TR-70-74;
+the procedure as NASA-CR-179654 pp. 3-7 and the NASA Dryden NealSmith.m give it).
 
-Pilot  Y_p = K_p e^(-tau_pilot s) (T_L s + 1) / (T_I s + 1), tau_pilot = 0.3 s;
+Pilot  Y_p = K_p e^(-tau_pilot s) (T_L s + 1) / (T_I s + 1), tau_pilot = 0.3 s (Dryden
+default; Abzug and Larrabee; NASA-CR-179654);
 aircraft theta/F from the pitch LOES, (q/F)/s with
 q/F = K (s + 1/T_theta2) e^(-tau s) / (s^2 + 2 zeta_sp omega_sp s + omega_sp^2),
 or from a frequency response when no LOES is given. Closed loop T = Y_p G / (1 + Y_p G).
@@ -14,8 +16,9 @@ T_L = tan(phi)/w_BW) or pure lag (T_L = 0, T_I = tan(-phi)/w_BW) for a compensat
 phi in (-85, 85) deg; for each phi the -90 deg condition fixes K_p: with L = K_p L0 and
 T = -j r, L = -j r / (1 + j r), i.e. arg L = -180 + atan(1/r), |L| = r / sqrt(1 + r^2).
 
-w_BW 3.5 rad/s Cat A and the Level polygons are [unverified] data (set
-``neal-smith-unverified``); ``Options.neal_smith_omega_bw`` overrides w_BW.
+w_BW (3.0 rad/s, Categories A and C) and the Level regions are data (set
+``neal-smith-dryden``; the regions are tagged unverified, so a check on them is advisory);
+``Options.neal_smith_omega_bw`` overrides w_BW.
 """
 
 from __future__ import annotations
@@ -29,26 +32,29 @@ from scipy.optimize import minimize_scalar
 
 from fqcheck.criteria._common import (
     as_number,
-    as_polygon,
     base_from,
+    boundaries_for,
+    finish,
     level_name,
     level_uncertainty,
     missing,
     not_evaluated,
-    polygon_level,
-    polygon_margin,
     polygon_regions,
+    region_levels,
 )
-from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
+from fqcheck.criteria._levels import alternative_outcomes
+from fqcheck.criteria.boundaries import BoundarySet
 from fqcheck.criteria.inputs import CriterionInputs, Options
 from fqcheck.criteria.verdict import BEYOND_LEVEL_3, BoundaryRef, Verdict
 
 ID = "neal_smith"
 TITLE = "Neal-Smith pilot-loop closure (pilot compensation, closed-loop resonance)"
 REFERENCES = (
-    "Neal & Smith (1970) pilot-loop closure, as in MIL-STD-1797A [1src]",
-    "w_BW and Level regions [unverified]",
+    "Neal and Smith, AFFDL-TR-70-74 (1970), pilot-loop closure",
+    "Level regions of the NASA Dryden NealSmithCrit.m (unverified)",
 )
+PREFIXES = ("neal_smith",)
+AXES = ("compensation_deg", "resonance_db")
 PARAMS = ("zeta_sp", "omega_sp", "inv_T_theta2", "tau")
 DROOP_DB = -3.0
 PHI_MAX_DEG = 85.0
@@ -144,7 +150,7 @@ def evaluate(
     id: str = ID,
 ) -> Verdict:
     options = options or Options()
-    bset = boundaries or default_boundaries()
+    bset = boundaries_for(options, boundaries)
     w_bw, bw_ref = _omega_bw(options, bset)
     if w_bw is None:
         return not_evaluated(
@@ -158,7 +164,7 @@ def evaluate(
     use_loes = not missing(inputs, PARAMS)
     base = base_from(inputs, PARAMS) if use_loes else {}
     if use_loes:
-        omega = np.logspace(math.log10(w_bw) - 2.5, math.log10(w_bw) + 1.5, 1500)
+        omega, G_all = np.zeros(0), np.zeros(0, complex)
     elif inputs.response is not None:
         data = inputs.response
         keep = np.ones(len(data.omega), bool) if data.coherence is None else (
@@ -174,52 +180,66 @@ def evaluate(
                              "frequency response; missing: "
                              f"{', '.join(missing(inputs, PARAMS))}.")
 
-    def closure(v: Mapping[str, float]) -> PilotClosure | None:
+    def closure(v: Mapping[str, float], wb: float = w_bw) -> PilotClosure | None:
         if use_loes:
-            G = loes_attitude(omega, v)
-            G_bw = complex(loes_attitude(np.array([w_bw]), v)[0])
+            w = np.logspace(math.log10(wb) - 2.5, math.log10(wb) + 1.5, 1500)
+            G = loes_attitude(w, v)
+            G_bw = complex(loes_attitude(np.array([wb]), v)[0])
         else:
-            G = G_all
-            lw = np.log(omega)
-            G_bw = complex(np.interp(math.log(w_bw), lw, np.abs(G)) * np.exp(
-                1j * np.interp(math.log(w_bw), lw, np.unwrap(np.angle(G)))))
-        return pilot_closure(omega, G, G_bw, w_bw, options.pilot_delay_s)
+            w, G = omega, G_all
+            if not (w[0] <= wb <= w[-1]):
+                return None
+            lw = np.log(w)
+            G_bw = complex(np.interp(math.log(wb), lw, np.abs(G)) * np.exp(
+                1j * np.interp(math.log(wb), lw, np.unwrap(np.angle(G)))))
+        return pilot_closure(w, G, G_bw, wb, options.pilot_delay_s)
 
-    nominal = closure({k: v for k, (v, _) in base.items()})
+    levels = region_levels(regions, AXES)
+
+    def level_at(c: PilotClosure | None) -> int:
+        return BEYOND_LEVEL_3 if c is None else levels.level(
+            {AXES[0]: c.compensation_deg, AXES[1]: c.resonance_db})
+
+    v0 = {k: v for k, (v, _) in base.items()}
+    nominal = closure(v0)
     if nominal is None:
         return not_evaluated(id, ID, inputs, options,
                              f"no pilot lead/lag within +/-{PHI_MAX_DEG:g} deg gives -90 deg "
                              f"closed-loop phase at w_BW = {w_bw:g} rad/s with droop no worse "
                              "than -3 dB.", boundaries=tuple(regions.values()))
     x, y = nominal.compensation_deg, nominal.resonance_db
-    level = polygon_level(x, y, regions)
+    point = {AXES[0]: x, AXES[1]: y}
+    level = level_at(nominal)
 
     def level_of(v: Mapping[str, float]) -> int:
-        c = closure(v)
-        return BEYOND_LEVEL_3 if c is None else polygon_level(c.compensation_deg, c.resonance_db,
-                                                       regions)
+        return level_at(closure(v))
 
     uncertain, _ = level_uncertainty(base, level_of, level) if base else (None, [])
-    req = regions.get(options.required_level)
-    margin: float | None = None
-    munits = ""
-    per: dict[str, float] = {}
-    if req is not None:
-        margin, munits, per = polygon_margin(x, y, as_polygon(req),
-                                             ("compensation_deg", "resonance_db"),
-                                             ("deg", "dB"))
-    refs = tuple(regions[n] for n in sorted(regions)) + ((bw_ref,) if bw_ref else ())
+    margin, munits, per = levels.margin(point, options.required_level,
+                                        {AXES[0]: "deg", AXES[1]: "dB"})
+    refs = levels.refs() + ((bw_ref,) if bw_ref else ())
+    req = options.required_level
+
+    def outcome(name: str, alt: BoundaryRef) -> tuple[int | None, bool]:
+        if bw_ref is not None and name == bw_ref.name:
+            lv = level_at(closure(v0, as_number(alt)))
+        else:
+            lv = levels.substituted(name, alt).level(point)
+        return lv, lv <= req
+
+    alternatives = alternative_outcomes(refs, outcome, (level, level <= req))
+    deciding = levels.deciding(point, level) + ([bw_ref] if bw_ref else [])
     reason = f"{level_name(level)} (required: Level {options.required_level})"
-    if any(r.confidence == "unverified" for r in refs):
-        reason += "; w_BW and/or the Level regions are UNVERIFIED"
-    return Verdict(
+    v = Verdict(
         id=id, criterion=ID, subject=inputs.subject, subject_kind=inputs.subject_kind,
         values={"compensation_deg": x, "resonance_db": y, "droop_db": nominal.droop_db,
                 "omega_bw": w_bw, "K_p": nominal.K_p, "T_L": nominal.T_L, "T_I": nominal.T_I},
         passed=level <= options.required_level, level=level,
-        required_level=options.required_level, margin=margin, margin_units=munits,
+        required_level=options.required_level, margin=margin,
+        margin_units=munits if margin is not None else "",
         boundaries=refs, level_uncertain=uncertain, reason=reason,
         details={"label": inputs.label, "x": x, "y": y, "margins": per,
                  "source": "loes" if use_loes else "response",
                  "pilot_delay_s": options.pilot_delay_s},
     )
+    return finish(v, deciding, options, alternatives)

@@ -1,24 +1,32 @@
-"""Short-period frequency floors omega_sp >= limit (MIL-STD-1797A App. A, criteria.md s4).
+"""Short-period frequency floors omega_sp >= limit (``omega_sp...`` keys).
 
-Cat A: Level 1 >= 1.0, Level 2 >= 0.6 rad/s [2src]; Cat C Class III: 0.7 / 0.4 rad/s
-[unverified]. Below the Level-2 floor the Level is 3 (the set has no Level-3 floor).
+MIL-F-8785C 3.2.2.1.1: Figure 1 (Category A) 1.0 rad/s for Level 1 and 0.6 rad/s shared by
+Levels 2 and 3 (below it: worse than Level 3); Figure 3 (Category C) 0.6 rad/s for Classes
+I, II-C and IV. MIL-STD-1797A App. A 4.2.1.2: Category A 1.0 / 0.6 rad/s, no Level 3 floor.
+No floor is drawn for Category B, nor for Category C Classes II-L and III: not evaluated.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 
-from fqcheck.criteria._common import Quantity, base_from, missing, not_evaluated, range_verdict
-from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
+from fqcheck.criteria._common import (
+    Quantity,
+    base_from,
+    boundaries_for,
+    missing,
+    not_evaluated,
+    range_verdict,
+)
+from fqcheck.criteria.boundaries import BoundarySet
 from fqcheck.criteria.inputs import CriterionInputs, Options
 from fqcheck.criteria.verdict import Verdict
 
 ID = "omega_sp"
 TITLE = "Short-period frequency floors"
-REFERENCES = (
-    "MIL-STD-1797A App. A, Cat A omega_sp floors [2src]",
-    "MIL-STD-1797A App. A, Cat C Class III omega_sp floors [unverified]",
-)
+REFERENCES = ("MIL-F-8785C 3.2.2.1.1, Figures 1 and 3",
+              "MIL-STD-1797A App. A 4.2.1.2 (omega_sp vs n/alpha)")
+PREFIXES = ("omega_sp",)
 
 
 def evaluate(
@@ -28,7 +36,7 @@ def evaluate(
     id: str = ID,
 ) -> Verdict:
     options = options or Options()
-    bset = boundaries or default_boundaries()
+    bset = boundaries_for(options, boundaries)
     if missing(inputs, ["omega_sp"]):
         return not_evaluated(id, ID, inputs, options, "the LOES parameter omega_sp is missing.")
 

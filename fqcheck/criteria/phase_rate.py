@@ -2,10 +2,12 @@
 
 phase rate = -(phi(2 w_180) + 180) / ((2 w_180 - w_180) / (2 pi))   [deg/Hz]
 
-the average rate of phase fall between w_180 and 2 w_180 (= 720 tau_p exactly, criteria.md
-s5 [derived]); the local slope -d phi/d f at w_180 is reported as well. About 100 deg/Hz is
-the PIO-prone line [1src] (= tau_p 0.139 s). From the frequency response, as for bandwidth
-(coherent points only, log-w interpolation). A pass/fail criterion: Verdict.level is None.
+the average rate of phase fall between w_180 and 2 w_180 (= 720 tau_p exactly: the
+derivation in bandwidth.py); the local slope -d phi/d f at w_180 is reported as well. About
+100 deg/Hz is Gibson's PIO-prone line (= tau_p 0.139 s; no transcription of it was found,
+so the boundary is tagged unverified and a check on it is advisory). From the frequency
+response, as for bandwidth (coherent points only, log-w interpolation). A pass/fail
+criterion: Verdict.level is None.
 """
 
 from __future__ import annotations
@@ -14,16 +16,25 @@ import math
 
 import numpy as np
 
-from fqcheck.criteria._common import as_range, in_range, not_evaluated, range_margin
+from fqcheck.criteria._common import (
+    as_range,
+    boundaries_for,
+    finish,
+    in_range,
+    not_evaluated,
+    range_margin,
+)
+from fqcheck.criteria._levels import alternative_outcomes
 from fqcheck.criteria.bandwidth import attitude_response, bandwidth_parameters
-from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
+from fqcheck.criteria.boundaries import BoundarySet
 from fqcheck.criteria.inputs import CriterionInputs, Options
-from fqcheck.criteria.verdict import Verdict
+from fqcheck.criteria.verdict import BoundaryRef, Verdict
 from fqcheck.errors import SpecError
 
 ID = "phase_rate"
 TITLE = "Gibson phase rate at the -180 deg crossover (PIO tendency)"
-REFERENCES = ("Gibson phase-rate criterion, 100 deg/Hz PIO line [1src]",)
+REFERENCES = ("Gibson phase-rate criterion, 100 deg/Hz PIO line (unverified)",)
+PREFIXES = ("phase_rate",)
 KEY = "phase_rate.pio.phase_rate"
 
 
@@ -34,7 +45,7 @@ def evaluate(
     id: str = ID,
 ) -> Verdict:
     options = options or Options()
-    bset = boundaries or default_boundaries()
+    bset = boundaries_for(options, boundaries)
     if inputs.response is None:
         return not_evaluated(id, ID, inputs, options,
                              "phase rate needs a frequency response (q/F or theta/F); none given.")
@@ -63,7 +74,12 @@ def evaluate(
     }
     verdict = "within" if passed else "beyond"
     line = f"{limit[1]:g} deg/Hz PIO line" if limit[1] is not None else f"limit {limit}"
-    return Verdict(
+
+    def outcome(name: str, alt: BoundaryRef) -> tuple[int | None, bool]:
+        return None, in_range(rate, as_range(alt))
+
+    alternatives = alternative_outcomes([ref], outcome, (None, passed))
+    v = Verdict(
         id=id, criterion=ID, subject=inputs.subject, subject_kind=inputs.subject_kind,
         values=values, passed=passed, level=None, required_level=None,
         margin=margin if math.isfinite(margin) else None,
@@ -72,3 +88,4 @@ def evaluate(
                f"the {line}",
         details={"label": inputs.label, "x": values["f_180_hz"], "y": rate},
     )
+    return finish(v, [ref], options, alternatives)

@@ -2,7 +2,8 @@
 
     evaluate(criterion_id, inputs, options, boundaries, id) -> Verdict
 
-calls the module's ``evaluate``; ``list_criteria()`` gives (id, title, references) for
+calls the module's ``evaluate``; ``list_criteria()`` gives (id, title, references,
+prefixes) and ``criterion_boundaries`` the boundaries a criterion reads, for
 ``fqcheck criteria``.
 """
 
@@ -29,7 +30,7 @@ from fqcheck.criteria import (
 )
 from fqcheck.criteria.boundaries import BoundarySet
 from fqcheck.criteria.inputs import CriterionInputs, Options
-from fqcheck.criteria.verdict import Verdict
+from fqcheck.criteria.verdict import BoundaryRef, Verdict
 from fqcheck.errors import SpecError
 
 Evaluator = Callable[[CriterionInputs, Options | None, BoundarySet | None, str], Verdict]
@@ -39,14 +40,15 @@ class CriterionInfo(NamedTuple):
     id: str
     title: str
     references: tuple[str, ...]
+    prefixes: tuple[str, ...] = ()  # the boundary-key prefixes it reads
 
 
 _MODULES: dict[str, ModuleType] = {}
 
 
 def register(module: ModuleType) -> None:
-    """Register a criterion module (needs ID, TITLE, REFERENCES, evaluate)."""
-    for attr in ("ID", "TITLE", "REFERENCES", "evaluate"):
+    """Register a criterion module (needs ID, TITLE, REFERENCES, PREFIXES, evaluate)."""
+    for attr in ("ID", "TITLE", "REFERENCES", "PREFIXES", "evaluate"):
         if not hasattr(module, attr):
             raise TypeError(f"criterion module {module.__name__} lacks {attr}")
     if module.ID in _MODULES and _MODULES[module.ID] is not module:
@@ -83,5 +85,14 @@ def evaluate(
 
 
 def list_criteria() -> list[CriterionInfo]:
-    """(id, title, references) of every registered criterion, in registry order."""
-    return [CriterionInfo(m.ID, m.TITLE, tuple(m.REFERENCES)) for m in _MODULES.values()]
+    """(id, title, references, prefixes) of every registered criterion, in registry order."""
+    return [CriterionInfo(m.ID, m.TITLE, tuple(m.REFERENCES), tuple(m.PREFIXES))
+            for m in _MODULES.values()]
+
+
+def criterion_boundaries(criterion_id: str, bset: BoundarySet) -> list[BoundaryRef]:
+    """The boundaries of ``bset`` that criterion ``criterion_id`` reads, in set order."""
+    prefixes = tuple(_MODULES[criterion_id].PREFIXES) if criterion_id in _MODULES else ()
+    if not prefixes:
+        get(criterion_id)  # raises SpecError naming the unknown id
+    return [r for k, r in bset.entries.items() if k.split(".", 1)[0] in prefixes]

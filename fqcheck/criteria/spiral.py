@@ -1,5 +1,5 @@
-"""Spiral stability: minimum time to double amplitude per Level (MIL-F-8785C, criteria.md s7
-[2src]): Cat A 12 s, B 20 s, C 12 s; Level 2 8 s; Level 3 4 s.
+"""Spiral stability: minimum time to double amplitude per Level (MIL-F-8785C 3.3.1.3 Table
+VIII; MIL-STD-1797A Table XXV): Cat A 12 s, B 20 s, C 12 s; Level 2 8 s; Level 3 4 s.
 
 The spiral pole of the lateral LOES factor (s + 1/T_S) is s = -inv_T_S; a divergent spiral
 (inv_T_S < 0) doubles in T_2 = ln 2 / (-inv_T_S); a stable or neutral one never doubles
@@ -11,14 +11,22 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
-from fqcheck.criteria._common import Quantity, base_from, missing, not_evaluated, range_verdict
-from fqcheck.criteria.boundaries import BoundarySet, default_boundaries
+from fqcheck.criteria._common import (
+    Quantity,
+    base_from,
+    boundaries_for,
+    missing,
+    not_evaluated,
+    range_verdict,
+)
+from fqcheck.criteria.boundaries import BoundarySet
 from fqcheck.criteria.inputs import CriterionInputs, Options
 from fqcheck.criteria.verdict import Verdict
 
 ID = "spiral"
 TITLE = "Spiral stability (minimum time to double amplitude)"
-REFERENCES = ("MIL-F-8785C spiral time to double [2src]",)
+REFERENCES = ("MIL-F-8785C 3.3.1.3, Table VIII", "MIL-STD-1797A App. A 4.5.1.2, Table XXV")
+PREFIXES = ("spiral",)
 
 
 def time_to_double(inv_T_S: float) -> float:
@@ -33,7 +41,7 @@ def evaluate(
     id: str = ID,
 ) -> Verdict:
     options = options or Options()
-    bset = boundaries or default_boundaries()
+    bset = boundaries_for(options, boundaries)
     if missing(inputs, ["inv_T_S"]):
         return not_evaluated(id, ID, inputs, options,
                              "the lateral LOES parameter inv_T_S is missing.")

@@ -1,9 +1,13 @@
 """One parametrised test over every criterion's case file (tests/criteria/cases/*.yaml).
 
 A case gives plain inputs (params, n_alpha, V_tas_mps, a response as a transfer function
-with delay, or mismatch arrays), options, optional boundary sets / overrides, and what the
-Verdict must say. The expected numbers come from the reference tables (criteria.md) or from
-closed forms noted in each file's header.
+with delay, or mismatch arrays), options (``standard`` picks the edition), optional boundary
+sets / overrides, and what the Verdict must say. A ``region_point: [x, y]`` case instead
+places a point in the criterion's shipped Level regions (``<criterion>...level_n.region``)
+or, with ``region: <key>``, in that one region (pass/fail). The expected numbers come from
+the source tables the boundary files cite (each file's header says which) or from closed
+forms noted there; every corrected or added number has a case at, just inside and just
+outside it.
 """
 
 from __future__ import annotations
@@ -24,7 +28,8 @@ from fqcheck.criteria import (
     evaluate,
     load_boundaries,
 )
-from fqcheck.criteria.boundaries import DEFAULT_SETS
+from fqcheck.criteria._common import as_polygon, point_in_polygon, polygon_level, polygon_regions
+from fqcheck.criteria.boundaries import edition_sets
 
 CASES = Path(__file__).parent / "cases"
 
@@ -45,6 +50,11 @@ def test_every_criterion_has_a_case_file() -> None:
     assert {c for c, _ in ALL} == set(CRITERION_IDS)
 
 
+def test_case_names_are_unique() -> None:
+    names = [f"{c}: {k['name']}" for c, k in ALL]
+    assert len(names) == len(set(names))
+
+
 def _response(spec: dict) -> FrequencyData:
     lo, hi, n = spec.get("omega", [0.05, 200.0, 800])
     w = np.logspace(np.log10(lo), np.log10(hi), int(n))
@@ -60,8 +70,25 @@ def _mismatch(spec: dict) -> Mismatch:
                     np.broadcast_to(np.asarray(spec["dphase_deg"], float), w.shape))
 
 
+def _level(want: int | None) -> int | None:
+    return BEYOND_LEVEL_3 if want == 4 else want
+
+
 @pytest.mark.parametrize(("criterion", "case"), ALL, ids=[f"{c}: {k['name']}" for c, k in ALL])
 def test_case(criterion: str, case: dict) -> None:
+    options = Options(**case.get("options", {}))
+    sets = case.get("boundary_sets", edition_sets(options.standard))
+    bset = load_boundaries(sets, case.get("overrides"))
+    exp = case["expect"]
+    if "region_point" in case:
+        x, y = case["region_point"]
+        if "region" in case:
+            assert point_in_polygon(x, y, as_polygon(bset.entries[case["region"]])) \
+                is exp["passed"]
+        else:
+            regions = polygon_regions(bset, criterion, options)
+            assert polygon_level(x, y, regions) == _level(exp["level"])
+        return
     inputs = CriterionInputs(
         params={k: tuple(v) if isinstance(v, list) else v
                 for k, v in case.get("params", {}).items()},
@@ -71,9 +98,7 @@ def test_case(criterion: str, case: dict) -> None:
         mismatch=_mismatch(case["mismatch"]) if "mismatch" in case else None,
         subject="case",
     )
-    bset = load_boundaries(case.get("boundary_sets", DEFAULT_SETS), case.get("overrides"))
-    v = evaluate(criterion, inputs, Options(**case.get("options", {})), bset, id="c1")
-    exp = case["expect"]
+    v = evaluate(criterion, inputs, options, bset, id="c1")
     assert v.id == "c1" and v.criterion == criterion
     assert v.evaluated is exp.get("evaluated", True), v.reason
     if not v.evaluated:
@@ -81,8 +106,7 @@ def test_case(criterion: str, case: dict) -> None:
     if "passed" in exp:
         assert v.passed is exp["passed"], v.reason
     if "level" in exp:
-        want = exp["level"]
-        assert v.level == (BEYOND_LEVEL_3 if want == 4 else want), v.reason
+        assert v.level == _level(exp["level"]), v.reason
     if "level_uncertain" in exp:
         assert v.level_uncertain is exp["level_uncertain"]
     if "margin" in exp:
@@ -92,8 +116,20 @@ def test_case(criterion: str, case: dict) -> None:
         assert exp["reason_contains"] in v.reason
     if "boundary_set" in exp:
         assert exp["boundary_set"] in {b.set for b in v.boundaries}
+    if "source_contains" in exp:
+        assert any(exp["source_contains"] in b.source for b in v.boundaries), v.boundaries
     if "unverified" in exp:
         assert any(b.confidence == "unverified" for b in v.boundaries) is exp["unverified"]
+    if "advisory" in exp:
+        assert v.advisory is exp["advisory"], v.reason
+        assert v.fails_claim is (not v.passed and not exp["advisory"])
+    if "boundary_confidence" in exp:
+        assert v.boundary_confidence == exp["boundary_confidence"], v.reason
+    if "alternatives" in exp:  # {variant: Level (or pass/fail) it would give}; {} = none
+        got = {a.variant: (a.level if a.level is not None else a.passed)
+               for a in v.alternatives}
+        assert got == {k: _level(w) if isinstance(w, int) and not isinstance(w, bool) else w
+                       for k, w in exp["alternatives"].items()}, v.reason
     if v.evaluated:
         assert v.boundaries and all(b.source and b.confidence for b in v.boundaries)
     rel = case.get("rel", 1e-9)

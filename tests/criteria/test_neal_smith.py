@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from fqcheck.criteria import CriterionInputs, evaluate
+from fqcheck.criteria import CriterionInputs, Options, evaluate
 
 
 def _theta(p: dict, w: np.ndarray | float) -> np.ndarray:
@@ -27,7 +27,7 @@ def _pilot(w: np.ndarray | float, tl: float, ti: float) -> np.ndarray:
     return np.exp(-0.3 * s) * (tl * s + 1) / (ti * s + 1)
 
 
-def _brute(p: dict, wbw: float = 3.5) -> tuple[float, float]:
+def _brute(p: dict, wbw: float = 3.0) -> tuple[float, float]:
     w = np.logspace(math.log10(wbw) - 2.5, math.log10(wbw) + 1.5, 1500)
     best = (math.nan, math.inf)
     for phi in np.arange(-85.0, 85.01, 0.1):
@@ -51,18 +51,20 @@ def _brute(p: dict, wbw: float = 3.5) -> tuple[float, float]:
     return best
 
 
-@pytest.mark.parametrize("p", [
+@pytest.mark.parametrize("p", [  # the parameters of the closure cases in cases/neal_smith.yaml
     {"inv_T_theta2": 1.5, "zeta_sp": 0.7, "omega_sp": 4.0, "tau": 0.05},
     {"inv_T_theta2": 1.2, "zeta_sp": 0.5, "omega_sp": 5.0, "tau": 0.02},
+    {"inv_T_theta2": 0.8, "zeta_sp": 0.7, "omega_sp": 2.0, "tau": 0.1},
 ])
-def test_against_brute_force(p: dict) -> None:
-    v = evaluate("neal_smith", CriterionInputs(params=p))
-    phi, res = _brute(p)
+@pytest.mark.parametrize("wbw", [3.0, 3.5])
+def test_against_brute_force(p: dict, wbw: float) -> None:
+    v = evaluate("neal_smith", CriterionInputs(params=p), Options(neal_smith_omega_bw=wbw))
+    phi, res = _brute(p, wbw)
     assert v.values["compensation_deg"] == pytest.approx(phi, abs=0.15)
     assert v.values["resonance_db"] == pytest.approx(res, abs=0.05)
     assert v.values["resonance_db"] <= res + 1e-9  # the optimum, not just near it
     # the returned pilot meets the requirements
-    wbw = v.values["omega_bw"]
+    assert v.values["omega_bw"] == wbw
     L = v.values["K_p"] * _pilot(wbw, v.values["T_L"], v.values["T_I"]) * _theta(p, wbw)
     assert math.degrees(np.angle(L / (1 + L))) == pytest.approx(-90.0, abs=1e-6)
     assert v.values["droop_db"] >= -3.0 - 1e-6

@@ -43,12 +43,13 @@ def short_period(
     return h
 
 
-# MUAD envelopes of reference/criteria.md section 3 (test-side evaluation only).
+# MUAD envelopes as the NASA Dryden LoesBound.m gives them, with no delay factor on the
+# phase envelopes (test-side evaluation only; fqcheck ships the same in boundaries/muad.yaml).
 _MUAD = {
     "upper_gain_db": ((3.16, 31.61, 22.79), (1, 27.14, 1.84), 0.0),
     "lower_gain_db": ((0.095, 9.92, 2.15), (1, 11.6, 4.95), 0.0),
-    "upper_phase_deg": ((68.89, 1100.12, -275.22), (1, 39.94, 9.99), 0.0059),
-    "lower_phase_deg": ((475.32, 184100, 29460), (1, 11.66, 0.039), -0.0072),
+    "upper_phase_deg": ((68.89, 1100.12, -275.22), (1, 39.94, 9.99), 0.0),
+    "lower_phase_deg": ((475.32, 184100, 29460), (1, 11.66, 0.039), 0.0),
 }
 
 

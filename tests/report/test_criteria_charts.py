@@ -51,7 +51,7 @@ def test_cap_boxes_are_the_boundary_data(cat: str) -> None:
         assert (r.get_x() + r.get_width(), r.get_y() + r.get_height()) == pytest.approx((z1, c1))
     labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
     assert "cond 0" in labels and "cond 1" in labels
-    assert ("UNVERIFIED" in " ".join(labels)) is (cat == "B")  # Cat B L3 zeta is unverified
+    assert "UNVERIFIED" not in " ".join(labels)  # every CAP and zeta_sp number is sourced
     # error bars from the stderrs: one errorbar container per condition
     assert len(fig.axes[0].containers) == 2
     assert "<svg" in _svg(fig)
@@ -74,7 +74,8 @@ def test_polygon_charts_draw_the_data() -> None:
     fig = bandwidth_chart(bw)
     for n in (1, 2):
         poly = _patch(fig, f"bandwidth.A.level_{n}.region")
-        assert np.allclose(poly.get_xy()[:4], B.entries[f"bandwidth.A.level_{n}.region"].value)
+        vertices = B.entries[f"bandwidth.A.level_{n}.region"].value
+        assert np.allclose(poly.get_xy()[:len(vertices)], vertices)
     assert any("UNVERIFIED" in t.get_text() for t in fig.axes[0].get_legend().get_texts())
     _svg(fig)
     pr = phase_rate_chart([evaluate("phase_rate", CriterionInputs(response=r)) for r in resp])
@@ -83,8 +84,8 @@ def test_polygon_charts_draw_the_data() -> None:
     assert np.allclose(_patch(db, "dropback.satisfactory.region").get_xy()[:4],
                        B.entries["dropback.satisfactory.region"].value)
     ns = neal_smith_chart([evaluate("neal_smith", CriterionInputs(params=p)) for p in LOES[:1]])
-    assert np.allclose(_patch(ns, "neal_smith.level_1.region").get_xy()[:4],
-                       B.entries["neal_smith.level_1.region"].value)
+    vertices = B.entries["neal_smith.level_1.region"].value
+    assert np.allclose(_patch(ns, "neal_smith.level_1.region").get_xy()[:len(vertices)], vertices)
     _svg(ns)
 
 
