@@ -5,8 +5,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from fqcheck import criteria, loes
-from fqcheck.criteria.boundaries import DEFAULT_SETS, BoundarySet, load_boundaries
-from fqcheck.criteria.inputs import CriterionInputs, FrequencyData, Mismatch, Options
+from fqcheck.criteria.boundaries import BoundarySet, edition_sets, load_boundaries
+from fqcheck.criteria.inputs import FLIGHT_PHASES, CriterionInputs, FrequencyData, Mismatch, Options
 from fqcheck.criteria.registry import evaluate as evaluate_criterion
 from fqcheck.errors import FqcheckError
 from fqcheck.pipeline.campaign import Campaign
@@ -19,11 +19,12 @@ def check_all(c: Campaign) -> tuple[criteria.Verdict, ...]:
 
 def _boundaries(spec: Spec, chosen: str | Mapping[str, object] | None, key: str) -> BoundarySet:
     chosen = spec.settings.boundaries if chosen is None else chosen
+    sets = edition_sets(spec.settings.standard)
     try:
         if isinstance(chosen, str):
-            names = list(DEFAULT_SETS) + ([chosen] if chosen not in DEFAULT_SETS else [])
+            names = list(sets) + ([chosen] if chosen not in sets else [])
             return load_boundaries(names)
-        return load_boundaries(DEFAULT_SETS, overrides=chosen)
+        return load_boundaries(sets, overrides=chosen)
     except FqcheckError as err:
         where = f"{key}.{err.key}" if err.key and not isinstance(chosen, str) else key
         raise spec.error(err.message, where, err.hint, type(err)) from err
@@ -46,12 +47,18 @@ def check(c: Campaign, index: int) -> criteria.Verdict:
     spec = c.spec
     chk = spec.checks[index]
     key = f"checks[{index}]"
+    # the check's flight phase, else the settings' when the check keeps the settings' category
+    phase = chk.flight_phase or (spec.settings.flight_phase if chk.category in (
+        None, spec.settings.category) else None)
     try:
         opts = Options.from_mapping({
-            "category": chk.category or spec.settings.category,
+            "category": chk.category or (FLIGHT_PHASES[phase] if phase else None)
+            or spec.settings.category,
+            "flight_phase": phase,
             "aircraft_class": chk.aircraft_class or spec.settings.aircraft_class,
             "required_level": chk.required_level or spec.settings.required_level,
             "coherence_threshold": spec.settings.coherence_threshold,
+            "standard": spec.settings.standard,
             **chk.options,
         })
     except FqcheckError as err:

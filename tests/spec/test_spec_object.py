@@ -73,6 +73,23 @@ def test_state_space_to_transfer_function(tmp_path: Path) -> None:
     np.testing.assert_allclose(tf.evaluate(w), 2.0 / (1j * w + 1.0), rtol=1e-12)
 
 
+def test_standard_flight_phase_and_class(tmp_path: Path) -> None:
+    from fqcheck.criteria.inputs import FLIGHT_PHASES
+    from fqcheck.spec.schema.settings import PHASES_BY_CATEGORY
+
+    spec = load_spec(write_campaign(tmp_path))
+    assert spec.settings.standard == "MIL-STD-1797A" and spec.settings.flight_phase is None
+    text = write_campaign(tmp_path).read_text().replace(
+        "title: Test campaign", "title: Test campaign\nsettings: {standard: MIL-F-8785C, "
+        "flight_phase: PA, aircraft_class: II-L}")
+    (tmp_path / "campaign" / "specs" / "s.yaml").write_text(text)
+    spec = load_spec(tmp_path / "campaign" / "specs" / "s.yaml")
+    assert (spec.settings.standard, spec.settings.flight_phase, spec.settings.category,
+            spec.settings.aircraft_class) == ("MIL-F-8785C", "PA", "C", "II-L")
+    # the schema's phases are the criteria's
+    assert {p: c for c, ps in PHASES_BY_CATEGORY.items() for p in ps} == FLIGHT_PHASES
+
+
 def test_json_schema_lists_sections() -> None:
     schema = json_schema()
     assert {"fqcheck", "title", "datasets", "fits", "checks"} <= set(schema["properties"])

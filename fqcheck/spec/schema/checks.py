@@ -26,7 +26,7 @@ from fqcheck.spec.schema.base import (
     positive_pair,
 )
 from fqcheck.spec.schema.datasets import TransferFunctionSpec
-from fqcheck.spec.schema.settings import AircraftClass, Category, Level
+from fqcheck.spec.schema.settings import AircraftClass, Category, FlightPhase, Level, phase_category
 
 
 class Check(StrictModel):
@@ -38,6 +38,7 @@ class Check(StrictModel):
     response: Id | None = None
     boundaries: NonEmpty | dict[Text, Any] | None = None
     category: Category | None = None
+    flight_phase: FlightPhase | None = None
     aircraft_class: AircraftClass | None = None
     required_level: Level | None = None
     options: dict[Text, Any] = {}
@@ -56,6 +57,11 @@ class Check(StrictModel):
     def _one_subject(self) -> Check:
         if (self.fit is None) == (self.response is None):
             raise ValueError("give exactly one of 'fit' or 'response'")
+        if self.flight_phase is not None:
+            cat = phase_category(self.flight_phase)
+            if self.category is not None and self.category != cat:
+                raise ValueError(f"flight_phase {self.flight_phase} is Category {cat}, but "
+                                 f"category is {self.category}")
         return self
 
     @property

@@ -59,15 +59,32 @@ class OmegaOverride(StrictModel):
 
 
 Category = Literal["A", "B", "C"]
-AircraftClass = Literal["I", "II", "III", "IV"]
+#: II-C carrier-based, II-L land-based (MIL-F-8785C 1.3); plain II where the tables agree.
+AircraftClass = Literal["I", "II", "II-C", "II-L", "III", "IV"]
 Level = Literal[1, 2, 3]
+#: Flight phases (MIL-F-8785C 1.3.2) by category; fqcheck.criteria.inputs.FLIGHT_PHASES.
+PHASES_BY_CATEGORY = {
+    "A": ("CO", "GA", "WD", "AR", "RC", "RR", "TF", "AS", "FF"),
+    "B": ("CL", "CR", "LO", "RT", "D", "ED", "DE", "AD"),
+    "C": ("TO", "CT", "PA", "WO", "L"),
+}
+FlightPhase = Literal["CO", "GA", "WD", "AR", "RC", "RR", "TF", "AS", "FF",
+                      "CL", "CR", "LO", "RT", "D", "ED", "DE", "AD",
+                      "TO", "CT", "PA", "WO", "L"]
+Standard = Literal["MIL-STD-1797A", "MIL-F-8785C"]
+
+
+def phase_category(phase: str) -> str:
+    return next(c for c, ps in PHASES_BY_CATEGORY.items() if phase in ps)
 
 
 class Settings(StrictModel):
     coherence_threshold: Annotated[float, Strict(), Field(gt=0, lt=1)] = 0.6
     cost: CostSettings = CostSettings()
     boundaries: NonEmpty = "mil-std-1797a"
+    standard: Standard = "MIL-STD-1797A"
     category: Category = "A"
+    flight_phase: FlightPhase | None = None
     aircraft_class: AircraftClass = "III"
     required_level: Level = 1
     omega: OmegaGrid = OmegaGrid()
@@ -78,3 +95,15 @@ class Settings(StrictModel):
         if isinstance(v, bool):
             raise ValueError("must be 1, 2 or 3")
         return v
+
+    @model_validator(mode="after")
+    def _phase_in_category(self) -> Settings:
+        """A flight phase sets the category unless one is given; a given one must match."""
+        if self.flight_phase is None:
+            return self
+        cat = phase_category(self.flight_phase)
+        if "category" in self.model_fields_set and self.category != cat:
+            raise ValueError(f"flight_phase {self.flight_phase} is Category {cat}, but "
+                             f"category is {self.category}")
+        object.__setattr__(self, "category", cat)
+        return self
