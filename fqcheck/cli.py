@@ -31,11 +31,14 @@ def _cmd_run(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else _default_out(spec_path)
     results = pipeline.run_to(spec_path, out)
     n_checks = len(results.checks)
-    n_failed = sum(not c.passed for c in results.checks)
+    n_advisory = sum(c.advisory for c in results.checks)
+    n_failed = sum(c.fails_claim for c in results.checks)
     n_cmp = len(results.comparisons)
     n_cmp_failed = sum(c.verdict != "pass" for c in results.comparisons)
-    print(f"{results.verdict.upper()}: {n_checks - n_failed}/{n_checks} checks and "
-          f"{n_cmp - n_cmp_failed}/{n_cmp} comparisons pass; report in {out}/report.pdf")
+    advisory = f" ({n_advisory} advisory, not counted)" if n_advisory else ""
+    print(f"{results.verdict.upper()}: {n_checks - n_failed - n_advisory}/{n_checks} checks"
+          f"{advisory} and {n_cmp - n_cmp_failed}/{n_cmp} comparisons pass; report in "
+          f"{out}/report.pdf")
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
 
 
@@ -64,12 +67,37 @@ def _cmd_schema(args: argparse.Namespace) -> int:
 
 
 def _cmd_criteria(args: argparse.Namespace) -> int:
-    from fqcheck.criteria.registry import list_criteria
+    """Every criterion, then each boundary it reads under ``--standard``: value, confidence
+    tag, document (edition) paragraph / table / figure and the confirming sources, with
+    the named alternatives of disputed numbers."""
+    from fqcheck.criteria.boundaries import default_boundaries, edition_sets, secondary_sources
+    from fqcheck.criteria.registry import criterion_boundaries, list_criteria
+    from fqcheck.report.summary import boundary_value_full
 
-    for item in list_criteria():
-        print(f"{item.id:24s} {item.title}")
+    bset = default_boundaries(args.standard)
+    print(f"Criteria and boundaries under {args.standard} (sets: "
+          f"{', '.join(edition_sets(args.standard))}; the later set wins a key)")
+    items = [i for i in list_criteria() if args.criterion in (None, i.id)]
+    if not items:
+        known = ", ".join(i.id for i in list_criteria())
+        raise FqcheckError(f"unknown criterion {args.criterion!r} (known: {known})")
+    for item in items:
+        print(f"\n{item.id} - {item.title}")
         for ref in item.references:
-            print(f"{'':24s}   {ref}")
+            print(f"  reference: {ref}")
+        for b in criterion_boundaries(item.id, bset):
+            flag = "  [UNVERIFIED: advisory]" if b.unverified else ""
+            print(f"  {b.name} = {boundary_value_full(b)}  [{b.confidence}]{flag}")
+            print(f"      {b.source}  (set {b.set})")
+            if b.note:
+                print(f"      note: {b.note}")
+            for a in b.alternatives:
+                print(f"      alternative {a.variant!r} = {boundary_value_full(a)} "
+                      f"[{a.confidence}]: {a.source}")
+    if args.sources:
+        print("\nSecondary sources (confirmed by):")
+        for sid, info in secondary_sources().items():
+            print(f"  {sid}: {info['what']}\n      where: {info['where']}")
     return EXIT_PASS
 
 
@@ -86,7 +114,13 @@ def build_parser() -> argparse.ArgumentParser:
     v.set_defaults(func=_cmd_validate)
     s = sub.add_parser("schema", help="print the spec's JSON Schema")
     s.set_defaults(func=_cmd_schema)
-    c = sub.add_parser("criteria", help="list the criteria and their references")
+    c = sub.add_parser("criteria", help="list the criteria and every boundary with its "
+                                        "document, edition and paragraph/table/figure")
+    c.add_argument("--standard", choices=("MIL-STD-1797A", "MIL-F-8785C"),
+                   default="MIL-STD-1797A", help="edition whose boundaries are listed")
+    c.add_argument("--criterion", help="list one criterion only")
+    c.add_argument("--sources", action="store_true",
+                   help="also list the secondary sources the boundaries cite")
     c.set_defaults(func=_cmd_criteria)
     return p
 

@@ -62,7 +62,7 @@ def jsonable(value: Any) -> Any:
 
 
 def _boundary(b: BoundaryRef) -> dict[str, Any]:
-    return {
+    out = {
         "set": b.set,
         "name": b.name,
         "value": jsonable(b.value),
@@ -70,7 +70,16 @@ def _boundary(b: BoundaryRef) -> dict[str, Any]:
         "note": b.note,
         "source": b.source,
         "confidence": b.confidence,
+        "document": b.document,
+        "edition": b.edition,
+        "ref": b.ref,
+        "confirmed_by": list(b.confirmed_by),
     }
+    if b.variant:
+        out["variant"] = b.variant
+    if b.alternatives:
+        out["alternatives"] = [_boundary(a) for a in b.alternatives]
+    return out
 
 
 def _response(fr: FrequencyResponse) -> dict[str, Any]:
@@ -162,6 +171,14 @@ def _check(v: Verdict) -> dict[str, Any]:
         "reason": v.reason,
         "margin": None if v.margin is None else round_sig(v.margin),
         "margin_units": v.margin_units,
+        "advisory": bool(v.advisory),
+        "boundary_confidence": v.boundary_confidence,
+        "alternatives": [
+            {"boundary": a.boundary, "variant": a.variant, "value": jsonable(a.value),
+             "source": a.source, "confidence": a.confidence, "level": a.level,
+             "pass": bool(a.passed)}
+            for a in v.alternatives
+        ],
         "boundaries": [_boundary(b) for b in v.boundaries],
     }
 

@@ -87,8 +87,9 @@ class Results:
 
     @property
     def verdict(self) -> str:
-        """'pass' when every check and every comparison passes."""
-        ok = all(v.passed for v in self.checks) and all(
+        """'pass' when every check and every comparison passes; an advisory check (on an
+        unverified boundary) never fails the claim."""
+        ok = all(not v.fails_claim for v in self.checks) and all(
             c.verdict == "pass" for c in self.comparisons
         )
         return "pass" if ok else "fail"

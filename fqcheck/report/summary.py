@@ -140,11 +140,13 @@ def level_text(level: int | None) -> str:
 def status_of(v: Verdict) -> str:
     if not v.evaluated:
         return "NOT EVALUATED"
+    if v.advisory:  # rests on an unverified boundary: shown, never counted
+        return "ADVISORY"
     return "PASS" if v.passed else "FAIL"
 
 
 #: The shape that goes with each verdict word, so a grey print still tells them apart.
-STATUS_MARK = {"PASS": "✓", "FAIL": "✗", "NOT EVALUATED": "?"}
+STATUS_MARK = {"PASS": "✓", "FAIL": "✗", "NOT EVALUATED": "?", "ADVISORY": "◇"}
 
 
 def criterion_title(criterion: str, short: bool = False) -> str:

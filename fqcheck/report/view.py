@@ -424,6 +424,7 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None,
     n_pass = sum(r["status"] == "PASS" for r in rows)
     n_fail = sum(r["status"] == "FAIL" for r in rows)
     n_ne = sum(r["status"] == "NOT EVALUATED" for r in rows)
+    n_adv = sum(r["status"] == "ADVISORY" for r in rows)
     c_pass = sum(c.verdict == "pass" for c in results.comparisons)
     when = document_datetime(results)
     return {
@@ -439,6 +440,7 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None,
         "verdict": results.verdict.upper(),
         "verdict_css": results.verdict,
         "counts": {"checks": len(rows), "pass": n_pass, "fail": n_fail, "not_evaluated": n_ne,
+                   "advisory": n_adv,
                    "comparisons": len(results.comparisons), "cmp_pass": c_pass,
                    "cmp_fail": len(results.comparisons) - c_pass, "fits": len(results.fits)},
         "cond_keys": cond_keys,

@@ -95,3 +95,26 @@ def test_a_fit_range_outside_the_data_says_so(tmp_path: Path, capsys) -> None:
     err = capsys.readouterr().err.strip()
     assert "fits.col.range" in err and "lies outside the response's band" in err
     assert len(err.splitlines()) == 1
+
+
+@pytest.mark.parametrize("standard", ["MIL-STD-1797A", "MIL-F-8785C"])
+def test_criteria_lists_every_boundary_with_document_edition_and_paragraph(
+        standard: str, capsys) -> None:
+    from fqcheck.criteria.boundaries import default_boundaries
+
+    assert cli.main(["criteria", "--standard", standard, "--sources"]) == 0
+    listing = capsys.readouterr().out
+    bset = default_boundaries(standard)
+    for ref in bset.entries.values():
+        assert f"  {ref.name} = " in listing
+        assert f"{ref.document} ({ref.edition}) {ref.ref}" in listing, ref.name
+        for alt in ref.alternatives:
+            assert f"alternative {alt.variant!r}" in listing
+    winner = "MIL-STD-1797A" if standard == "MIL-STD-1797A" else "MIL-F-8785C"
+    zeta_b3 = listing.split("  cap.B.level_3.zeta_sp = ")[1].split("\n  cap.")[0]
+    assert zeta_b3.split("\n")[1].strip().startswith(winner)
+    assert "[UNVERIFIED: advisory]" in listing and "Regan:" in listing
+    assert cli.main(["criteria", "--criterion", "dutch_roll"]) == 0
+    one = capsys.readouterr().out
+    assert "dutch_roll.CO.IV.level_1.zeta_d" in one and "cap.A.level_1.cap" not in one
+    assert cli.main(["criteria", "--criterion", "nope"]) == 2
