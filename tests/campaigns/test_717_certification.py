@@ -127,8 +127,10 @@ def test_run_level_equals_truth_level(run: tuple[Results, dict, Path], condition
     truth = truth_verdict(kind, condition)
     assert check["evaluated"] == truth.evaluated, check["reason"]
     if not truth.evaluated:
-        # Category B bandwidth: no Level regions shipped; both say so, the numbers are kept
-        assert check["level"] is None and "Category B" in check["reason"]
+        # bandwidth: no source gives Category B or C Level regions, so none are shipped;
+        # both say so, the numbers are kept
+        category = "B" if condition in ("climb", "cruise") else "C"
+        assert check["level"] is None and f"Category {category}" in check["reason"]
         assert "omega_bw" in check["values"] and "tau_p" in check["values"]
         return
     if check["level"] == truth.level:
@@ -221,7 +223,7 @@ def test_every_condition_is_in_the_results_and_the_pdf(run: tuple[Results, dict,
     results, rj, out = run
     ids = set(_checks(rj))
     assert ids == {f"{k}_{c}" for k in KINDS for c in CONDITIONS}
-    # landing delay Level 2, Cat C bandwidth Levels 2 and 3, Cat B bandwidth not evaluated,
+    # landing delay Level 2, bandwidth not evaluated (no Cat B or C regions in any source),
     # cruise damping (truth zeta_sp 0.27) Level 2, and so its CAP-vs-zeta_sp box
     assert rj["verdict"] == "fail"
     assert {c for c, v in _checks(rj).items() if not v["pass"]} == {
@@ -230,11 +232,11 @@ def test_every_condition_is_in_the_results_and_the_pdf(run: tuple[Results, dict,
     section = _pdf_section(out / "report.pdf", "Flying-qualities criteria")
     i_cap, i_w = section.find("CAP vs zeta_sp"), section.find("omega_sp vs n/alpha")
     i_bw = section.find("Bandwidth criterion: tau_p vs omega_BW")
-    assert 0 <= i_cap < i_w and i_bw >= 0, "criteria charts missing from the PDF"
+    assert 0 <= i_cap < i_w, "criteria charts missing from the PDF"
     cap_chart = section[i_cap:i_w]
     for c in CONDITIONS:
         assert c in cap_chart, f"{c} not on the CAP chart"
-    bw_chart = section[i_bw:]
-    for c in ("approach", "landing"):  # Category B bandwidth has no Level, so no chart point
-        assert c in bw_chart
+    # no bandwidth check has a Level, so there is no bandwidth chart; the report says why
+    assert i_bw < 0
+    assert "none found in any source" in " ".join(section.split())
     assert len(results.fits) == 8

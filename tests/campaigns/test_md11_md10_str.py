@@ -153,11 +153,17 @@ def test_fifteen_percent_short_period_change_is_a_difference(tmp_path):
 
 
 def test_report_overlays_both_aircraft_on_the_criteria_charts(run):
-    """Each side's CAP and bandwidth points on one chart per comparison, labelled by role."""
+    """Each side's CAP points on one chart per comparison, labelled by role. The bandwidth
+    checks have no Level (no source gives Category C regions), so no bandwidth chart."""
     from pypdf import PdfReader
 
     text = "".join(p.extract_text() for p in PdfReader(run[1] / "report.pdf").pages)
-    for cid, chart in (("str_pitch_rate", "Control anticipation parameter"),
-                       ("str_attitude_bandwidth", "Bandwidth criterion")):
-        assert f"Comparison {cid}, baseline against candidate. {chart}" in text
+    assert ("Comparison str_pitch_rate, baseline against candidate. Control anticipation "
+            "parameter") in text
+    assert "Comparison str_attitude_bandwidth, baseline against candidate. Bandwidth" not in text
     assert "md11 (baseline)" in text and "md10 (candidate)" in text  # the chart legends
+    checks = {c["id"]: c for c in run[0]["checks"]}
+    for side in ("md11", "md10"):
+        bw = checks[f"bandwidth:theta_{side}"]
+        assert bw["evaluated"] is False and "Category C" in bw["reason"]
+        assert bw["values"]["omega_bw_phase"] > 0 and bw["values"]["tau_p"] > 0
