@@ -6,7 +6,10 @@ gain G in dB, phase phi in deg, at ``n_points`` frequencies log-spaced between t
 fit range's ends.  Conventions (``convention(name, **overrides)``):
 
 - ``seed``     K = 0.02, norm = 1, W = 1; good <= 25, acceptable <= 50 [seed]
-- ``mil1797a`` K = 0.0175, norm = 20/n, W = 1; same thresholds [1src]
+- ``mil1797a`` K = 0.02, norm = 20/n, W = 1; same thresholds [1src: MIL-STD-1797A
+               App. B as transcribed with Notice 3 PDF page 829]
+- ``dryden``   K = 0.0175, norm = 20/n, W = 1; same thresholds [1src: the NASA Dryden
+               toolbox's LoesCost.m, weightP 0.0175 x 20/n]
 - ``cifer``    K = 0.01745, norm = 20/n, W = [1.58 (1 - exp(-gamma^2))]^2;
                good <= 50, acceptable <= 100 [unverified]
 
@@ -34,8 +37,9 @@ DEG_PER_EPS = 180.0 / np.pi  # sigma_phase_deg ~ 57.3 eps_r
 
 CONVENTIONS: dict[str, CostConvention] = {
     "seed": CostConvention(tag="[seed]"),
-    "mil1797a": CostConvention(name="mil1797a", K=0.0175, normalise_20_over_n=True,
+    "mil1797a": CostConvention(name="mil1797a", K=0.02, normalise_20_over_n=True,
                                tag="[1src]"),
+    "dryden": CostConvention(name="dryden", K=0.0175, normalise_20_over_n=True, tag="[1src]"),
     "cifer": CostConvention(name="cifer", K=0.01745, normalise_20_over_n=True,
                             coherence_weighting=True, good_max=50.0, acceptable_max=100.0,
                             tag="[unverified]"),

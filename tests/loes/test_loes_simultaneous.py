@@ -87,7 +87,9 @@ def test_residual_variance_used_without_random_error_and_conventions():
     r = rc.per_response[0]
     manual = (20 / 20) * w * np.sum(r.mismatch_gain_db**2 + 0.01745 * r.mismatch_phase_deg**2)
     assert rc.cost == pytest.approx(manual, rel=1e-9)
-    assert convention("mil1797a").K == 0.0175
+    # MIL-STD-1797A App. B: (20/n) sum [dG^2 + 0.02 dphi^2]; 0.0175 is the Dryden toolbox's
+    assert (convention("mil1797a").K, convention("mil1797a").normalise_20_over_n) == (0.02, True)
+    assert (convention("dryden").K, convention("dryden").normalise_20_over_n) == (0.0175, True)
     assert convention("seed", n_points=30).n_points == 30
     with pytest.raises(FitError, match="did you mean 'cifer'"):
         convention("cifre")
