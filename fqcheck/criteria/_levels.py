@@ -272,12 +272,13 @@ def finish(v: Verdict, deciding: Sequence[BoundaryRef], options: Options,
     advisory = bool(unverified) and not options.enforce_unverified
     reason = v.reason.rstrip(".")
     if unverified:
-        names = ", ".join(dict.fromkeys(r.name for r in unverified))
+        names = list(dict.fromkeys(r.name for r in unverified))
+        what = f"unverified boundar{'ies' if len(names) > 1 else 'y'} {', '.join(names)}"
         if advisory:
-            reason += (f"; ADVISORY: rests on unverified boundary {names}, so it does not "
-                       "count towards the verdict (option enforce_unverified makes it count)")
+            reason += (f"; ADVISORY: rests on {what}, so it does not count towards the "
+                       "verdict (option enforce_unverified makes it count)")
         else:
-            reason += f"; rests on unverified boundary {names} (enforced by the spec)"
+            reason += f"; rests on {what} (enforced by the spec)"
     for a in alternatives:
         reason += (f"; alternative {a.variant!r} of {a.boundary} ({a.source}) would give "
                    f"{_outcome_text(a.level, a.passed)}")
