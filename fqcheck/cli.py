@@ -44,8 +44,12 @@ def summary_line(results: Results, out: Path) -> str:
     report in DIR/report.pdf'."""
     outcomes = [o for _, o in results.claim_outcomes]
     n_info = len(results.checks) + len(results.comparisons) - len(outcomes)
+    n_advisory = sum(v.advisory for v in results.checks)
     counts = ", ".join(f"{outcomes.count(k)} {k}" for k in ("pass", "fail", "inconclusive"))
-    info = f" ({n_info} informational)" if n_info else ""
+    info = ""
+    if n_info:
+        info = f" ({n_info} informational" + (f", {n_advisory} of them advisory" if n_advisory
+                                             else "") + ")"
     return (f"{results.verdict.upper()}: of {len(outcomes)} required items {counts}{info}; "
             f"report in {out}/report.pdf")
 
@@ -75,12 +79,37 @@ def _cmd_schema(args: argparse.Namespace) -> int:
 
 
 def _cmd_criteria(args: argparse.Namespace) -> int:
-    from fqcheck.criteria.registry import list_criteria
+    """Every criterion, then each boundary it reads under ``--standard``: value, confidence
+    tag, document (edition) paragraph / table / figure and the confirming sources, with
+    the named alternatives of disputed numbers."""
+    from fqcheck.criteria.boundaries import default_boundaries, edition_sets, secondary_sources
+    from fqcheck.criteria.registry import criterion_boundaries, list_criteria
+    from fqcheck.report.summary import boundary_value_full
 
-    for item in list_criteria():
-        print(f"{item.id:24s} {item.title}")
+    bset = default_boundaries(args.standard)
+    print(f"Criteria and boundaries under {args.standard} (sets: "
+          f"{', '.join(edition_sets(args.standard))}; the later set wins a key)")
+    items = [i for i in list_criteria() if args.criterion in (None, i.id)]
+    if not items:
+        known = ", ".join(i.id for i in list_criteria())
+        raise FqcheckError(f"unknown criterion {args.criterion!r} (known: {known})")
+    for item in items:
+        print(f"\n{item.id} - {item.title}")
         for ref in item.references:
-            print(f"{'':24s}   {ref}")
+            print(f"  reference: {ref}")
+        for b in criterion_boundaries(item.id, bset):
+            flag = "  [UNVERIFIED: advisory]" if b.unverified else ""
+            print(f"  {b.name} = {boundary_value_full(b)}  [{b.confidence}]{flag}")
+            print(f"      {b.source}  (set {b.set})")
+            if b.note:
+                print(f"      note: {b.note}")
+            for a in b.alternatives:
+                print(f"      alternative {a.variant!r} = {boundary_value_full(a)} "
+                      f"[{a.confidence}]: {a.source}")
+    if args.sources:
+        print("\nSecondary sources (confirmed by):")
+        for sid, info in secondary_sources().items():
+            print(f"  {sid}: {info['what']}\n      where: {info['where']}")
     return EXIT_PASS
 
 
@@ -97,7 +126,13 @@ def build_parser() -> argparse.ArgumentParser:
     v.set_defaults(func=_cmd_validate)
     s = sub.add_parser("schema", help="print the spec's JSON Schema")
     s.set_defaults(func=_cmd_schema)
-    c = sub.add_parser("criteria", help="list the criteria and their references")
+    c = sub.add_parser("criteria", help="list the criteria and every boundary with its "
+                                        "document, edition and paragraph/table/figure")
+    c.add_argument("--standard", choices=("MIL-STD-1797A", "MIL-F-8785C"),
+                   default="MIL-STD-1797A", help="edition whose boundaries are listed")
+    c.add_argument("--criterion", help="list one criterion only")
+    c.add_argument("--sources", action="store_true",
+                   help="also list the secondary sources the boundaries cite")
     c.set_defaults(func=_cmd_criteria)
     return p
 
