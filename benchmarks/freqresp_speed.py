@@ -116,8 +116,7 @@ def _scipy(u: np.ndarray, y: np.ndarray, fs: float, windows: list[float], segs) 
 
 def main() -> int:
     spec = pipeline.load(ROOT / "specs" / "717_column.yaml")
-    c = pipeline.Campaign(spec, {}, {}, {}, {}, {}, [])
-    pipeline.datasets.load_datasets(c)
+    data = pipeline.datasets.load(spec)
     base = _baseline()
     spectra_module = importlib.import_module("fqcheck.freqresp.spectra")
     exact = spectra_module._direct
@@ -129,11 +128,11 @@ def main() -> int:
     )
     rows = []
     for rid, r in spec.responses.items():
-        h = c.histories[r.dataset]
+        h = data.histories[r.dataset]
         assert r.input is not None and r.output is not None
         longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
         band = freqresp.default_band(h.sample_rate_hz, h.duration_s, longest)
-        omega = pipeline.responses._grid(c, rid, band)
+        omega = pipeline.responses.grid(spec, rid, band)
         inp, out = r.input, r.output
         fr = freqresp.identify(h, inp, out, omega=omega)  # warm-up (imports, caches)
         t_now = _best(lambda h=h, i=inp, o=out, w=omega: freqresp.identify(h, i, o, omega=w))

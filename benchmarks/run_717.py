@@ -85,16 +85,18 @@ def main() -> None:
         return out
 
     spec = timed("load spec", pipeline.load, spec_path)
-    c = pipeline.Campaign(spec, {}, {}, {}, {}, {}, [])
-    inputs = timed("read data", pipeline.datasets.load_datasets, c)
-    timed("phugoid", pipeline.datasets.identify_phugoids, c)
-    timed("identification", pipeline.responses.identify_responses, c)
-    timed("fitting", pipeline.fits.fit_all, c)
-    timed("data-quality findings", pipeline.responses.quality_findings, c)
-    checks = timed("criteria", pipeline.checks.check_all, c)
-    timed("timing checks", pipeline.timing.check_timing, c)
-    comparisons = timed("comparisons", pipeline.comparisons.compare_all, c)
-    results = pipeline.campaign.freeze(c, inputs, checks, comparisons)
+    data = timed("read data", pipeline.datasets.load, spec)
+    phugoids = timed("phugoid", pipeline.datasets.identify_phugoids, spec, data)
+    frs = timed("identification", pipeline.responses.identify, spec, data)
+    fitted = timed("fitting", pipeline.fits.fit, spec, frs, phugoids)
+    findings = timed("data-quality findings", pipeline.responses.quality_findings, spec, data,
+                     frs)
+    checks = timed("criteria", pipeline.checks.check_all, spec, frs, fitted)
+    timing, timing_findings = timed("timing checks", pipeline.timing.check_timing, spec, data)
+    comparisons = timed("comparisons", pipeline.comparisons.compare_all, spec, frs, fitted,
+                        checks)
+    results = pipeline.campaign.freeze(spec, data, frs, fitted, findings + timing_findings,
+                                       timing, checks, comparisons)
     timed("render: results.json", dumps_results, results)
     html, _ = timed("render: figures, HTML and PDF", render_documents, results)
     with tempfile.TemporaryDirectory() as out:

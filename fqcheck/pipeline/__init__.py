@@ -5,10 +5,12 @@ the report, written atomically. Bad input found on the way (a missing column, a
 fit range with no coherent point) is a located ``FqcheckError`` raised before
 anything is written; a failed criterion or comparison is a result.
 
-One module per stage, each a verb on the working state (``campaign.Campaign``):
-``datasets.load_datasets`` (and ``identify_phugoids``), ``responses.identify_responses``
-(and ``quality_findings``), ``fits.fit_all``, ``timing.check_timing``, ``checks.check_all``,
-``comparisons.compare_all``; ``campaign.freeze`` makes the Results.
+One module per stage, each a pure function of the spec and the frozen results of the
+stages before it, returning its own frozen result: ``datasets.load`` (-> Data) and
+``datasets.identify_phugoids``, ``responses.identify`` and ``responses.quality_findings``,
+``fits.fit``, ``timing.check_timing``, ``checks.check_all``, ``comparisons.compare_all``;
+``campaign.freeze`` makes the Results. Nothing a stage is given is changed, so a stage's
+result depends only on its inputs (the cache, ``pipeline.cache``, keys it on them).
 """
 
 from __future__ import annotations
@@ -17,19 +19,17 @@ from pathlib import Path
 
 from fqcheck import loes
 from fqcheck.criteria.registry import CRITERION_IDS
-from fqcheck.pipeline.campaign import Campaign, freeze
+from fqcheck.pipeline import datasets, fits, responses
+from fqcheck.pipeline.campaign import Data, freeze
 from fqcheck.pipeline.checks import check_all
 from fqcheck.pipeline.comparisons import compare_all
-from fqcheck.pipeline.datasets import identify_phugoids, load_datasets
-from fqcheck.pipeline.fits import fit_all
-from fqcheck.pipeline.responses import identify_responses, quality_findings
 from fqcheck.pipeline.timing import check_timing
 from fqcheck.report import atomic
 from fqcheck.report.results import Results
 from fqcheck.report.writer import write_report
 from fqcheck.spec import Spec, load_spec
 
-__all__ = ["Campaign", "load", "run", "run_to"]
+__all__ = ["Data", "load", "run", "run_to"]
 
 
 def load(spec_path: Path) -> Spec:
@@ -49,13 +49,13 @@ def run_to(spec_path: Path, out_dir: Path) -> Results:
 
 def run(spec: Spec) -> Results:
     """Every stage of the campaign in order; returns the frozen Results."""
-    c = Campaign(spec, {}, {}, {}, {}, {}, [])
-    inputs = load_datasets(c)
-    identify_phugoids(c)
-    identify_responses(c)
-    fit_all(c)
-    quality_findings(c)
-    check_timing(c)
-    checks = check_all(c)
-    comparisons = compare_all(c)
-    return freeze(c, inputs, checks, comparisons)
+    data = datasets.load(spec)
+    phugoids = datasets.identify_phugoids(spec, data)
+    frs = responses.identify(spec, data)
+    fitted = fits.fit(spec, frs, phugoids)
+    findings = responses.quality_findings(spec, data, frs)
+    timing, timing_findings = check_timing(spec, data)
+    checks = check_all(spec, frs, fitted)
+    comparisons = compare_all(spec, frs, fitted, checks)
+    return freeze(spec, data, frs, fitted, findings + timing_findings, timing, checks,
+                  comparisons)

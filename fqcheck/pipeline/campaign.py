@@ -1,18 +1,26 @@
-"""The campaign's working state while the stages run, and its freezing into Results."""
+"""What the stages share: the loaded data (stage 1's frozen result), the cost convention of
+a fit, file hashes, and the freezing of every stage's result into Results.
+
+Each stage is a pure function of the spec and the frozen results of the stages before it
+(pipeline/__init__.py lists them in order); none mutates anything it is given, so a stage's
+result can be cached by the hash of its inputs (pipeline/cache.py) or computed in another
+process."""
 
 from __future__ import annotations
 
 import hashlib
 import os
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
+from types import MappingProxyType
+from typing import TypeVar
 
 from fqcheck import __version__, compare, criteria, freqresp, loes
 from fqcheck.criteria.inputs import CriterionInputs, Mismatch, Options
 from fqcheck.criteria.registry import evaluate as evaluate_criterion
 from fqcheck.data import Finding, TimeHistory, TransferFunctionModel
 from fqcheck.data.readers import reader_libraries
-from fqcheck.loes.phugoid import PhugoidResult
 from fqcheck.report.results import DatasetSummary, InputFile, Results, TimingCheckResult
 from fqcheck.report.versions import distribution_version
 from fqcheck.spec import Spec
@@ -38,24 +46,32 @@ def sha256(path: Path) -> str:
     return h.hexdigest()
 
 
-@dataclass
-class Campaign:
-    """Mutable working state while the stages run; frozen into Results at the end."""
+@dataclass(frozen=True)
+class Data:
+    """Stage 1's result: the time histories and models of the datasets, the input files."""
 
-    spec: Spec
-    histories: dict[str, TimeHistory]
-    models: dict[str, TransferFunctionModel]
-    phugoids: dict[str, PhugoidResult]
-    responses: dict[str, freqresp.FrequencyResponse]
-    fits: dict[str, loes.FitResult]
-    findings: list[Finding]
-    timing: list[TimingCheckResult] = field(default_factory=list)
+    histories: Mapping[str, TimeHistory]
+    models: Mapping[str, TransferFunctionModel]
+    inputs: tuple[InputFile, ...]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "histories", MappingProxyType(dict(self.histories)))
+        object.__setattr__(self, "models", MappingProxyType(dict(self.models)))
 
 
-def freeze(c: Campaign, inputs: tuple[InputFile, ...], checks: tuple[criteria.Verdict, ...],
-             comparisons: tuple[compare.Comparison, ...]) -> Results:
-    """Freeze the working state into Results (boundaries used, deduplicated in order)."""
-    spec = c.spec
+V = TypeVar("V")
+
+
+def frozen(mapping: Mapping[str, V]) -> Mapping[str, V]:
+    """A read-only view of a stage's result mapping."""
+    return MappingProxyType(dict(mapping))
+
+
+def freeze(spec: Spec, data: Data, responses: Mapping[str, freqresp.FrequencyResponse],
+           fits: Mapping[str, loes.FitResult], findings: tuple[Finding, ...],
+           timing: tuple[TimingCheckResult, ...], checks: tuple[criteria.Verdict, ...],
+           comparisons: tuple[compare.Comparison, ...]) -> Results:
+    """Every stage's result as Results (boundaries used, deduplicated in order)."""
     seen: dict[tuple[str, str], criteria.BoundaryRef] = {}
     for v in checks:
         for b in v.boundaries:
@@ -65,14 +81,14 @@ def freeze(c: Campaign, inputs: tuple[InputFile, ...], checks: tuple[criteria.Ve
     return Results(
         title=spec.title, aircraft=spec.aircraft, purpose=spec.purpose,
         data_date=spec.data_date, spec_path=_display_path(spec.path),
-        spec_sha256=spec.sha256, spec_text=spec.text, inputs=inputs,
-        datasets=_summaries(c), responses=c.responses, fits=c.fits, checks=checks,
-        comparisons=comparisons, findings=tuple(c.findings),
+        spec_sha256=spec.sha256, spec_text=spec.text, inputs=data.inputs,
+        datasets=_summaries(spec, data), responses=responses, fits=fits, checks=checks,
+        comparisons=comparisons, findings=findings,
         convention=convention(spec, None), boundaries=tuple(seen.values()),
         versions=_versions(spec),
         fit_datasets=fit_datasets,
-        muad_by_fit={fid: _muad_inside(c, fid) for fid in c.fits},
-        timing=tuple(c.timing),
+        muad_by_fit={fid: _muad_inside(responses, fits, fid) for fid in fits},
+        timing=timing,
     )
 
 
@@ -87,15 +103,16 @@ def _versions(spec: Spec) -> dict[str, str]:
     return {"fqcheck": __version__} | {lib: distribution_version(lib) for lib in libraries}
 
 
-def _muad_inside(c: Campaign, fid: str) -> bool | None:
+def _muad_inside(responses: Mapping[str, freqresp.FrequencyResponse],
+                 fits: Mapping[str, loes.FitResult], fid: str) -> bool | None:
     """The MUAD envelope test on every response of a fit (default boundaries), whether or
     not the spec asked for a ``muad`` check: the seed reads every fit's mismatch so."""
-    fit = c.fits[fid]
+    fit = fits[fid]
     if not fit.converged:
         return None
     verdicts = []
     for i, rid in enumerate(fit.responses):
-        w, dg, dp = loes.mismatch(fit, c.responses[rid], i)
+        w, dg, dp = loes.mismatch(fit, responses[rid], i)
         if w.size == 0:
             return None
         inputs = CriterionInputs(mismatch=Mismatch(w, dg, dp), subject=fid)
@@ -112,15 +129,15 @@ def _display_path(path: Path) -> str:
         return str(path)
 
 
-def _summaries(c: Campaign) -> dict[str, DatasetSummary]:
+def _summaries(spec: Spec, data: Data) -> dict[str, DatasetSummary]:
     out: dict[str, DatasetSummary] = {}
-    for ds_id, ds in c.spec.datasets.items():
+    for ds_id, ds in spec.datasets.items():
         if isinstance(ds, ModelDataset):
-            m = c.models[ds_id]
+            m = data.models[ds_id]
             out[ds_id] = DatasetSummary(ds_id, "model", f"num {list(m.num)}, den {list(m.den)}, "
                                         f"delay {m.delay_s:g} s", dict(ds.condition))
             continue
-        h = c.histories[ds_id]
+        h = data.histories[ds_id]
         kind = "measured" if isinstance(ds, FileDataset) else "simulated"
         source = ds.file if isinstance(ds, FileDataset) else h.source
         out[ds_id] = DatasetSummary(ds_id, kind, source, dict(h.condition), h.duration_s,

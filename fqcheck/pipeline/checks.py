@@ -7,7 +7,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from fqcheck import criteria, loes
+from fqcheck import criteria, freqresp, loes
 from fqcheck.criteria.assess import assess, mismatch_with_errors
 from fqcheck.criteria.boundaries import BoundarySet, edition_sets, load_boundaries
 from fqcheck.criteria.confidence import INCONCLUSIVE
@@ -19,12 +19,13 @@ from fqcheck.criteria.inputs import (
     Options,
 )
 from fqcheck.errors import FqcheckError
-from fqcheck.pipeline.campaign import Campaign
 from fqcheck.spec import Spec
 
 
-def check_all(c: Campaign) -> tuple[criteria.Verdict, ...]:
-    return tuple(check(c, i) for i in range(len(c.spec.checks)))
+def check_all(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
+              fits: Mapping[str, loes.FitResult]) -> tuple[criteria.Verdict, ...]:
+    """Every check of the spec, in order (:func:`check`)."""
+    return tuple(check(spec, responses, fits, i) for i in range(len(spec.checks)))
 
 
 def _boundaries(spec: Spec, chosen: str | Mapping[str, object] | None, key: str) -> BoundarySet:
@@ -67,8 +68,10 @@ def parameter_covariance(fit: loes.FitResult) -> tuple[tuple[str, ...], np.ndarr
     return names, cov
 
 
-def check(c: Campaign, index: int) -> criteria.Verdict:
-    spec = c.spec
+def check(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
+          fits: Mapping[str, loes.FitResult], index: int) -> criteria.Verdict:
+    """Check ``index`` of the spec: the criterion on its fit or response, assessed at
+    ``settings.confidence`` (:func:`fqcheck.criteria.assess.assess`)."""
     chk = spec.checks[index]
     key = f"checks[{index}]"
     # the check's flight phase, else the settings' when the check keeps the settings' category
@@ -95,9 +98,9 @@ def check(c: Campaign, index: int) -> criteria.Verdict:
                          f"{key}.options.{bad}" if bad else f"{key}.options",
                          "docs/criteria.md lists the options and their types") from None
     bset = _boundaries(spec, chk.boundaries, f"{key}.boundaries")
-    fit = c.fits.get(chk.fit) if chk.fit else None
+    fit = fits.get(chk.fit) if chk.fit else None
     rid = fit.responses[0] if fit is not None else str(chk.response)
-    fr = c.responses[rid]
+    fr = responses[rid]
     dataset = spec.responses[rid].dataset
     cond = spec.datasets[dataset].condition
     params = ({n: (p.value, p.stderr) for n, p in fit.params.items()} if fit is not None else {})

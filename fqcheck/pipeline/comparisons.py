@@ -3,35 +3,38 @@
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 
-from fqcheck import compare, criteria
+from fqcheck import compare, criteria, freqresp, loes
 from fqcheck.compare.transparency import Side, Tolerances
-from fqcheck.pipeline.campaign import Campaign
-from fqcheck.pipeline.checks import check
+from fqcheck.spec import Spec
 
 
-def compare_all(c: Campaign) -> tuple[compare.Comparison, ...]:
-    return tuple(_compare(c, i) for i in range(len(c.spec.comparisons)))
+def compare_all(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
+                fits: Mapping[str, loes.FitResult], checks: tuple[criteria.Verdict, ...]
+                ) -> tuple[compare.Comparison, ...]:
+    """Every comparison of the spec, in order, with the verdicts of the checks stage."""
+    return tuple(_compare(spec, responses, fits, checks, i)
+                 for i in range(len(spec.comparisons)))
 
 
-def _side(c: Campaign, ref: str, with_checks: bool = True) -> Side:
+def _side(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
+          fits: Mapping[str, loes.FitResult], checks: tuple[criteria.Verdict, ...], ref: str,
+          with_checks: bool = True) -> Side:
     """A comparison side: the fit (all its responses) or the response ``ref``, with the
     verdicts of the checks that name it (for criteria side by side and chart overlays)."""
-    checks = _checks_of(c, ref) if with_checks else ()
-    if ref in c.fits:
-        fit = c.fits[ref]
-        return Side(ref, c.responses[fit.responses[0]], fit,
-                    responses=tuple(c.responses[r] for r in fit.responses), checks=checks)
-    return Side(ref, c.responses[ref], checks=checks)
+    mine = tuple(v for v, chk in zip(checks, spec.checks, strict=True)
+                 if chk.subject == ref) if with_checks else ()
+    if ref in fits:
+        fit = fits[ref]
+        return Side(ref, responses[fit.responses[0]], fit,
+                    responses=tuple(responses[r] for r in fit.responses), checks=mine)
+    return Side(ref, responses[ref], checks=mine)
 
 
-def _checks_of(c: Campaign, ref: str) -> tuple[criteria.Verdict, ...]:
-    """The verdicts of the checks on ``ref`` (re-evaluated: deterministic and cheap)."""
-    return tuple(check(c, i) for i, chk in enumerate(c.spec.checks) if chk.subject == ref)
-
-
-def _compare(c: Campaign, index: int) -> compare.Comparison:
-    spec = c.spec
+def _compare(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
+             fits: Mapping[str, loes.FitResult], checks: tuple[criteria.Verdict, ...],
+             index: int) -> compare.Comparison:
     cmp = spec.comparisons[index]
     t = cmp.tolerances
     tol = Tolerances(band=t.band, required_band=t.required_band,
@@ -39,9 +42,11 @@ def _compare(c: Campaign, index: int) -> compare.Comparison:
                      require_muad=t.require_muad, spread_fraction=t.spread_fraction,
                      param_rel=t.param_rel, param_abs=t.param_abs,
                      criteria_rel=t.criteria_rel, allow_level_change=t.allow_level_change)
+    def side(ref: str, with_checks: bool = True) -> Side:
+        return _side(spec, responses, fits, checks, ref, with_checks)
+
     result = compare.compare(
-        id=cmp.id, kind=cmp.kind, baseline=_side(c, cmp.baseline),
-        candidate=_side(c, cmp.candidate),
-        spread=[_side(c, s, with_checks=False) for s in cmp.spread or ()],
+        id=cmp.id, kind=cmp.kind, baseline=side(cmp.baseline), candidate=side(cmp.candidate),
+        spread=[side(s, with_checks=False) for s in cmp.spread or ()],
         tolerances=tol, confidence=spec.settings.confidence)
     return dataclasses.replace(result, required=True if cmp.required is None else cmp.required)

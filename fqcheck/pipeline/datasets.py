@@ -1,14 +1,18 @@
-"""Stage 1, read: the datasets (files, models, simulations) and the phugoid fits."""
+"""Stage 1, read: the datasets (files, models, simulations) -> Data; the phugoid fits."""
 
 from __future__ import annotations
+
+from collections.abc import Mapping
 
 import numpy as np
 
 from fqcheck import freqresp, loes
 from fqcheck.data import Channel, TimeHistory
 from fqcheck.errors import FqcheckError
-from fqcheck.pipeline.campaign import Campaign, sha256
+from fqcheck.loes.phugoid import PhugoidResult
+from fqcheck.pipeline.campaign import Data, frozen, sha256
 from fqcheck.report.results import InputFile
+from fqcheck.spec import Spec
 from fqcheck.spec.schema import (
     FileDataset,
     ModelDataset,
@@ -16,25 +20,27 @@ from fqcheck.spec.schema import (
 )
 
 
-def load_datasets(c: Campaign) -> tuple[InputFile, ...]:
-    spec = c.spec
+def load(spec: Spec) -> Data:
+    """Every dataset's time histories or model, and the hashes of the files read."""
+    histories: dict[str, TimeHistory] = {}
+    models = {}
     inputs: list[InputFile] = []
     for ds_id, ds in spec.datasets.items():
         if isinstance(ds, FileDataset):
-            c.histories[ds_id] = _with_own_time_channels(c, ds_id, spec.read_dataset(ds_id))
+            histories[ds_id] = _with_own_time_channels(spec, ds_id, spec.read_dataset(ds_id))
             inputs.append(InputFile(ds.file, sha256(spec.data_path(ds_id))))
         elif isinstance(ds, ModelDataset):
-            c.models[ds_id] = ds.model.transfer_function()
+            models[ds_id] = ds.model.transfer_function()
     for ds_id, ds in spec.datasets.items():
         if isinstance(ds, SimulateDataset):
-            c.histories[ds_id] = _simulate(c, ds_id, ds)
-    return tuple(inputs)
+            histories[ds_id] = _simulate(spec, histories, ds_id, ds)
+    return Data(histories, models, tuple(inputs))
 
 
-def _with_own_time_channels(c: Campaign, ds_id: str, h: TimeHistory) -> TimeHistory:
+def _with_own_time_channels(spec: Spec, ds_id: str, h: TimeHistory) -> TimeHistory:
     """Add the channels recorded with their own ``time`` column, resampled onto ``h``'s
     time base (``freqresp.resample_to``), each shifted earlier by its ``delay``."""
-    ds = c.spec.datasets[ds_id]
+    ds = spec.datasets[ds_id]
     assert isinstance(ds, FileDataset)
     own = [n for n, ch in ds.channels.items() if ch.time is not None]
     if not own:
@@ -42,11 +48,11 @@ def _with_own_time_channels(c: Campaign, ds_id: str, h: TimeHistory) -> TimeHist
     channels = dict(h.channels)
     for n in own:
         ch = ds.channels[n]
-        t, x, new_t = c.spec.read_own_time_channel(ds_id, n, h)
+        t, x, new_t = spec.read_own_time_channel(ds_id, n, h)
         try:
             values = freqresp.resample_to(t, x, new_t + ch.delay)
         except FqcheckError as err:
-            raise c.spec.error(f"channel {n!r} (own time column {ch.time!r}): {err.message}",
+            raise spec.error(f"channel {n!r} (own time column {ch.time!r}): {err.message}",
                                f"datasets.{ds_id}.channels.{n}.time", err.hint,
                                type(err)) from err
         channels[n] = Channel(n, values, units=ch.units, delay_s=ch.delay)
@@ -55,13 +61,14 @@ def _with_own_time_channels(c: Campaign, ds_id: str, h: TimeHistory) -> TimeHist
                        condition=h.condition)
 
 
-def _simulate(c: Campaign, ds_id: str, ds: SimulateDataset) -> TimeHistory:
+def _simulate(spec: Spec, histories: dict[str, TimeHistory], ds_id: str,
+              ds: SimulateDataset) -> TimeHistory:
     """The model driven by a recorded input, segment by segment from rest (deviation
     from the input's first sample of each segment), plus optional seeded noise."""
     sim = ds.simulate
-    source = c.histories.get(sim.input.dataset)
+    source = histories.get(sim.input.dataset)
     if source is None:
-        raise c.spec.error(f"dataset {sim.input.dataset!r} has no time histories to drive "
+        raise spec.error(f"dataset {sim.input.dataset!r} has no time histories to drive "
                            "the model", f"datasets.{ds_id}.simulate.input.dataset")
     model = sim.model.transfer_function()
     u = source[sim.input.channel]
@@ -81,14 +88,17 @@ def _simulate(c: Campaign, ds_id: str, ds: SimulateDataset) -> TimeHistory:
                        condition=dict(ds.condition or source.condition))
 
 
-def identify_phugoids(c: Campaign) -> None:
-    for pid, p in c.spec.phugoid.items():
+def identify_phugoids(spec: Spec, data: Data) -> Mapping[str, PhugoidResult]:
+    """The phugoid of every pull-and-release (time domain, ``loes.fit_phugoid``)."""
+    out = {}
+    for pid, p in spec.phugoid.items():
         key = f"phugoid.{pid}"
-        h = c.histories.get(p.dataset)
+        h = data.histories.get(p.dataset)
         if h is None:
-            raise c.spec.error(f"dataset {p.dataset!r} has no time histories", f"{key}.dataset")
+            raise spec.error(f"dataset {p.dataset!r} has no time histories", f"{key}.dataset")
         try:
-            c.phugoids[pid] = loes.fit_phugoid(h.time_s, h[p.channel], p.release, p.end)
+            out[pid] = loes.fit_phugoid(h.time_s, h[p.channel], p.release, p.end)
         except FqcheckError as err:
-            raise c.spec.error(err.message, f"{key}.{err.key or 'release'}", err.hint,
-                               type(err)) from err
+            raise spec.error(err.message, f"{key}.{err.key or 'release'}", err.hint,
+                             type(err)) from err
+    return frozen(out)

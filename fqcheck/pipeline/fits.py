@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
-from fqcheck import loes
+from collections.abc import Mapping
+
+from fqcheck import freqresp, loes
 from fqcheck.errors import FqcheckError
-from fqcheck.pipeline.campaign import Campaign, convention
+from fqcheck.loes.phugoid import PhugoidResult
+from fqcheck.pipeline.campaign import convention, frozen
+from fqcheck.spec import Spec
 from fqcheck.spec.schema import (
     CustomForm,
 )
@@ -13,9 +17,12 @@ PHUGOID_FIELDS = {"omega": "omega_ph", "omega_ph": "omega_ph", "zeta": "zeta_ph"
                   "zeta_ph": "zeta_ph"}
 
 
-def _resolve_fixed(c: Campaign, fid: str) -> dict[str, float]:
+def resolve_fixed(spec: Spec, fid: str, phugoids: Mapping[str, PhugoidResult],
+                  fits: Mapping[str, loes.FitResult]) -> dict[str, float]:
+    """The fixed values of fit ``fid`` as numbers: references to a phugoid result or to a
+    parameter of an earlier fit replaced by their values."""
     out: dict[str, float] = {}
-    for name, v in c.spec.fits[fid].fixed.items():
+    for name, v in spec.fits[fid].fixed.items():
         if not isinstance(v, str):
             out[name] = float(v)
             continue
@@ -24,18 +31,18 @@ def _resolve_fixed(c: Campaign, fid: str) -> dict[str, float]:
         if section == "phugoid":
             attr = PHUGOID_FIELDS.get(field_name)
             if attr is None:
-                raise c.spec.error(f"a phugoid result has no {field_name!r}", key,
-                                   "use phugoid.<id>.omega or phugoid.<id>.zeta")
-            ph = c.phugoids[ref_id]
+                raise spec.error(f"a phugoid result has no {field_name!r}", key,
+                                 "use phugoid.<id>.omega or phugoid.<id>.zeta")
+            ph = phugoids[ref_id]
             if not ph.converged:
-                raise c.spec.error(f"phugoid {ref_id!r} did not converge ({ph.message}); its "
-                                   f"{field_name} cannot be fixed", key)
+                raise spec.error(f"phugoid {ref_id!r} did not converge ({ph.message}); its "
+                                 f"{field_name} cannot be fixed", key)
             out[name] = float(getattr(ph, attr))
         else:
-            ref = c.fits[ref_id]
+            ref = fits[ref_id]
             if not ref.converged:
-                raise c.spec.error(f"fit {ref_id!r} did not converge; its {field_name} cannot "
-                                   "be fixed", key)
+                raise spec.error(f"fit {ref_id!r} did not converge; its {field_name} cannot "
+                                 "be fixed", key)
             out[name] = ref.params[field_name].value
     return out
 
@@ -46,20 +53,29 @@ def _form_of(form: str | list[str] | CustomForm, fid: str) -> str | loes.Form | 
     return form
 
 
-def fit_all(c: Campaign) -> None:
-    spec = c.spec
+def fit(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
+        phugoids: Mapping[str, PhugoidResult]) -> Mapping[str, loes.FitResult]:
+    """Every fit, in dependency order (a fixed value may name an earlier fit's result)."""
+    out: dict[str, loes.FitResult] = {}
     for fid in spec.fit_order:
-        f = spec.fits[fid]
-        key = f"fits.{fid}"
-        try:
-            c.fits[fid] = loes.fit(
-                [c.responses[rid] for rid in f.response_ids], _form_of(f.form, fid),
-                (f.range[0], f.range[1]), fixed=_resolve_fixed(c, fid), bounds=dict(f.bounds),
-                initial=dict(f.initial), convention=convention(spec, fid),
-                coherence_threshold=max(spec.coherence_threshold_for(r) for r in f.response_ids),
-                name=fid, labels=list(f.response_ids))
-        except FqcheckError as err:
-            if err.file is not None and err.line is not None:
-                raise
-            raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
-                             type(err)) from err
+        out[fid] = fit_one(spec, fid, responses, resolve_fixed(spec, fid, phugoids, out))
+    return frozen(out)
+
+
+def fit_one(spec: Spec, fid: str, responses: Mapping[str, freqresp.FrequencyResponse],
+            fixed: Mapping[str, float]) -> loes.FitResult:
+    """Fit ``fid`` to its responses with its fixed values already resolved to numbers."""
+    f = spec.fits[fid]
+    key = f"fits.{fid}"
+    try:
+        return loes.fit(
+            [responses[rid] for rid in f.response_ids], _form_of(f.form, fid),
+            (f.range[0], f.range[1]), fixed=dict(fixed), bounds=dict(f.bounds),
+            initial=dict(f.initial), convention=convention(spec, fid),
+            coherence_threshold=max(spec.coherence_threshold_for(r) for r in f.response_ids),
+            name=fid, labels=list(f.response_ids))
+    except FqcheckError as err:
+        if err.file is not None and err.line is not None:
+            raise
+        raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
+                         type(err)) from err

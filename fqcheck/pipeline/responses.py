@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
 
 from fqcheck import freqresp
-from fqcheck.data import TimeHistory
+from fqcheck.data import Finding, TimeHistory
 from fqcheck.errors import FqcheckError
-from fqcheck.pipeline.campaign import Campaign, convention
+from fqcheck.pipeline.campaign import Data, convention, frozen
 from fqcheck.spec import Spec
 
 
@@ -20,60 +22,66 @@ def _cost_points(spec: Spec, rid: str) -> np.ndarray:
     return np.concatenate(pts) if pts else np.zeros(0)
 
 
-def _grid(c: Campaign, rid: str, band: tuple[float, float] | None) -> np.ndarray:
-    g = c.spec.omega_for(rid)
+def grid(spec: Spec, rid: str, band: tuple[float, float] | None) -> np.ndarray:
+    """The frequency grid of response ``rid``: the log grid of its ``omega`` settings within
+    what the record supports (``band``), with the cost points of every fit of it."""
+    g = spec.omega_for(rid)
     lo, hi = g.min, g.max
     if band is not None:
         lo, hi = max(lo, band[0]), min(hi, band[1])
     if not lo < hi:
-        raise c.spec.error(f"the frequency grid {g.min:g}-{g.max:g} rad/s lies outside what the "
+        raise spec.error(f"the frequency grid {g.min:g}-{g.max:g} rad/s lies outside what the "
                            f"data support ({band[0]:.3g}-{band[1]:.3g} rad/s)" if band else
                            "empty frequency grid", f"responses.{rid}.omega")
     n = int(np.ceil(g.points_per_decade * np.log10(hi / lo))) + 1
-    grid = freqresp.log_grid(lo, hi, max(n, 2))
-    extra = _cost_points(c.spec, rid)
+    base = freqresp.log_grid(lo, hi, max(n, 2))
+    extra = _cost_points(spec, rid)
     extra = extra[(extra >= lo) & (extra <= hi)]
     if extra.size == 0:
-        return grid
+        return base
     # a grid point within 0.1 % of a cost point gives way to it
-    dist = np.min(np.abs(np.log(grid[:, None] / extra[None, :])), axis=1)
-    return np.unique(np.concatenate([grid[dist > 1e-3], extra]))
+    dist = np.min(np.abs(np.log(base[:, None] / extra[None, :])), axis=1)
+    return np.unique(np.concatenate([base[dist > 1e-3], extra]))
 
 
-def identify_responses(c: Campaign) -> None:
-    spec = c.spec
-    for rid, r in spec.responses.items():
-        key = f"responses.{rid}"
-        if r.dataset in c.models:
-            c.responses[rid] = freqresp.model_response(
-                c.models[r.dataset], _grid(c, rid, None), name=rid,
-                input=r.input or "input", output=r.output or "output")
-            continue
-        h = c.histories[r.dataset]
-        if r.input is None or r.output is None:
-            raise spec.error("a response of time histories names its input and output channels",
-                             f"{key}.{'input' if r.input is None else 'output'}")
-        longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
-        try:
-            band = freqresp.default_band(h.sample_rate_hz, h.duration_s, longest)
-            if r.conditioned_on is None:
-                fr = freqresp.identify(h, r.input, r.output, omega=_grid(c, rid, band),
-                                       windows_s=r.windows, overlap=r.overlap, name=rid)
-            else:
-                fr = _conditioned(c, rid, h, _grid(c, rid, band))
-            c.responses[rid] = _filter_removed(c, rid, h, fr)
-        except FqcheckError as err:
-            if err.file is not None and err.line is not None:
-                raise
-            raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
-                             type(err)) from err
+def identify(spec: Spec, data: Data) -> Mapping[str, freqresp.FrequencyResponse]:
+    """Every response of the spec (:func:`identify_one`)."""
+    return frozen({rid: identify_one(spec, data, rid) for rid in spec.responses})
 
 
-def _conditioned(c: Campaign, rid: str, h: TimeHistory,
+def identify_one(spec: Spec, data: Data, rid: str) -> freqresp.FrequencyResponse:
+    """Response ``rid``: a model's exact response, or the composite (or conditioned)
+    estimate from its dataset's time histories, on :func:`grid`."""
+    r = spec.responses[rid]
+    key = f"responses.{rid}"
+    if r.dataset in data.models:
+        return freqresp.model_response(data.models[r.dataset], grid(spec, rid, None), name=rid,
+                                       input=r.input or "input", output=r.output or "output")
+    h = data.histories[r.dataset]
+    if r.input is None or r.output is None:
+        raise spec.error("a response of time histories names its input and output channels",
+                         f"{key}.{'input' if r.input is None else 'output'}")
+    longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
+    try:
+        band = freqresp.default_band(h.sample_rate_hz, h.duration_s, longest)
+        if r.conditioned_on is None:
+            fr = freqresp.identify(h, r.input, r.output, omega=grid(spec, rid, band),
+                                   windows_s=r.windows, overlap=r.overlap, name=rid)
+        else:
+            fr = _conditioned(spec, rid, h, grid(spec, rid, band))
+        return _filter_removed(spec, rid, h, fr)
+    except FqcheckError as err:
+        if err.file is not None and err.line is not None:
+            raise
+        raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
+                         type(err)) from err
+
+
+def _conditioned(spec: Spec, rid: str, h: TimeHistory,
                  omega: np.ndarray) -> freqresp.FrequencyResponse:
     """Output/input conditioned on the second input ``conditioned_on`` (partial coherence
     as its coherence), composite over ``windows`` (default: the composite's windows)."""
-    r = c.spec.responses[rid]
+    r = spec.responses[rid]
     assert r.input is not None and r.output is not None and r.conditioned_on is not None
     cr = freqresp.conditioned(
         h[r.input], h[r.conditioned_on], h[r.output], h.sample_rate_hz, omega, r.windows,
@@ -86,33 +94,35 @@ def _conditioned(c: Campaign, rid: str, h: TimeHistory,
         method={**fr.method, "dataset": h.name})
 
 
-def _filter_removed(c: Campaign, rid: str, h: TimeHistory,
+def _filter_removed(spec: Spec, rid: str, h: TimeHistory,
                     fr: freqresp.FrequencyResponse) -> freqresp.FrequencyResponse:
     """Divide the data system's filter (``filter_removed``) out of ``fr``."""
-    f = c.spec.responses[rid].filter_removed
+    f = spec.responses[rid].filter_removed
     if f is None:
         return fr
     nyq = h.sample_rate_hz / 2.0
     if not f.cutoff_hz < nyq:
-        raise c.spec.error(f"cutoff_hz {f.cutoff_hz:g} Hz is not below the Nyquist frequency "
+        raise spec.error(f"cutoff_hz {f.cutoff_hz:g} Hz is not below the Nyquist frequency "
                            f"{nyq:g} Hz of dataset {h.name!r}",
                            f"responses.{rid}.filter_removed.cutoff_hz")
     filt = freqresp.lowpass(f.cutoff_hz, h.sample_rate_hz, f.order)
     return freqresp.filtered(fr, filt, f.applied_to)
 
 
-def quality_findings(c: Campaign) -> None:
+def quality_findings(spec: Spec, data: Data,
+                     responses: Mapping[str, freqresp.FrequencyResponse]) -> tuple[Finding, ...]:
+    """The data-quality findings of every measured response (``freqresp.findings``)."""
     ranges: dict[str, tuple[float, float]] = {}
-    for fid, f in c.spec.fits.items():
+    for f in spec.fits.values():
         for rid in f.response_ids:
             lo, hi = f.range
             old = ranges.get(rid)
             ranges[rid] = (min(lo, old[0]), max(hi, old[1])) if old else (lo, hi)
-        del fid
-    for rid, r in c.spec.responses.items():
-        h = c.histories.get(r.dataset)
+    out: list[Finding] = []
+    for rid, r in spec.responses.items():
+        h = data.histories.get(r.dataset)
         if h is None:
             continue
-        c.findings.extend(freqresp.findings(
-            h, c.responses[rid], fit_range=ranges.get(rid),
-            coherence_threshold=c.spec.coherence_threshold_for(rid)))
+        out.extend(freqresp.findings(h, responses[rid], fit_range=ranges.get(rid),
+                                     coherence_threshold=spec.coherence_threshold_for(rid)))
+    return tuple(out)

@@ -7,8 +7,9 @@ import numpy as np
 from fqcheck import freqresp
 from fqcheck.data import Finding
 from fqcheck.errors import FqcheckError
-from fqcheck.pipeline.campaign import Campaign
+from fqcheck.pipeline.campaign import Data
 from fqcheck.report.results import TimingCheckResult
+from fqcheck.spec import Spec
 from fqcheck.spec.schema import FileDataset, TimingCheck, TransferFunctionSpec
 
 #: |phase intercept| (deg) beyond which the declared relation looks wrong; a derivative
@@ -16,16 +17,20 @@ from fqcheck.spec.schema import FileDataset, TimingCheck, TransferFunctionSpec
 RELATION_INTERCEPT_DEG = 45.0
 
 
-def check_timing(c: Campaign) -> None:
+def check_timing(spec: Spec, data: Data
+                 ) -> tuple[tuple[TimingCheckResult, ...], tuple[Finding, ...]]:
     """Each timing check: the offset, its finding (a warning beyond tolerance + 2 sigma),
     and a second finding when the phase intercept says the relation is not the right one."""
-    for i, tc in enumerate(c.spec.timing_checks):
-        result = _timing_check(c, i)
-        c.timing.append(result)
-        c.findings.append(_timing_finding(tc, result))
+    results: list[TimingCheckResult] = []
+    findings: list[Finding] = []
+    for i, tc in enumerate(spec.timing_checks):
+        result = _timing_check(spec, data, i)
+        results.append(result)
+        findings.append(_timing_finding(tc, result))
         relation = _relation_finding(tc, result)
         if relation is not None:
-            c.findings.append(relation)
+            findings.append(relation)
+    return tuple(results), tuple(findings)
 
 
 def wrapped_deg(phase_deg: float) -> float:
@@ -73,11 +78,10 @@ def _reference_name(tc: TimingCheck) -> str:
     return f"{tc.input} through the reference relation"
 
 
-def _timing_check(c: Campaign, index: int) -> TimingCheckResult:
-    spec = c.spec
+def _timing_check(spec: Spec, data: Data, index: int) -> TimingCheckResult:
     tc = spec.timing_checks[index]
     key = f"timing_checks[{index}]"
-    h = c.histories[tc.dataset]
+    h = data.histories[tc.dataset]
     g = spec.settings.omega
     longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
     threshold = (tc.coherence_threshold if tc.coherence_threshold is not None

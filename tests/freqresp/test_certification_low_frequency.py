@@ -25,9 +25,7 @@ TRUTH = yaml.safe_load((ROOT / "examples" / "717_certification" / "truth.yaml").
 @pytest.fixture(scope="module")
 def histories() -> dict:
     spec = pipeline.load(ROOT / "specs" / "717_certification.yaml")
-    c = pipeline.Campaign(spec, {}, {}, {}, {}, {}, [])
-    pipeline.datasets.load_datasets(c)
-    return dict(c.histories)
+    return dict(pipeline.datasets.load(spec).histories)
 
 
 @pytest.mark.parametrize("record", ["climb", "cruise", "approach", "landing"])
