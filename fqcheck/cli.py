@@ -29,14 +29,84 @@ def _default_out(spec_path: Path) -> Path:
     return Path("reports") / spec_path.stem
 
 
+def _spec_paths(given: Sequence[str]) -> tuple[list[Path], bool]:
+    """The spec files named (a directory: its *.yaml and *.yml, sorted), and whether this is
+    a programme (several specs, or a directory)."""
+    paths: list[Path] = []
+    programme = len(given) > 1
+    for g in given:
+        p = Path(g)
+        if p.is_dir():
+            programme = True
+            found = sorted([*p.glob("*.yaml"), *p.glob("*.yml")])
+            if not found:
+                raise FqcheckError("the directory holds no *.yaml spec", file=p, key="SPEC")
+            paths.extend(found)
+        else:
+            paths.append(p)
+    return paths, programme
+
+
+def _cache_dir(args: argparse.Namespace) -> Path | None:
+    if args.no_cache:
+        return None
+    from fqcheck.pipeline.cache import default_directory
+
+    return Path(args.cache) if args.cache else default_directory()
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
+    specs, programme = _spec_paths(args.spec)
+    if programme or args.scheduler:
+        return _run_programme(args, specs)
     from fqcheck import pipeline
 
-    spec_path = Path(args.spec)
+    spec_path = specs[0]
     out = Path(args.out) if args.out else _default_out(spec_path)
-    results = pipeline.run_to(spec_path, out)
+    cache = pipeline.StageCache(_cache_dir(args))
+    results = pipeline.run_to(spec_path, out, cache)
     print(summary_line(results, out))
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
+
+
+def _run_programme(args: argparse.Namespace, specs: list[Path]) -> int:
+    """Every spec into ``<out>/<spec stem>/`` (default reports/), the index beside them."""
+    from fqcheck.programme import programme_exit_code, run_programme, write_index
+
+    root = Path(args.out) if args.out else Path("reports")
+    stems: dict[str, Path] = {}
+    for p in specs:
+        if p.stem in stems and stems[p.stem].resolve() != p.resolve():
+            raise FqcheckError(f"two specs would write the same report directory "
+                               f"{root / p.stem}: {stems[p.stem]} and {p}", key="SPEC",
+                               hint="rename one, or run them with different --out")
+        stems[p.stem] = p
+    tasks = [(str(p), str(root / stem)) for stem, p in stems.items()]
+    jobs = args.jobs if args.jobs is not None else _usable_cpus()
+    outcomes = run_programme(tasks, jobs=jobs, cache_dir=_cache_dir(args),
+                             scheduler=args.scheduler)
+    for o in outcomes:
+        if o.verdict is None:
+            print(f"{o.spec}: {'BAD INPUT' if o.exit_code == EXIT_BAD_INPUT else 'ERROR'}: "
+                  f"{o.error}", file=sys.stderr)
+        else:
+            note = " (up to date)" if o.up_to_date else ""
+            print(f"{o.spec}: {o.verdict.upper()}{note}; report in {o.out}/report.pdf")
+    _, html = write_index(outcomes, root)
+    code = programme_exit_code(outcomes)
+    verdicts = [o.verdict for o in outcomes]
+    counts = ", ".join(f"{verdicts.count(k)} {k}" for k in ("pass", "fail", "inconclusive"))
+    bad = verdicts.count(None)
+    print(f"PROGRAMME: {len(outcomes)} campaigns: {counts}"
+          + (f", {bad} not run (bad input or error)" if bad else "") + f"; index in {html}")
+    return code
+
+
+def _usable_cpus() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
 
 
 def summary_line(results: Results, out: Path) -> str:
@@ -117,9 +187,25 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="fqcheck", description=__doc__.splitlines()[0])
     p.add_argument("--version", action="version", version=f"fqcheck {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
-    r = sub.add_parser("run", help="run a campaign spec and write its report")
-    r.add_argument("spec", help="the campaign's YAML spec")
-    r.add_argument("--out", help="report directory (default reports/<spec stem>/)")
+    r = sub.add_parser("run", help="run campaign specs and write their reports")
+    r.add_argument("spec", nargs="+", metavar="SPEC",
+                   help="a campaign's YAML spec; several, or a directory of them, run as a "
+                        "programme (one report directory each and an index)")
+    r.add_argument("--out", help="report directory (default reports/<spec stem>/); for a "
+                                 "programme the parent of the report directories (default "
+                                 "reports/)")
+    r.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="campaigns run at once on a local process pool (default: the usable "
+                        "CPUs)")
+    cache = r.add_mutually_exclusive_group()
+    cache.add_argument("--cache", metavar="DIR",
+                       help="the stage cache (default $FQCHECK_CACHE_DIR, else "
+                            "$XDG_CACHE_HOME/fqcheck, else ~/.cache/fqcheck)")
+    cache.add_argument("--no-cache", action="store_true",
+                       help="compute every response and fit, read and write no cache")
+    r.add_argument("--scheduler", metavar="ADDRESS",
+                   help="run the campaigns on the Dask cluster at ADDRESS (tcp://host:port; "
+                        "pip install 'fqcheck[dask]')")
     r.set_defaults(func=_cmd_run)
     v = sub.add_parser("validate", help="check a spec without running it")
     v.add_argument("spec")

@@ -15,7 +15,7 @@ ROOT = Path(__file__).resolve().parents[1]
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
 PROJECT = PYPROJECT["project"]
 RUNTIME = [Requirement(r) for r in PROJECT["dependencies"]]
-EXTRAS = [Requirement(r) for k in ("hdf5", "parquet")
+EXTRAS = [Requirement(r) for k in ("hdf5", "parquet", "dask")
           for r in PROJECT["optional-dependencies"][k]]
 
 

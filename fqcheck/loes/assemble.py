@@ -12,11 +12,13 @@ negative delay, cost points dropped outside the coherent data, no convergence.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass
 
 import numpy as np
 
 from fqcheck.loes.cost import branch_offset
 from fqcheck.loes.factors import Quadratic, RealRoot
+from fqcheck.loes.forms import Form
 from fqcheck.loes.problem import Problem, Solution, residuals
 from fqcheck.loes.result import FitResult, ParamResult, ResponseFit
 
@@ -112,11 +114,9 @@ def assemble(prob: Problem, sol: Solution, name: str, form_name: str, threshold:
     rating = max(ratings, key=["good", "acceptable", "poor"].index)
     if not converged:
         rating = "poor"
-    forms = list(prob.forms)
-    vals_per = [dict(prob.values_for(i, values)) for i in range(len(forms))]
-
-    def evaluate(omega: np.ndarray, i: int = 0) -> np.ndarray:
-        return forms[i].response(np.asarray(omega, float), vals_per[i])
+    evaluate = LoesEvaluator(tuple(prob.forms), tuple(
+        {k: float(v) for k, v in prob.values_for(i, values).items()}  # type: ignore[arg-type]
+        for i in range(len(prob.forms))))
 
     return FitResult(
         name=name, form=form_name, responses=tuple(prob.labels), range=prob.fit_range,
@@ -126,6 +126,18 @@ def assemble(prob: Problem, sol: Solution, name: str, form_name: str, threshold:
         correlation=np.asarray(corr), correlation_names=tuple(free),
         warnings=tuple(dict.fromkeys(notes)), coherence_threshold=threshold,
     )
+
+
+@dataclass(frozen=True)
+class LoesEvaluator:
+    """``evaluate(omega, i)``: the fitted LOES H(j omega) of the i-th response (a plain
+    object, so a FitResult pickles into the cache and across processes)."""
+
+    forms: tuple[Form, ...]
+    values: tuple[dict[str, float], ...]
+
+    def __call__(self, omega: np.ndarray, i: int = 0) -> np.ndarray:
+        return self.forms[i].response(np.asarray(omega, float), self.values[i])
 
 
 def physics_notes(prob: Problem, values: Mapping[str, float]) -> list[str]:

@@ -118,5 +118,15 @@ class FitResult:
     def __post_init__(self) -> None:
         object.__setattr__(self, "params", MappingProxyType(dict(self.params)))
 
+    def __reduce__(self) -> tuple[object, ...]:
+        # a read-only mapping does not pickle; the result crosses processes and the cache
+        state = {f: getattr(self, f) for f in self.__dataclass_fields__}
+        state["params"] = dict(self.params)
+        return (_rebuild_fit_result, (state,))
+
     def value(self, name: str) -> float:
         return self.params[name].value
+
+
+def _rebuild_fit_result(state: dict[str, object]) -> FitResult:
+    return FitResult(**state)  # type: ignore[arg-type]

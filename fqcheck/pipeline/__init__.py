@@ -15,11 +15,14 @@ result depends only on its inputs (the cache, ``pipeline.cache``, keys it on the
 
 from __future__ import annotations
 
+import json
+from collections.abc import Mapping
 from pathlib import Path
 
 from fqcheck import loes
 from fqcheck.criteria.registry import CRITERION_IDS
 from fqcheck.pipeline import datasets, fits, responses
+from fqcheck.pipeline.cache import NO_CACHE, StageCache
 from fqcheck.pipeline.campaign import Data, freeze
 from fqcheck.pipeline.checks import check_all
 from fqcheck.pipeline.comparisons import compare_all
@@ -29,7 +32,7 @@ from fqcheck.report.results import Results
 from fqcheck.report.writer import write_report
 from fqcheck.spec import Spec, load_spec
 
-__all__ = ["Data", "load", "run", "run_to"]
+__all__ = ["NO_CACHE", "Data", "StageCache", "load", "run", "run_to"]
 
 
 def load(spec_path: Path) -> Spec:
@@ -38,21 +41,27 @@ def load(spec_path: Path) -> Spec:
     return load_spec(spec_path, known_forms=known_forms, known_criteria=CRITERION_IDS)
 
 
-def run_to(spec_path: Path, out_dir: Path) -> Results:
-    """Run the campaign and replace ``out_dir`` with its report, atomically."""
+def run_to(spec_path: Path, out_dir: Path, cache: StageCache = NO_CACHE,
+           run_key: Mapping[str, object] | None = None) -> Results:
+    """Run the campaign and replace ``out_dir`` with its report, atomically; ``run_key``
+    (what the report depends on, ``fqcheck.programme``) is written beside it as
+    ``.fqcheck-run.json`` so that a programme re-run can tell the report is current."""
     atomic.check_output_dir(out_dir)
-    results = run(load(spec_path))
+    results = run(load(spec_path), cache)
     with atomic.atomic_directory(out_dir) as tmp:
         write_report(results, tmp)
+        if run_key is not None:
+            (tmp / ".fqcheck-run.json").write_text(json.dumps(run_key, sort_keys=True) + "\n")
     return results
 
 
-def run(spec: Spec) -> Results:
-    """Every stage of the campaign in order; returns the frozen Results."""
+def run(spec: Spec, cache: StageCache = NO_CACHE) -> Results:
+    """Every stage of the campaign in order; returns the frozen Results. With a ``cache``
+    the responses and fits whose inputs did not change are read, not computed."""
     data = datasets.load(spec)
     phugoids = datasets.identify_phugoids(spec, data)
-    frs = responses.identify(spec, data)
-    fitted = fits.fit(spec, frs, phugoids)
+    frs = responses.identify(spec, data, cache)
+    fitted = fits.fit(spec, frs, phugoids, cache)
     findings = responses.quality_findings(spec, data, frs)
     timing, timing_findings = check_timing(spec, data)
     checks = check_all(spec, frs, fitted)

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 
 from fqcheck import freqresp, loes
 from fqcheck.errors import FqcheckError
 from fqcheck.loes.phugoid import PhugoidResult
+from fqcheck.pipeline.cache import NO_CACHE, StageCache, array_digest
 from fqcheck.pipeline.campaign import convention, frozen
 from fqcheck.spec import Spec
 from fqcheck.spec.schema import (
@@ -54,26 +56,33 @@ def _form_of(form: str | list[str] | CustomForm, fid: str) -> str | loes.Form | 
 
 
 def fit(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
-        phugoids: Mapping[str, PhugoidResult]) -> Mapping[str, loes.FitResult]:
+        phugoids: Mapping[str, PhugoidResult], cache: StageCache = NO_CACHE
+        ) -> Mapping[str, loes.FitResult]:
     """Every fit, in dependency order (a fixed value may name an earlier fit's result)."""
     out: dict[str, loes.FitResult] = {}
     for fid in spec.fit_order:
-        out[fid] = fit_one(spec, fid, responses, resolve_fixed(spec, fid, phugoids, out))
+        out[fid] = fit_one(spec, fid, responses, resolve_fixed(spec, fid, phugoids, out), cache)
     return frozen(out)
 
 
 def fit_one(spec: Spec, fid: str, responses: Mapping[str, freqresp.FrequencyResponse],
-            fixed: Mapping[str, float]) -> loes.FitResult:
-    """Fit ``fid`` to its responses with its fixed values already resolved to numbers."""
+            fixed: Mapping[str, float], cache: StageCache = NO_CACHE) -> loes.FitResult:
+    """Fit ``fid`` to its responses with its fixed values already resolved to numbers;
+    cached by the fit's keys, those numbers and the responses' arrays."""
     f = spec.fits[fid]
     key = f"fits.{fid}"
+    frs = [responses[rid] for rid in f.response_ids]
+    conv = convention(spec, fid)
+    threshold = max(spec.coherence_threshold_for(r) for r in f.response_ids)
+    parts = {"id": fid, "fit": f.model_dump(mode="json"), "fixed": dict(fixed),
+             "convention": dataclasses.asdict(conv), "coherence_threshold": threshold,
+             "responses": [[fr.name, array_digest(fr.omega, fr.H, fr.coherence,
+                                                  fr.random_error)] for fr in frs]}
     try:
-        return loes.fit(
-            [responses[rid] for rid in f.response_ids], _form_of(f.form, fid),
-            (f.range[0], f.range[1]), fixed=dict(fixed), bounds=dict(f.bounds),
-            initial=dict(f.initial), convention=convention(spec, fid),
-            coherence_threshold=max(spec.coherence_threshold_for(r) for r in f.response_ids),
-            name=fid, labels=list(f.response_ids))
+        return cache.get_or_compute("fit", parts, lambda: loes.fit(
+            frs, _form_of(f.form, fid), (f.range[0], f.range[1]), fixed=dict(fixed),
+            bounds=dict(f.bounds), initial=dict(f.initial), convention=conv,
+            coherence_threshold=threshold, name=fid, labels=list(f.response_ids)))
     except FqcheckError as err:
         if err.file is not None and err.line is not None:
             raise

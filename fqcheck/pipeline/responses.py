@@ -9,6 +9,7 @@ import numpy as np
 from fqcheck import freqresp
 from fqcheck.data import Finding, TimeHistory
 from fqcheck.errors import FqcheckError
+from fqcheck.pipeline.cache import NO_CACHE, StageCache, array_digest
 from fqcheck.pipeline.campaign import Data, convention, frozen
 from fqcheck.spec import Spec
 
@@ -44,14 +45,24 @@ def grid(spec: Spec, rid: str, band: tuple[float, float] | None) -> np.ndarray:
     return np.unique(np.concatenate([base[dist > 1e-3], extra]))
 
 
-def identify(spec: Spec, data: Data) -> Mapping[str, freqresp.FrequencyResponse]:
+def identify(spec: Spec, data: Data, cache: StageCache = NO_CACHE
+             ) -> Mapping[str, freqresp.FrequencyResponse]:
     """Every response of the spec (:func:`identify_one`)."""
-    return frozen({rid: identify_one(spec, data, rid) for rid in spec.responses})
+    return frozen({rid: identify_one(spec, data, rid, cache) for rid in spec.responses})
 
 
-def identify_one(spec: Spec, data: Data, rid: str) -> freqresp.FrequencyResponse:
+def _history_digest(h: TimeHistory, channels: list[str]) -> str:
+    """What an estimate reads of a record: its time base, segments and channels."""
+    return array_digest(np.array([h.sample_rate_hz, float(len(h.time_s))]),
+                        np.array(h.segments, dtype=np.int64).reshape(-1),
+                        *(h[c] for c in channels))
+
+
+def identify_one(spec: Spec, data: Data, rid: str, cache: StageCache = NO_CACHE
+                 ) -> freqresp.FrequencyResponse:
     """Response ``rid``: a model's exact response, or the composite (or conditioned)
-    estimate from its dataset's time histories, on :func:`grid`."""
+    estimate from its dataset's time histories, on :func:`grid`; a measured response is
+    cached by the record's channels, the response's keys and the grid."""
     r = spec.responses[rid]
     key = f"responses.{rid}"
     if r.dataset in data.models:
@@ -64,17 +75,32 @@ def identify_one(spec: Spec, data: Data, rid: str) -> freqresp.FrequencyResponse
     longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
     try:
         band = freqresp.default_band(h.sample_rate_hz, h.duration_s, longest)
-        if r.conditioned_on is None:
-            fr = freqresp.identify(h, r.input, r.output, omega=grid(spec, rid, band),
-                                   windows_s=r.windows, overlap=r.overlap, name=rid)
-        else:
-            fr = _conditioned(spec, rid, h, grid(spec, rid, band))
-        return _filter_removed(spec, rid, h, fr)
+        omega = grid(spec, rid, band)
+        used = [r.input, r.output] + ([r.conditioned_on] if r.conditioned_on else [])
+        missing = [c for c in used if c not in h.channels]
+        if missing:  # the estimate would say so; the key must not fail first
+            return _estimate(spec, rid, h, omega)
+        parts = {"id": rid, "response": r.model_dump(mode="json"), "omega": omega,
+                 "dataset": h.name, "history": _history_digest(h, used),
+                 "units": [h.units(c) for c in used]}
+        return cache.get_or_compute("response", parts, lambda: _estimate(spec, rid, h, omega))
     except FqcheckError as err:
         if err.file is not None and err.line is not None:
             raise
         raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
                          type(err)) from err
+
+
+def _estimate(spec: Spec, rid: str, h: TimeHistory,
+              omega: np.ndarray) -> freqresp.FrequencyResponse:
+    r = spec.responses[rid]
+    assert r.input is not None and r.output is not None
+    if r.conditioned_on is None:
+        fr = freqresp.identify(h, r.input, r.output, omega=omega, windows_s=r.windows,
+                               overlap=r.overlap, name=rid)
+    else:
+        fr = _conditioned(spec, rid, h, omega)
+    return _filter_removed(spec, rid, h, fr)
 
 
 def _conditioned(spec: Spec, rid: str, h: TimeHistory,

@@ -80,9 +80,9 @@ def native_versions() -> dict[str, str]:
     except Exception:  # provenance must never fail a run
         blas = []
     if blas:
-        out["blas"] = ", ".join(
-            f"{i.get('internal_api', '?')} {i.get('version', '?')}" for i in blas
-        )
+        # sorted: the libraries' load order depends on which module imported them first
+        out["blas"] = ", ".join(sorted(
+            f"{i.get('internal_api', '?')} {i.get('version', '?')}" for i in blas))
     return out
 
 

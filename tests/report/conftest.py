@@ -9,11 +9,9 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from synthetic import make_results
+from synthetic import HOSTILE, make_results
 
 from fqcheck.report.results import Results
-
-HOSTILE = '<script>alert(1)</script> <img src="file:///etc/passwd"> {{ 7*7 }} $x$ &amp;'
 
 
 @pytest.fixture(scope="session")

@@ -20,6 +20,10 @@ from fqcheck.report.results import DatasetSummary, InputFile, Results
 
 CONVENTION = CostConvention()
 
+# text a spec author (or an attacker) might put in a title: rendered as text, never run
+HOSTILE = '<script>alert(1)</script> <img src="file:///etc/passwd"> {{ 7*7 }} $x$ &amp;'
+
+
 
 def second_order(K: float, w: float, zeta: float, tau: float) -> Callable[[np.ndarray], np.ndarray]:
     """Seed Eq. 6: K e^(-tau s) / (s^2 + 2 zeta w s + w^2)."""

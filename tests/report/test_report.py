@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pypdf
 import pytest
-from conftest import HOSTILE
+from synthetic import HOSTILE
 from synthetic import muad_envelopes
 
 from fqcheck.errors import ReportError
