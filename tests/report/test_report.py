@@ -12,8 +12,7 @@ from pathlib import Path
 
 import pypdf
 import pytest
-from synthetic import HOSTILE
-from synthetic import muad_envelopes
+from synthetic import HOSTILE, muad_envelopes
 
 from fqcheck.errors import ReportError
 from fqcheck.report import write_report
