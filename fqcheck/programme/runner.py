@@ -148,7 +148,15 @@ def run_programme(tasks: Sequence[tuple[str, str]], *, jobs: int = 1,
     if scheduler:
         return _on_dask(work, scheduler)
     if jobs <= 1 or len(work) <= 1:
-        return [_serial_task(t) for t in work]
+        previous = os.environ.get("FQCHECK_JOBS")
+        os.environ["FQCHECK_JOBS"] = "1"  # one campaign at a time, each on one core
+        try:
+            return [_serial_task(t) for t in work]
+        finally:
+            if previous is None:
+                del os.environ["FQCHECK_JOBS"]
+            else:
+                os.environ["FQCHECK_JOBS"] = previous
     with ProcessPoolExecutor(max_workers=min(jobs, len(work)),
                              initializer=_worker_init) as pool:
         return list(pool.map(_serial_task, work))
