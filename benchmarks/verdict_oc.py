@@ -221,6 +221,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--runs", type=int, default=12, help="Monte Carlo runs per case")
     ap.add_argument("--jobs", type=int, default=2, help="worker processes")
+    ap.add_argument("--scheduler", metavar="ADDRESS",
+                    help="run the Monte Carlo on the Dask cluster at ADDRESS instead")
     ap.add_argument("--only", nargs="*", default=(), metavar="WORD",
                     help="run only the cases whose record, noise or truth is one of these")
     args = ap.parse_args()
@@ -233,8 +235,14 @@ def main() -> int:
         cases = [c for c in cases if word in (c.record, c.noise, c.truth)]
     work = [(c, i) for c in cases for i in range(args.runs)]
     t0 = time.perf_counter()
-    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        results = list(pool.map(one_run, work, chunksize=4))
+    if args.scheduler:
+        from distributed import Client
+
+        with Client(args.scheduler) as client:
+            results = client.gather(client.map(one_run, work, pure=False))
+    else:
+        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+            results = list(pool.map(one_run, work, chunksize=4))
     elapsed = time.perf_counter() - t0
     print(f"verdict operating characteristics: {args.runs} runs per case, {len(work)} runs, "
           f"{elapsed:.0f} s; band {BAND[0]:g}-{BAND[1]:g} rad/s, confidence "
