@@ -114,11 +114,12 @@ def transfer_function(fit: FitResult, response: int | str = 0, *,
     """The fitted LOES of one response of ``fit`` (index or label) as a
     ``control.TransferFunction`` K N(s)/D(s) and its delay (see the module docstring;
     ``pade=n`` folds the delay into the system as an (n, n) Pade approximant)."""
-    if not fit.forms:
-        raise DataError(f"fit {fit.name!r} carries no form (made by an older fqcheck?)",
-                        key="fit")
+    forms = getattr(fit.evaluate, "forms", None)  # a LoesEvaluator: the forms and values
+    values_all = getattr(fit.evaluate, "values", None)
+    if forms is None or values_all is None:
+        raise DataError(f"fit {fit.name!r} carries no fitted form to convert", key="fit")
     i = fit.responses.index(response) if isinstance(response, str) else int(response)
-    form, values = fit.forms[i], fit.form_values[i]
+    form, values = forms[i], values_all[i]
     num = values[form.gain] * _poly(form.numerator, values)
     den = _poly(form.denominator, values)
     delay = float(values[form.delay]) if form.delay is not None else 0.0

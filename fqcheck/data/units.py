@@ -52,11 +52,25 @@ _IDENT = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 Dimension = tuple[tuple[str, float], ...]
 
 
+# pint probes these optional integrations when it is imported; fqcheck uses none of them,
+# and dask alone (installed with fqcheck[dask]) costs about 0.3 s, a third of `validate`.
+_PINT_PROBES = ("dask", "xarray", "babel", "uncertainties", "mip")
+
+
 @functools.cache
 def registry() -> Any:
-    """pint's default unit registry (built once per process; about 0.15 s)."""
-    import pint
+    """pint's default unit registry (built once per process; about 0.15 s CPU)."""
+    import sys
 
+    hidden = [m for m in _PINT_PROBES if m not in sys.modules]
+    for m in hidden:
+        sys.modules[m] = None  # type: ignore[assignment]  # import of m fails: pint skips it
+    try:
+        import pint
+    finally:
+        for m in hidden:
+            if sys.modules.get(m, 0) is None:
+                del sys.modules[m]
     return pint.UnitRegistry()
 
 

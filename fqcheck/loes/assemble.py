@@ -12,11 +12,13 @@ negative delay, cost points dropped outside the coherent data, no convergence.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass
 
 import numpy as np
 
 from fqcheck.loes.cost import branch_offset
 from fqcheck.loes.factors import Quadratic, RealRoot
+from fqcheck.loes.forms import Form
 from fqcheck.loes.problem import Problem, Solution, residuals
 from fqcheck.loes.result import FitResult, ParamResult, ResponseFit
 
@@ -117,11 +119,9 @@ def assemble(prob: Problem, sol: Solution, name: str, form_name: str, threshold:
     rating = max(ratings, key=["good", "acceptable", "poor"].index)
     if not converged:
         rating = "poor"
-    forms = list(prob.forms)
-    vals_per = [dict(prob.values_for(i, values)) for i in range(len(forms))]
-
-    def evaluate(omega: np.ndarray, i: int = 0) -> np.ndarray:
-        return forms[i].response(np.asarray(omega, float), vals_per[i])
+    evaluate = LoesEvaluator(tuple(prob.forms), tuple(
+        {k: float(v) for k, v in prob.values_for(i, values).items()}  # type: ignore[arg-type]
+        for i in range(len(prob.forms))))
 
     return FitResult(
         name=name, form=form_name, responses=tuple(prob.labels), range=prob.fit_range,
@@ -130,9 +130,19 @@ def assemble(prob: Problem, sol: Solution, name: str, form_name: str, threshold:
         message=message, n_starts=n_starts, n_best_basin=n_best, ill_posed=ill,
         correlation=np.asarray(corr), correlation_names=tuple(free),
         warnings=tuple(dict.fromkeys(notes)), coherence_threshold=threshold,
-        forms=tuple(forms), form_values=tuple({k: float(v) for k, v in vp.items()}  # type: ignore[arg-type]
-                                              for vp in vals_per),
     )
+
+
+@dataclass(frozen=True)
+class LoesEvaluator:
+    """``evaluate(omega, i)``: the fitted LOES H(j omega) of the i-th response (a plain
+    object, so a FitResult pickles into the cache and across processes)."""
+
+    forms: tuple[Form, ...]
+    values: tuple[dict[str, float], ...]
+
+    def __call__(self, omega: np.ndarray, i: int = 0) -> np.ndarray:
+        return self.forms[i].response(np.asarray(omega, float), self.values[i])
 
 
 def physics_notes(prob: Problem, values: Mapping[str, float]) -> list[str]:

@@ -5,7 +5,6 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
-from typing import Any
 
 import numpy as np
 
@@ -115,13 +114,15 @@ class FitResult:
     correlation_names: tuple[str, ...] = ()
     warnings: tuple[str, ...] = ()
     coherence_threshold: float = 0.6  # points below it were not used in the fit
-    # the fitted form of each response and its parameter values by the form's names
-    # (for transfer functions: fqcheck.interop.transfer_function)
-    forms: tuple[Any, ...] = field(default=(), repr=False, compare=False)
-    form_values: tuple[Mapping[str, float], ...] = field(default=(), repr=False, compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "params", MappingProxyType(dict(self.params)))
+
+    def __reduce__(self) -> tuple[object, ...]:
+        # a read-only mapping does not pickle; the result crosses processes and the cache
+        state = {f: getattr(self, f) for f in self.__dataclass_fields__}
+        state["params"] = dict(self.params)
+        return (_rebuild_fit_result, (state,))
 
     def value(self, name: str) -> float:
         return self.params[name].value
@@ -130,3 +131,7 @@ class FitResult:
         from fqcheck.loes.display import fit_html
 
         return fit_html(self)
+
+
+def _rebuild_fit_result(state: dict[str, object]) -> FitResult:
+    return FitResult(**state)  # type: ignore[arg-type]

@@ -7,27 +7,35 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from fqcheck import criteria, loes
+from fqcheck import criteria, freqresp, loes
 from fqcheck.criteria.assess import assess, mismatch_with_errors
-from fqcheck.criteria.boundaries import DEFAULT_SETS, BoundarySet, load_boundaries
+from fqcheck.criteria.boundaries import BoundarySet, edition_sets, load_boundaries
 from fqcheck.criteria.confidence import INCONCLUSIVE
-from fqcheck.criteria.inputs import CriterionInputs, FrequencyData, Mismatch, Options
+from fqcheck.criteria.inputs import (
+    FLIGHT_PHASES,
+    CriterionInputs,
+    FrequencyData,
+    Mismatch,
+    Options,
+)
 from fqcheck.errors import FqcheckError
-from fqcheck.pipeline.campaign import Campaign
 from fqcheck.spec import Spec
 
 
-def check_all(c: Campaign) -> tuple[criteria.Verdict, ...]:
-    return tuple(check(c, i) for i in range(len(c.spec.checks)))
+def check_all(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
+              fits: Mapping[str, loes.FitResult]) -> tuple[criteria.Verdict, ...]:
+    """Every check of the spec, in order (:func:`check`)."""
+    return tuple(check(spec, responses, fits, i) for i in range(len(spec.checks)))
 
 
 def _boundaries(spec: Spec, chosen: str | Mapping[str, object] | None, key: str) -> BoundarySet:
     chosen = spec.settings.boundaries if chosen is None else chosen
+    sets = edition_sets(spec.settings.standard)
     try:
         if isinstance(chosen, str):
-            names = list(DEFAULT_SETS) + ([chosen] if chosen not in DEFAULT_SETS else [])
+            names = list(sets) + ([chosen] if chosen not in sets else [])
             return load_boundaries(names)
-        return load_boundaries(DEFAULT_SETS, overrides=chosen)
+        return load_boundaries(sets, overrides=chosen)
     except FqcheckError as err:
         where = f"{key}.{err.key}" if err.key and not isinstance(chosen, str) else key
         raise spec.error(err.message, where, err.hint, type(err)) from err
@@ -60,16 +68,24 @@ def parameter_covariance(fit: loes.FitResult) -> tuple[tuple[str, ...], np.ndarr
     return names, cov
 
 
-def check(c: Campaign, index: int) -> criteria.Verdict:
-    spec = c.spec
+def check(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
+          fits: Mapping[str, loes.FitResult], index: int) -> criteria.Verdict:
+    """Check ``index`` of the spec: the criterion on its fit or response, assessed at
+    ``settings.confidence`` (:func:`fqcheck.criteria.assess.assess`)."""
     chk = spec.checks[index]
     key = f"checks[{index}]"
+    # the check's flight phase, else the settings' when the check keeps the settings' category
+    phase = chk.flight_phase or (spec.settings.flight_phase if chk.category in (
+        None, spec.settings.category) else None)
     try:
         opts = Options.from_mapping({
-            "category": chk.category or spec.settings.category,
+            "category": chk.category or (FLIGHT_PHASES[phase] if phase else None)
+            or spec.settings.category,
+            "flight_phase": phase,
             "aircraft_class": chk.aircraft_class or spec.settings.aircraft_class,
             "required_level": chk.required_level or spec.settings.required_level,
             "coherence_threshold": spec.settings.coherence_threshold,
+            "standard": spec.settings.standard,
             **chk.options,
         })
     except FqcheckError as err:
@@ -82,9 +98,9 @@ def check(c: Campaign, index: int) -> criteria.Verdict:
                          f"{key}.options.{bad}" if bad else f"{key}.options",
                          "docs/criteria.md lists the options and their types") from None
     bset = _boundaries(spec, chk.boundaries, f"{key}.boundaries")
-    fit = c.fits.get(chk.fit) if chk.fit else None
+    fit = fits.get(chk.fit) if chk.fit else None
     rid = fit.responses[0] if fit is not None else str(chk.response)
-    fr = c.responses[rid]
+    fr = responses[rid]
     dataset = spec.responses[rid].dataset
     cond = spec.datasets[dataset].condition
     params = ({n: (p.value, p.stderr) for n, p in fit.params.items()} if fit is not None else {})

@@ -88,8 +88,9 @@ class Results:
 
     @property
     def claim_outcomes(self) -> tuple[tuple[str, str], ...]:
-        """(id, outcome) of every check and comparison that is part of the claim."""
-        return tuple((v.id, v.result) for v in self.checks if v.required) + tuple(
+        """(id, outcome) of every check and comparison that is part of the claim (required,
+        and for a check not advisory: an unverified boundary never decides the claim)."""
+        return tuple((v.id, v.result) for v in self.checks if v.in_claim) + tuple(
             (c.id, c.verdict) for c in self.comparisons if c.required)
 
     def _repr_html_(self) -> str:

@@ -142,11 +142,14 @@ def status_of(v: Verdict) -> str:
     could not be computed (an inconclusive outcome with its reason)."""
     if not v.evaluated:
         return "NOT EVALUATED"
+    if v.advisory:  # rests on an unverified boundary: shown, never counted
+        return "ADVISORY"
     return v.result.upper()
 
 
 #: The shape that goes with each verdict word, so a grey print still tells them apart.
-STATUS_MARK = {"PASS": "✓", "FAIL": "✗", "INCONCLUSIVE": "?", "NOT EVALUATED": "–"}
+STATUS_MARK = {"PASS": "✓", "FAIL": "✗", "INCONCLUSIVE": "?", "NOT EVALUATED": "–",
+               "ADVISORY": "◇"}
 
 
 def criterion_title(criterion: str, short: bool = False) -> str:

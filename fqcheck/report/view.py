@@ -336,7 +336,7 @@ def claim_items(results: Results) -> list[dict[str, str]]:
     out = []
     for v in results.checks:
         status = status_of(v)
-        if v.required and status != "PASS":
+        if v.in_claim and status != "PASS":
             why = v.outcome_reason or v.reason
             out.append({"id": v.id, "status": status, "css": status.lower().replace(" ", "-"),
                         "mark": summary.STATUS_MARK[status], "why": _sentence(why),
@@ -463,6 +463,7 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None,
     n_fail = sum(r["status"] == "FAIL" for r in rows)
     n_inc = sum(r["status"] == "INCONCLUSIVE" for r in rows)
     n_ne = sum(r["status"] == "NOT EVALUATED" for r in rows)
+    n_adv = sum(r["status"] == "ADVISORY" for r in rows)
     c_pass = sum(c.verdict == "pass" for c in results.comparisons)
     c_fail = sum(c.verdict == "fail" for c in results.comparisons)
     outcomes = [o for _, o in results.claim_outcomes]
@@ -482,7 +483,8 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None,
         "verdict": results.verdict.upper(),
         "verdict_css": results.verdict,
         "counts": {"checks": len(rows), "pass": n_pass, "fail": n_fail, "inconclusive": n_inc,
-                   "not_evaluated": n_ne, "comparisons": len(results.comparisons),
+                   "not_evaluated": n_ne, "advisory": n_adv,
+                   "comparisons": len(results.comparisons),
                    "cmp_pass": c_pass, "cmp_fail": c_fail,
                    "cmp_inconclusive": len(results.comparisons) - c_pass - c_fail,
                    "fits": len(results.fits), "required": len(outcomes),
