@@ -36,6 +36,8 @@ def _spec_paths(given: Sequence[str]) -> tuple[list[Path], bool]:
     programme = len(given) > 1
     for g in given:
         p = Path(g)
+        if p.is_dir() and p.suffix.lower() in (".yaml", ".yml"):
+            raise FqcheckError("is a directory, not a spec file", file=p, key="SPEC")
         if p.is_dir():
             programme = True
             found = sorted([*p.glob("*.yaml"), *p.glob("*.yml")])

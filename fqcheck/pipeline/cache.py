@@ -147,8 +147,10 @@ class StageCache:
             return
 
     def get_or_compute(self, stage: str, parts: Mapping[str, Any],
-                       compute: Callable[[], T]) -> T:
-        """The cached result of ``stage`` for ``parts``, or ``compute()`` (then stored)."""
+                       compute: Callable[[], T],
+                       keep: Callable[[T], bool] | None = None) -> T:
+        """The cached result of ``stage`` for ``parts``, or ``compute()``, then stored
+        unless ``keep`` says no (a failed fit is computed again next time)."""
         if self.directory is None:
             return compute()
         k = key(stage, parts)
@@ -158,7 +160,8 @@ class StageCache:
             return hit  # type: ignore[return-value]
         self.misses += 1
         value = compute()
-        self.put(k, value)
+        if keep is None or keep(value):
+            self.put(k, value)
         return value
 
     @staticmethod

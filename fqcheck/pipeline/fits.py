@@ -82,7 +82,8 @@ def fit_one(spec: Spec, fid: str, responses: Mapping[str, freqresp.FrequencyResp
         return cache.get_or_compute("fit", parts, lambda: loes.fit(
             frs, _form_of(f.form, fid), (f.range[0], f.range[1]), fixed=dict(fixed),
             bounds=dict(f.bounds), initial=dict(f.initial), convention=conv,
-            coherence_threshold=threshold, name=fid, labels=list(f.response_ids)))
+            coherence_threshold=threshold, name=fid, labels=list(f.response_ids)),
+            keep=lambda fit: fit.converged)
     except FqcheckError as err:
         if err.file is not None and err.line is not None:
             raise

@@ -171,3 +171,22 @@ def test_an_unreachable_scheduler_is_bad_input(tmp_path: Path) -> None:
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2, r.stderr
     assert "--scheduler" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_a_fit_that_did_not_converge_is_not_kept(tmp_path: Path,
+                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    """A failed fit is computed again next time: the cache keeps converged fits only."""
+    from fqcheck.loes import fitting
+
+    spec = pipeline.load(_campaign(tmp_path, "a", 6.0, [0.5, 15]))
+
+    def broken(*args: object, **kwargs: object) -> None:
+        raise np.linalg.LinAlgError("SVD did not converge")
+
+    with monkeypatch.context() as m:
+        m.setattr(fitting, "least_squares", broken)
+        first = StageCache(tmp_path / "cache")
+        assert not pipeline.run(spec, first).fits["f"].converged
+    again = StageCache(tmp_path / "cache")
+    assert pipeline.run(spec, again).fits["f"].converged
+    assert (again.hits, again.misses) == (1, 1)  # the response read, the fit computed

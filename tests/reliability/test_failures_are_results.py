@@ -90,6 +90,7 @@ def test_optimizer_failure_is_a_result(tmp_path: Path, capsys: pytest.CaptureFix
         raise np.linalg.LinAlgError("SVD did not converge")
 
     monkeypatch.setattr(fitting, "least_squares", broken)
+    monkeypatch.setenv("FQCHECK_CACHE_DIR", str(tmp_path / "cache"))  # the optimizer must run
     rc, res = _run(tmp_path, SMOKE, capsys)
     assert calls, "the optimizer was never called"
     assert rc == cli.EXIT_FAIL
