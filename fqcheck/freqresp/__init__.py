@@ -80,7 +80,11 @@ def log_grid(omega_min: float, omega_max: float, n: int | None = None) -> np.nda
         n = int(np.ceil(POINTS_PER_DECADE * np.log10(omega_max / omega_min))) + 1
     if n < 2:
         raise DataError(f"a grid needs at least 2 points, got n={n}", key="omega")
-    return np.asarray(np.logspace(np.log10(omega_min), np.log10(omega_max), int(n)))
+    grid = np.logspace(np.log10(omega_min), np.log10(omega_max), int(n))
+    # logspace rounds its ends (numpy 1.26 gives 0.09999999999999999 for 0.1); a grid point
+    # meant to sit on a band edge must not fall outside it
+    grid[0], grid[-1] = omega_min, omega_max
+    return np.asarray(grid)
 
 
 def default_band(

@@ -19,6 +19,8 @@ import json
 from collections.abc import Mapping
 from pathlib import Path
 
+from threadpoolctl import threadpool_limits
+
 from fqcheck import loes
 from fqcheck.criteria.registry import CRITERION_IDS
 from fqcheck.pipeline import datasets, fits, responses
@@ -57,7 +59,18 @@ def run_to(spec_path: Path, out_dir: Path, cache: StageCache = NO_CACHE,
 
 def run(spec: Spec, cache: StageCache = NO_CACHE) -> Results:
     """Every stage of the campaign in order; returns the frozen Results. With a ``cache``
-    the responses and fits whose inputs did not change are read, not computed."""
+    the responses and fits whose inputs did not change are read, not computed.
+
+    BLAS runs on one thread throughout: a threaded LAPACK call sums in another order, and
+    the last-bit difference can move an optimizer across a termination test (a pool worker
+    with two BLAS threads and a Dask worker with one gave different fits). The results so
+    do not depend on the machine's cores; the matrices here are small enough to lose nothing.
+    """
+    with threadpool_limits(limits=1, user_api="blas"):
+        return _run(spec, cache)
+
+
+def _run(spec: Spec, cache: StageCache) -> Results:
     data = datasets.load(spec)
     phugoids = datasets.identify_phugoids(spec, data)
     frs = responses.identify(spec, data, cache)

@@ -6,6 +6,7 @@ import json
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -44,11 +45,42 @@ def test_validate_imports_no_numeric_or_report_stack() -> None:
     assert out.strip().splitlines()[-1] == "[]", out
 
 
+def _same_meaning(schema: Any) -> Any:
+    """The schema with what pydantic releases write differently for the same constraint
+    made one way: 2.6 wraps a lone ``$ref`` in ``allOf``, 2.14 adds the default
+    ``additionalProperties: true`` and a ``type`` beside a ``const`` (0.0 == 0 already)."""
+    if isinstance(schema, list):
+        return [_same_meaning(v) for v in schema]
+    if not isinstance(schema, dict):
+        return schema
+    out = {k: _same_meaning(v) for k, v in schema.items()}
+    all_of = out.get("allOf")
+    if isinstance(all_of, list) and len(all_of) == 1 and set(all_of[0]) == {"$ref"}:
+        del out["allOf"]
+        out["$ref"] = all_of[0]["$ref"]
+    if out.get("additionalProperties") is True:
+        del out["additionalProperties"]
+    if "const" in out and "type" in out:
+        del out["type"]
+    return out
+
+
 def test_json_schema_names_its_dialect_and_the_committed_copy_is_current() -> None:
     schema = json_schema()
     assert schema["$schema"] == JSON_SCHEMA_DIALECT
     committed = json.loads((ROOT / SCHEMA_FILE).read_text(encoding="utf-8"))
-    assert committed == schema, f"regenerate it: fqcheck schema > {SCHEMA_FILE}"
+    assert _same_meaning(committed) == _same_meaning(schema), (
+        f"regenerate it: fqcheck schema > {SCHEMA_FILE}")
+
+
+def test_schema_normalisation_keeps_constraints() -> None:
+    """The normalisation above must not hide a changed constraint."""
+    a = {"properties": {"x": {"allOf": [{"$ref": "#/$defs/A"}], "minimum": 0.0}}}
+    assert _same_meaning(a) == _same_meaning({"properties": {"x": {"$ref": "#/$defs/A",
+                                                                   "minimum": 0}}})
+    assert _same_meaning(a) != _same_meaning({"properties": {"x": {"$ref": "#/$defs/A",
+                                                                   "minimum": 1}}})
+    assert _same_meaning({"additionalProperties": False}) != _same_meaning({})
 
 
 def test_every_example_spec_has_the_editor_modeline() -> None:
