@@ -1,8 +1,9 @@
-"""Command line: ``fqcheck run | validate | schema | criteria``.
+"""Command line: ``fqcheck run | validate | init | schema | criteria``.
 
-Exit codes (architecture.md): 0 every check and comparison passed; 1 the run
-completed but something failed (the report is written); 2 bad input (one
-message naming file, line and key; nothing written).
+Exit codes (architecture.md): 0 the campaign's claim is shown (every required check
+and comparison passes at the stated confidence); 1 the run completed but the claim
+failed or is inconclusive (the report is written and says which items and why); 2 bad
+input (one message naming file, line and key; nothing written); 3 a bug in fqcheck.
 """
 
 from __future__ import annotations
@@ -13,9 +14,13 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from fqcheck import __version__
 from fqcheck.errors import FqcheckError
+
+if TYPE_CHECKING:
+    from fqcheck.report.results import Results
 
 EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
@@ -24,19 +29,101 @@ def _default_out(spec_path: Path) -> Path:
     return Path("reports") / spec_path.stem
 
 
+def _spec_paths(given: Sequence[str]) -> tuple[list[Path], bool]:
+    """The spec files named (a directory: its *.yaml and *.yml, sorted), and whether this is
+    a programme (several specs, or a directory)."""
+    paths: list[Path] = []
+    programme = len(given) > 1
+    for g in given:
+        p = Path(g)
+        if p.is_dir() and p.suffix.lower() in (".yaml", ".yml"):
+            raise FqcheckError("is a directory, not a spec file", file=p, key="SPEC")
+        if p.is_dir():
+            programme = True
+            found = sorted([*p.glob("*.yaml"), *p.glob("*.yml")])
+            if not found:
+                raise FqcheckError("the directory holds no *.yaml spec", file=p, key="SPEC")
+            paths.extend(found)
+        else:
+            paths.append(p)
+    return paths, programme
+
+
+def _cache_dir(args: argparse.Namespace) -> Path | None:
+    if args.no_cache:
+        return None
+    from fqcheck.pipeline.cache import default_directory
+
+    return Path(args.cache) if args.cache else default_directory()
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
+    specs, programme = _spec_paths(args.spec)
+    if programme or args.scheduler:
+        return _run_programme(args, specs)
     from fqcheck import pipeline
 
-    spec_path = Path(args.spec)
+    spec_path = specs[0]
     out = Path(args.out) if args.out else _default_out(spec_path)
-    results = pipeline.run_to(spec_path, out)
-    n_checks = len(results.checks)
-    n_failed = sum(not c.passed for c in results.checks)
-    n_cmp = len(results.comparisons)
-    n_cmp_failed = sum(c.verdict != "pass" for c in results.comparisons)
-    print(f"{results.verdict.upper()}: {n_checks - n_failed}/{n_checks} checks and "
-          f"{n_cmp - n_cmp_failed}/{n_cmp} comparisons pass; report in {out}/report.pdf")
+    cache = pipeline.StageCache(_cache_dir(args))
+    results = pipeline.run_to(spec_path, out, cache)
+    print(summary_line(results, out))
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
+
+
+def _run_programme(args: argparse.Namespace, specs: list[Path]) -> int:
+    """Every spec into ``<out>/<spec stem>/`` (default reports/), the index beside them."""
+    from fqcheck.programme import programme_exit_code, run_programme, write_index
+
+    root = Path(args.out) if args.out else Path("reports")
+    stems: dict[str, Path] = {}
+    for p in specs:
+        if p.stem in stems and stems[p.stem].resolve() != p.resolve():
+            raise FqcheckError(f"two specs would write the same report directory "
+                               f"{root / p.stem}: {stems[p.stem]} and {p}", key="SPEC",
+                               hint="rename one, or run them with different --out")
+        stems[p.stem] = p
+    tasks = [(str(p), str(root / stem)) for stem, p in stems.items()]
+    jobs = args.jobs if args.jobs is not None else _usable_cpus()
+    outcomes = run_programme(tasks, jobs=jobs, cache_dir=_cache_dir(args),
+                             scheduler=args.scheduler)
+    for o in outcomes:
+        if o.verdict is None:
+            print(f"{o.spec}: {'BAD INPUT' if o.exit_code == EXIT_BAD_INPUT else 'ERROR'}: "
+                  f"{o.error}", file=sys.stderr)
+        else:
+            note = " (up to date)" if o.up_to_date else ""
+            print(f"{o.spec}: {o.verdict.upper()}{note}; report in {o.out}/report.pdf")
+    _, html = write_index(outcomes, root)
+    code = programme_exit_code(outcomes)
+    verdicts = [o.verdict for o in outcomes]
+    counts = ", ".join(f"{verdicts.count(k)} {k}" for k in ("pass", "fail", "inconclusive"))
+    bad = verdicts.count(None)
+    print(f"PROGRAMME: {len(outcomes)} campaigns: {counts}"
+          + (f", {bad} not run (bad input or error)" if bad else "") + f"; index in {html}")
+    return code
+
+
+def _usable_cpus() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def summary_line(results: Results, out: Path) -> str:
+    """'INCONCLUSIVE: of 24 required items 20 pass, 0 fail, 4 inconclusive (3 informational);
+    report in DIR/report.pdf'."""
+    outcomes = [o for _, o in results.claim_outcomes]
+    n_info = len(results.checks) + len(results.comparisons) - len(outcomes)
+    n_advisory = sum(v.advisory for v in results.checks)
+    counts = ", ".join(f"{outcomes.count(k)} {k}" for k in ("pass", "fail", "inconclusive"))
+    info = ""
+    if n_info:
+        info = f" ({n_info} informational" + (f", {n_advisory} of them advisory" if n_advisory
+                                             else "") + ")"
+    return (f"{results.verdict.upper()}: of {len(outcomes)} required items {counts}{info}; "
+            f"report in {out}/report.pdf")
 
 
 def _count(n: int, noun: str) -> str:
@@ -44,9 +131,9 @@ def _count(n: int, noun: str) -> str:
 
 
 def _cmd_validate(args: argparse.Namespace) -> int:
-    from fqcheck import pipeline
+    from fqcheck import api  # the spec stage and the registries only: no scipy, no report
 
-    spec = pipeline.load(Path(args.spec))
+    spec = api.load(Path(args.spec))
     counts = [_count(len(spec.datasets), "dataset"), _count(len(spec.responses), "response"),
               _count(len(spec.fits), "fit"), _count(len(spec.checks), "check"),
               _count(len(spec.comparisons), "comparison")]
@@ -64,29 +151,166 @@ def _cmd_schema(args: argparse.Namespace) -> int:
 
 
 def _cmd_criteria(args: argparse.Namespace) -> int:
-    from fqcheck.criteria.registry import list_criteria
+    """Every criterion, then each boundary it reads under ``--standard``: value, confidence
+    tag, document (edition) paragraph / table / figure and the confirming sources, with
+    the named alternatives of disputed numbers."""
+    from fqcheck.criteria.boundaries import default_boundaries, edition_sets, secondary_sources
+    from fqcheck.criteria.registry import criterion_boundaries, list_criteria
+    from fqcheck.report.summary import boundary_value_full
 
-    for item in list_criteria():
-        print(f"{item.id:24s} {item.title}")
+    bset = default_boundaries(args.standard)
+    print(f"Criteria and boundaries under {args.standard} (sets: "
+          f"{', '.join(edition_sets(args.standard))}; the later set wins a key)")
+    items = [i for i in list_criteria() if args.criterion in (None, i.id)]
+    if not items:
+        known = ", ".join(i.id for i in list_criteria())
+        raise FqcheckError(f"unknown criterion {args.criterion!r} (known: {known})")
+    for item in items:
+        print(f"\n{item.id} - {item.title}")
         for ref in item.references:
-            print(f"{'':24s}   {ref}")
+            print(f"  reference: {ref}")
+        for b in criterion_boundaries(item.id, bset):
+            flag = "  [UNVERIFIED: advisory]" if b.unverified else ""
+            print(f"  {b.name} = {boundary_value_full(b)}  [{b.confidence}]{flag}")
+            print(f"      {b.source}  (set {b.set})")
+            if b.note:
+                print(f"      note: {b.note}")
+            for a in b.alternatives:
+                print(f"      alternative {a.variant!r} = {boundary_value_full(a)} "
+                      f"[{a.confidence}]: {a.source}")
+    if args.sources:
+        print("\nSecondary sources (confirmed by):")
+        for sid, info in secondary_sources().items():
+            print(f"  {sid}: {info['what']}\n      where: {info['where']}")
+    return EXIT_PASS
+
+
+EXIT_CODES = """\
+exit codes:
+  0  the campaign's claim passes (every required check and comparison, at the stated
+     confidence)
+  1  the run completed but the claim fails or is inconclusive (the report says which
+     items and why)
+  2  bad input: one line naming the file, line and key; nothing written
+  3  a bug in fqcheck (one line; FQCHECK_DEBUG=1 shows the traceback)"""
+
+HELP = {
+    "run": ("run campaign specs and write their reports",
+            "Identify the frequency responses, fit the LOES, evaluate the criteria and the\n"
+            "comparisons, and write report.pdf, report.html and results.json into the report\n"
+            "directory (replaced atomically; nothing is written when the input is bad).\n"
+            "Several specs, or a directory, run as a programme with an index of verdicts.",
+            "examples:\n"
+            "  fqcheck run specs/717_column.yaml               # -> reports/717_column/\n"
+            "  fqcheck run specs/717_column.yaml --out /tmp/r  # another directory\n"
+            "  fqcheck run specs/ --jobs 2                     # a programme, reports/index.html\n"
+            "  fqcheck run specs/717_column.yaml --no-cache    # recompute every stage\n\n"
+            + EXIT_CODES + "\n  (a programme exits with the worst code of its campaigns)"),
+    "validate": ("check a spec without running it",
+                 "Parse and validate the spec (keys, types, units, references, data files\n"
+                 "present) without reading the data; prints what it declares.",
+                 "examples:\n"
+                 "  fqcheck validate specs/717_column.yaml\n\n"
+                 "exit codes:\n"
+                 "  0  the spec is valid\n"
+                 "  2  it is not: one line naming the file, line and key\n"
+                 "  3  a bug in fqcheck"),
+    "init": ("write a starter spec from a data file",
+             "Read a record (CSV, MATLAB, HDF5, Parquet) and write a starter spec: its\n"
+             "columns as channels, the time column and sample rate, the sweep segments found\n"
+             "in the record, the units the header states, and comments on what to fill in.",
+             "examples:\n"
+             "  fqcheck init data/flight_001.csv                # -> flight_001.yaml\n"
+             "  fqcheck init data/flight_001.csv --out specs/flight_001.yaml\n"
+             "  fqcheck init data/flight_001.csv --out -        # print it\n\n"
+             "exit codes:\n"
+             "  0  the spec was written (then: fqcheck validate it)\n"
+             "  2  bad input (the record cannot be read, the spec exists: --force)\n"
+             "  3  a bug in fqcheck"),
+    "schema": ("print the spec's JSON Schema",
+               "The JSON Schema of a campaign spec, for editors (yaml-language-server:\n"
+               "  # yaml-language-server: $schema=fqcheck-spec.schema.json).",
+               "examples:\n"
+               "  fqcheck schema > fqcheck-spec.schema.json\n\n"
+               "exit codes:\n  0  printed\n  3  a bug in fqcheck"),
+    "criteria": ("list the criteria and every boundary with its document, edition and "
+                 "paragraph/table/figure",
+                 "Every criterion id a check may name, its title and references, and each\n"
+                 "boundary it reads under --standard with its value, confidence and source.",
+                 "examples:\n  fqcheck criteria\n  fqcheck criteria --standard MIL-F-8785C "
+                 "--criterion cap --sources\n\nexit codes:\n  0  printed\n"
+                 "  2  an unknown criterion\n  3  a bug in fqcheck"),
+}
+
+
+def _cmd_init(args: argparse.Namespace) -> int:
+    from fqcheck.spec.starter import write_starter
+
+    target = write_starter(Path(args.record), None if args.out is None else args.out,
+                           force=args.force)
+    if target is not None:
+        print(f"{target}: starter spec written; fill in the items marked TODO, then "
+              f"`fqcheck validate {target}`")
     return EXIT_PASS
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="fqcheck", description=__doc__.splitlines()[0])
+    fmt = argparse.RawDescriptionHelpFormatter
+    p = argparse.ArgumentParser(
+        prog="fqcheck", formatter_class=fmt,
+        description="Flying-qualities checks from piloted frequency sweeps: a YAML spec of a\n"
+                    "test campaign in, a certification-support report out.",
+        epilog="examples:\n"
+               "  fqcheck init data/flight_001.csv      # a starter spec from a record\n"
+               "  fqcheck validate specs/717_column.yaml\n"
+               "  fqcheck run specs/717_column.yaml     # report in reports/717_column/\n\n"
+               "'fqcheck COMMAND --help' gives each command's examples and exit codes.\n\n"
+               + EXIT_CODES)
     p.add_argument("--version", action="version", version=f"fqcheck {__version__}")
-    sub = p.add_subparsers(dest="command", required=True)
-    r = sub.add_parser("run", help="run a campaign spec and write its report")
-    r.add_argument("spec", help="the campaign's YAML spec")
-    r.add_argument("--out", help="report directory (default reports/<spec stem>/)")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    def command(name: str) -> argparse.ArgumentParser:
+        short, desc, epilog = HELP[name]
+        return sub.add_parser(name, help=short, description=desc, epilog=epilog,
+                              formatter_class=fmt)
+
+    r = command("run")
+    r.add_argument("spec", nargs="+", metavar="SPEC",
+                   help="a campaign's YAML spec; several, or a directory of them, run as a "
+                        "programme (one report directory each and an index)")
+    r.add_argument("--out", help="report directory (default reports/<spec stem>/); for a "
+                                 "programme the parent of the report directories (default "
+                                 "reports/)")
+    r.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="campaigns run at once on a local process pool (default: the usable "
+                        "CPUs)")
+    cache = r.add_mutually_exclusive_group()
+    cache.add_argument("--cache", metavar="DIR",
+                       help="the stage cache (default $FQCHECK_CACHE_DIR, else "
+                            "$XDG_CACHE_HOME/fqcheck, else ~/.cache/fqcheck)")
+    cache.add_argument("--no-cache", action="store_true",
+                       help="compute every response and fit, read and write no cache")
+    r.add_argument("--scheduler", metavar="ADDRESS",
+                   help="run the campaigns on the Dask cluster at ADDRESS (tcp://host:port; "
+                        "pip install 'fqcheck[dask]')")
     r.set_defaults(func=_cmd_run)
-    v = sub.add_parser("validate", help="check a spec without running it")
-    v.add_argument("spec")
+    v = command("validate")
+    v.add_argument("spec", help="the campaign's YAML spec")
     v.set_defaults(func=_cmd_validate)
-    s = sub.add_parser("schema", help="print the spec's JSON Schema")
+    i = command("init")
+    i.add_argument("record", help="a data file: .csv, .mat, .h5/.hdf5, .parquet")
+    i.add_argument("--out", help="the spec to write (default <record stem>.yaml in the "
+                   "current directory; '-' prints it)")
+    i.add_argument("--force", action="store_true", help="replace an existing spec")
+    i.set_defaults(func=_cmd_init)
+    s = command("schema")
     s.set_defaults(func=_cmd_schema)
-    c = sub.add_parser("criteria", help="list the criteria and their references")
+    c = command("criteria")
+    c.add_argument("--standard", choices=("MIL-STD-1797A", "MIL-F-8785C"),
+                   default="MIL-STD-1797A", help="edition whose boundaries are listed")
+    c.add_argument("--criterion", help="list one criterion only")
+    c.add_argument("--sources", action="store_true",
+                   help="also list the secondary sources the boundaries cite")
     c.set_defaults(func=_cmd_criteria)
     return p
 

@@ -6,7 +6,10 @@ gain G in dB, phase phi in deg, at ``n_points`` frequencies log-spaced between t
 fit range's ends.  Conventions (``convention(name, **overrides)``):
 
 - ``seed``     K = 0.02, norm = 1, W = 1; good <= 25, acceptable <= 50 [seed]
-- ``mil1797a`` K = 0.0175, norm = 20/n, W = 1; same thresholds [1src]
+- ``mil1797a`` K = 0.02, norm = 20/n, W = 1; same thresholds [1src: MIL-STD-1797A
+               App. B as transcribed with Notice 3 PDF page 829]
+- ``dryden``   K = 0.0175, norm = 20/n, W = 1; same thresholds [1src: the NASA Dryden
+               toolbox's LoesCost.m, weightP 0.0175 x 20/n]
 - ``cifer``    K = 0.01745, norm = 20/n, W = [1.58 (1 - exp(-gamma^2))]^2;
                good <= 50, acceptable <= 100 [unverified]
 
@@ -34,8 +37,9 @@ DEG_PER_EPS = 180.0 / np.pi  # sigma_phase_deg ~ 57.3 eps_r
 
 CONVENTIONS: dict[str, CostConvention] = {
     "seed": CostConvention(tag="[seed]"),
-    "mil1797a": CostConvention(name="mil1797a", K=0.0175, normalise_20_over_n=True,
+    "mil1797a": CostConvention(name="mil1797a", K=0.02, normalise_20_over_n=True,
                                tag="[1src]"),
+    "dryden": CostConvention(name="dryden", K=0.0175, normalise_20_over_n=True, tag="[1src]"),
     "cifer": CostConvention(name="cifer", K=0.01745, normalise_20_over_n=True,
                             coherence_weighting=True, good_max=50.0, acceptable_max=100.0,
                             tag="[unverified]"),
@@ -79,6 +83,7 @@ class Measured:
     sigma_phase_deg: np.ndarray
     weight: np.ndarray  # norm * W_i
     n_dropped: int = 0
+    n_interpolated: int = 0  # cost points not on the response's grid (interpolated)
 
 
 def coherent_points(fr: FrequencyResponse, threshold: float
@@ -93,6 +98,17 @@ def coherent_points(fr: FrequencyResponse, threshold: float
     ph = np.degrees(np.unwrap(np.angle(H[idx])))
     ph += 360.0 * np.round((fr.phase_deg[idx[0]] - ph[0]) / 360.0)
     return idx, fr.omega[idx], 20.0 * np.log10(np.abs(H[idx])), ph
+
+
+def cost_frequencies(fit_range: tuple[float, float] | list[float],
+                     convention: CostConvention | None = None) -> np.ndarray:
+    """The ``n_points`` cost frequencies of a fit, log-spaced over ``fit_range`` (rad/s,
+    both ends included).  Identify the response at them (``freqresp.identify(...,
+    include=cost_frequencies(...))``) and the fit uses the estimate there, not an
+    interpolation: the pipeline does so for every fit."""
+    lo, hi = check_range((fit_range[0], fit_range[1]))
+    n = (convention or CostConvention()).n_points
+    return np.asarray(np.logspace(np.log10(lo), np.log10(hi), n))
 
 
 def check_range(fit_range: tuple[float, float]) -> tuple[float, float]:
@@ -130,9 +146,13 @@ def prepare(fr: FrequencyResponse, label: str, fit_range: tuple[float, float],
     first, last = np.flatnonzero(inside)[[0, -1]]
     sel = slice(max(first - 1, 0), min(last + 2, len(w)))
     w, g, ph, idx = w[sel], g[sel], ph[sel], idx[sel]
-    pts = np.logspace(np.log10(lo), np.log10(hi), conv.n_points)
+    pts = cost_frequencies((lo, hi), conv)
     keep = (pts >= w[0] * (1 - 1e-12)) & (pts <= w[-1] * (1 + 1e-12))
     pts = pts[keep]
+    # cost points the response was not estimated at are interpolated (a notebook fit on
+    # the default grid; the pipeline estimates every response at its fits' cost points)
+    on_grid = np.min(np.abs(np.log(fr.omega[:, None] / pts[None, :])), axis=0) <= 1e-12
+    n_interp = int(np.count_nonzero(~on_grid))
     lw, lp = np.log(w), np.log(pts)
     coh = np.interp(lp, lw, fr.coherence[idx])
     eps = np.interp(lp, lw, fr.random_error[idx])
@@ -143,7 +163,7 @@ def prepare(fr: FrequencyResponse, label: str, fit_range: tuple[float, float],
         label=label, omega=pts,
         gain_db=np.interp(lp, lw, g), phase_deg=np.interp(lp, lw, ph), coherence=coh,
         sigma_gain_db=DB_PER_EPS * eps, sigma_phase_deg=DEG_PER_EPS * eps,
-        weight=weight, n_dropped=int(conv.n_points - n),
+        weight=weight, n_dropped=int(conv.n_points - n), n_interpolated=n_interp,
     )
 
 

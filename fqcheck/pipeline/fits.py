@@ -9,26 +9,32 @@ standard error, so that a criterion on this fit sees that uncertainty.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import replace
 
-from fqcheck import loes
+from fqcheck import freqresp, loes
 from fqcheck.errors import FqcheckError
-from fqcheck.pipeline.campaign import Campaign, convention
-from fqcheck.spec.schema import CustomForm, Fit
+from fqcheck.loes.phugoid import PhugoidResult
+from fqcheck.pipeline.cache import NO_CACHE, StageCache, array_digest
+from fqcheck.pipeline.campaign import convention, frozen
+from fqcheck.spec import Spec
+from fqcheck.spec.schema import CustomForm
 
 PHUGOID_FIELDS = {"omega": "omega_ph", "omega_ph": "omega_ph", "zeta": "zeta_ph",
                   "zeta_ph": "zeta_ph"}
 
 
-def _resolve_fixed(c: Campaign, fid: str) -> tuple[dict[str, float],
-                                                 dict[str, tuple[str, float]]]:
-    """The fit's fixed values, references resolved; and for each reference (the reference,
+def resolve_fixed(spec: Spec, fid: str, phugoids: Mapping[str, PhugoidResult],
+                  fits: Mapping[str, loes.FitResult]
+                  ) -> tuple[dict[str, float], dict[str, tuple[str, float]]]:
+    """The fixed values of fit ``fid`` as numbers, references to a phugoid result or to
+    a parameter of an earlier fit resolved; and for each reference (the reference,
     the standard error of the value it names)."""
     out: dict[str, float] = {}
     sources: dict[str, tuple[str, float]] = {}
-    for name, v in c.spec.fits[fid].fixed.items():
+    for name, v in spec.fits[fid].fixed.items():
         if not isinstance(v, str):
             out[name] = float(v)
             continue
@@ -37,22 +43,22 @@ def _resolve_fixed(c: Campaign, fid: str) -> tuple[dict[str, float],
         if section == "phugoid":
             attr = PHUGOID_FIELDS.get(field_name)
             if attr is None:
-                raise c.spec.error(f"a phugoid result has no {field_name!r}", key,
+                raise spec.error(f"a phugoid result has no {field_name!r}", key,
                                    "use phugoid.<id>.omega or phugoid.<id>.zeta")
-            ph = c.phugoids[ref_id]
+            ph = phugoids[ref_id]
             if not ph.converged:
-                raise c.spec.error(f"phugoid {ref_id!r} did not converge ({ph.message}); its "
+                raise spec.error(f"phugoid {ref_id!r} did not converge ({ph.message}); its "
                                    f"{field_name} cannot be fixed", key)
             out[name] = float(getattr(ph, attr))
             sources[name] = (v, float(getattr(ph, f"{attr}_stderr")))
         else:
-            ref = c.fits[ref_id]
+            ref = fits[ref_id]
             if not ref.converged:
-                raise c.spec.error(f"fit {ref_id!r} did not converge; its {field_name} cannot "
+                raise spec.error(f"fit {ref_id!r} did not converge; its {field_name} cannot "
                                    "be fixed", key)
             full = _full_name(ref.params, field_name)
             if full is None:
-                raise c.spec.error(f"fit {ref_id!r} has no single parameter {field_name!r}",
+                raise spec.error(f"fit {ref_id!r} has no single parameter {field_name!r}",
                                    key, f"name the response: fits.{ref_id}.<response>."
                                    f"{field_name}")
             out[name] = ref.params[full].value
@@ -91,32 +97,53 @@ def _form_of(form: str | list[str] | CustomForm, fid: str) -> str | loes.Form | 
     return form
 
 
-def fit_all(c: Campaign) -> None:
-    spec = c.spec
+def fit(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
+        phugoids: Mapping[str, PhugoidResult], cache: StageCache = NO_CACHE
+        ) -> Mapping[str, loes.FitResult]:
+    """Every fit, in dependency order (a fixed value may name an earlier fit's result)."""
+    out: dict[str, loes.FitResult] = {}
     for fid in spec.fit_order:
-        f = spec.fits[fid]
-        key = f"fits.{fid}"
-        fixed, sources = _resolve_fixed(c, fid)
+        fixed, sources = resolve_fixed(spec, fid, phugoids, out)
+        out[fid] = fit_one(spec, fid, responses, fixed, cache, sources)
+    return frozen(out)
 
-        def run(fixed_values: Mapping[str, float], initial: Mapping[str, float],
-                quick: bool = False, f: object = f, fid: str = fid) -> loes.FitResult:
-            assert isinstance(f, Fit)
-            return loes.fit(
-                [c.responses[rid] for rid in f.response_ids], _form_of(f.form, fid),
-                (f.range[0], f.range[1]), fixed=dict(fixed_values), bounds=dict(f.bounds),
-                initial=dict(initial), convention=convention(spec, fid),
-                coherence_threshold=max(spec.coherence_threshold_for(r) for r in f.response_ids),
-                name=fid, labels=list(f.response_ids), share=tuple(f.share),
-                **({"n_samples": 1, "n_polish": 1} if quick else {}))
 
-        try:
-            fit = run(fixed, dict(f.initial))
-            c.fits[fid] = _with_sources(_propagated(fit, fixed, sources, run), sources)
-        except FqcheckError as err:
-            if err.file is not None and err.line is not None:
-                raise
-            raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
-                             type(err)) from err
+def fit_one(spec: Spec, fid: str, responses: Mapping[str, freqresp.FrequencyResponse],
+            fixed: Mapping[str, float], cache: StageCache = NO_CACHE,
+            sources: Mapping[str, tuple[str, float]] | None = None) -> loes.FitResult:
+    """Fit ``fid`` to its responses with its fixed values already resolved to numbers
+    (``sources``: for a value fixed from a reference, the reference and its standard
+    error, propagated into the free parameters' errors); cached by the fit's keys, those
+    numbers, the sources and the responses' arrays."""
+    f = spec.fits[fid]
+    key = f"fits.{fid}"
+    frs = [responses[rid] for rid in f.response_ids]
+    conv = convention(spec, fid)
+    threshold = max(spec.coherence_threshold_for(r) for r in f.response_ids)
+    sources = dict(sources or {})
+
+    def run(fixed_values: Mapping[str, float], initial: Mapping[str, float],
+            quick: bool = False) -> loes.FitResult:
+        return loes.fit(
+            frs, _form_of(f.form, fid), (f.range[0], f.range[1]), fixed=dict(fixed_values),
+            bounds=dict(f.bounds), initial=dict(initial), convention=conv,
+            coherence_threshold=threshold, name=fid, labels=list(f.response_ids),
+            share=tuple(f.share), **({"n_samples": 1, "n_polish": 1} if quick else {}))
+
+    parts = {"id": fid, "fit": f.model_dump(mode="json"), "fixed": dict(fixed),
+             "sources": {k: [r, s] for k, (r, s) in sorted(sources.items())},
+             "convention": dataclasses.asdict(conv), "coherence_threshold": threshold,
+             "responses": [[fr.name, array_digest(fr.omega, fr.H, fr.coherence,
+                                                  fr.random_error)] for fr in frs]}
+    try:
+        return cache.get_or_compute("fit", parts, lambda: _with_sources(_propagated(
+            run(fixed, dict(f.initial)), fixed, sources, run), sources),
+            keep=lambda fit: fit.converged)
+    except FqcheckError as err:
+        if err.file is not None and err.line is not None:
+            raise
+        raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
+                         type(err)) from err
 
 
 Refit = Callable[..., loes.FitResult]

@@ -20,6 +20,10 @@ from fqcheck.report.results import DatasetSummary, InputFile, Results
 
 CONVENTION = CostConvention()
 
+# text a spec author (or an attacker) might put in a title: rendered as text, never run
+HOSTILE = '<script>alert(1)</script> <img src="file:///etc/passwd"> {{ 7*7 }} $x$ &amp;'
+
+
 
 def second_order(K: float, w: float, zeta: float, tau: float) -> Callable[[np.ndarray], np.ndarray]:
     """Seed Eq. 6: K e^(-tau s) / (s^2 + 2 zeta w s + w^2)."""
@@ -43,12 +47,13 @@ def short_period(
     return h
 
 
-# MUAD envelopes of reference/criteria.md section 3 (test-side evaluation only).
+# MUAD envelopes as the NASA Dryden LoesBound.m gives them, with no delay factor on the
+# phase envelopes (test-side evaluation only; fqcheck ships the same in boundaries/muad.yaml).
 _MUAD = {
     "upper_gain_db": ((3.16, 31.61, 22.79), (1, 27.14, 1.84), 0.0),
     "lower_gain_db": ((0.095, 9.92, 2.15), (1, 11.6, 4.95), 0.0),
-    "upper_phase_deg": ((68.89, 1100.12, -275.22), (1, 39.94, 9.99), 0.0059),
-    "lower_phase_deg": ((475.32, 184100, 29460), (1, 11.66, 0.039), -0.0072),
+    "upper_phase_deg": ((68.89, 1100.12, -275.22), (1, 39.94, 9.99), 0.0),
+    "lower_phase_deg": ((475.32, 184100, 29460), (1, 11.66, 0.039), 0.0),
 }
 
 

@@ -46,6 +46,7 @@ from fqcheck.spec.schema.datasets import (
     Matrix,
     ModelDataset,
     ModelSpec,
+    ModelUnits,
     Segment,
     SimulateDataset,
     Simulation,
@@ -57,16 +58,19 @@ from fqcheck.spec.schema.document import (
     UNION_TAGS,
     SpecDocument,
 )
+from fqcheck.spec.schema.scaling import ChannelOverride, ChannelSets, DatasetDefaults, TestMatrix
 from fqcheck.spec.schema.settings import (
     AircraftClass,
     Category,
     CostOverride,
     CostSettings,
+    FlightPhase,
     Level,
     OmegaGrid,
     OmegaOverride,
     Settings,
 )
+from fqcheck.spec.schema.units import CanonicalUnits, UnitsText
 
 __all__ = [
     "COMPARISON_KINDS",
@@ -78,7 +82,10 @@ __all__ = [
     "SCHEMA_VERSION",
     "UNION_TAGS",
     "AircraftClass",
+    "CanonicalUnits",
     "Category",
+    "ChannelOverride",
+    "ChannelSets",
     "ChannelSpec",
     "Check",
     "Comparison",
@@ -87,15 +94,18 @@ __all__ = [
     "CostSettings",
     "CustomForm",
     "Dataset",
+    "DatasetDefaults",
     "FileDataset",
     "FilterRemoved",
     "Fit",
+    "FlightPhase",
     "FormSpec",
     "Id",
     "Level",
     "Matrix",
     "ModelDataset",
     "ModelSpec",
+    "ModelUnits",
     "NonEmpty",
     "NonNegativeNumber",
     "Number",
@@ -115,7 +125,9 @@ __all__ = [
     "SpecDocument",
     "StateSpaceSpec",
     "StrictModel",
+    "TestMatrix",
     "Text",
     "TimingCheck",
     "TransferFunctionSpec",
+    "UnitsText",
 ]

@@ -8,6 +8,7 @@ from pydantic import (
     Discriminator,
     Field,
     Strict,
+    StrictBool,
     Tag,
     field_validator,
     model_validator,
@@ -26,7 +27,7 @@ from fqcheck.spec.schema.base import (
     positive_pair,
 )
 from fqcheck.spec.schema.datasets import TransferFunctionSpec
-from fqcheck.spec.schema.settings import AircraftClass, Category, Level
+from fqcheck.spec.schema.settings import AircraftClass, Category, FlightPhase, Level, phase_category
 
 
 class Check(StrictModel):
@@ -38,9 +39,12 @@ class Check(StrictModel):
     response: Id | None = None
     boundaries: NonEmpty | dict[Text, Any] | None = None
     category: Category | None = None
+    flight_phase: FlightPhase | None = None
     aircraft_class: AircraftClass | None = None
     required_level: Level | None = None
     options: dict[Text, Any] = {}
+    required: StrictBool | None = Field(
+        None, description="part of the campaign's claim (default true); false: informational")
     id: NonEmpty  # last, so a missing criterion/subject is reported before the auto id
 
     @model_validator(mode="before")
@@ -56,11 +60,53 @@ class Check(StrictModel):
     def _one_subject(self) -> Check:
         if (self.fit is None) == (self.response is None):
             raise ValueError("give exactly one of 'fit' or 'response'")
+        if self.flight_phase is not None:
+            cat = phase_category(self.flight_phase)
+            if self.category is not None and self.category != cat:
+                raise ValueError(f"flight_phase {self.flight_phase} is Category {cat}, but "
+                                 f"category is {self.category}")
         return self
 
     @property
     def subject(self) -> str:
         return self.fit if self.fit is not None else str(self.response)
+
+
+ParamTolerance = NonNegativeNumber | dict[Text, NonNegativeNumber]
+
+
+class ComparisonTolerances(StrictModel):
+    """What a comparison's claim allows (docs/spec.md, comparisons).  Every number is a
+    finite number: a NaN or an infinity can never turn a difference into a pass."""
+
+    band: Annotated[Pair, Field(description="[lo, hi] rad/s: the compared (required) "
+                                             "band")] | None = None
+    required_band: Annotated[Pair, Field(description="model_following: [lo, hi] rad/s "
+                                                      "where following must be accurate")
+                             ] | None = None
+    require_muad: StrictBool = True
+    spread_fraction: NonNegativeNumber = 0.25
+    param_rel: ParamTolerance | None = None
+    param_abs: ParamTolerance | None = None
+    criteria_rel: NonNegativeNumber | None = None
+    allow_level_change: StrictBool = False
+
+    @model_validator(mode="before")
+    @classmethod
+    def _replaced(cls, v: Any) -> Any:
+        if isinstance(v, dict):
+            for old in ("muad_sigma", "muad_min_points"):
+                if old in v:
+                    raise ValueError(
+                        f"'{old}' is no longer a tolerance: the random error is allowed for "
+                        "by settings.confidence (the simultaneous confidence band of the "
+                        "difference, docs/statistics.md), and no point is ignored")
+        return v
+
+    @field_validator("band", "required_band")
+    @classmethod
+    def _band(cls, v: tuple[float, float] | None) -> tuple[float, float] | None:
+        return None if v is None else positive_pair(increasing_pair(v))
 
 
 class Comparison(StrictModel):
@@ -72,7 +118,9 @@ class Comparison(StrictModel):
     baseline: Id
     candidate: Id
     spread: list[Id] | None = None
-    tolerances: dict[Text, Any] = {}
+    tolerances: ComparisonTolerances = ComparisonTolerances()
+    required: StrictBool | None = Field(
+        None, description="part of the campaign's claim (default true); false: informational")
     id: NonEmpty  # last, like Check.id
 
     @model_validator(mode="before")
