@@ -7,7 +7,19 @@ frequencies (many averages, low random error). fqcheck's rule, exactly:
 
 1. Each window T_i gives the spectra G_uu,i, G_yy,i, G_uy,i (same density scaling,
    so they are directly comparable), its coherence gamma_i^2, its effective number
-   of averages n_i and its random error eps_i (Bendat & Piersol).
+   of averages n_i and its random error eps_i (Bendat & Piersol). With
+   ``slope_correction`` (default) these are the spectra of input and output conditioned
+   on the input tapered by the taper's time derivative, with n_i - 1 averages
+   (:func:`fqcheck.freqresp.conditioning.slope_corrected`): a tapered window of a system
+   with memory is not the system applied to the tapered input,
+   w (g * u) = g * (w u) + (s g) * (w' u) + ..., so Y_w = G X_w + j G' X_w' + ... A sweep
+   holds each frequency at one time, and where that time lies on the taper's slope (the
+   top of the band at the end of every sweep, where every window's taper falls) plain H1
+   reads G + j G' <X_w' X_w*> / <|X_w|^2>: a phase error (d ln|G| / d omega) w'/w and a
+   gain error (group delay) w'/w -- the phase lead at the top of the band that made the
+   equivalent delay 10 ms short (``benchmarks/loes_accuracy.py``). Regressing Y_w on X_w
+   and X_w' per frequency removes it; on a stationary random input it costs the one
+   average (about 10 % in phase RMS, tests/freqresp/test_composite_weights.py).
 2. A window contributes at omega only where it holds at least ``min_periods``
    (default 1) periods: omega >= 2 pi min_periods / T_i. Below the limit of every
    window the longest window is used alone (and ``method["omega_supported_min"]``
@@ -34,20 +46,31 @@ frequencies (many averages, low random error). fqcheck's rule, exactly:
      1973: the bias of the coherence estimate is about (1 - gamma^2)^2 / n_d).
 4. The composite spectra are the weighted means G^c = sum w_i G_i / sum w_i; then
    H^c = G_uy^c / G_uu^c and gamma_c^2 = |G_uy^c|^2 / (G_uu^c G_yy^c) (consistent with
-   H^c by construction), n_c = sum w_i n_i / sum w_i and
-   eps_c = sqrt(1 - gamma_c^2) / (|gamma_c| sqrt(2 n_c)).
-   Because every window uses the same data, the estimates are strongly correlated and
-   n_c is not the sum of the n_i: eps_c is about the error of the best window there.
+   H^c by construction), n_c = sum w_i n_i / sum w_i. The random error is that of the
+   weighted mean under the composite's own error model, E|H^c - H|^2 = w' (R o s s') w
+   (:func:`composite_variance`, the quantity the ``"correlated"`` weights minimise, with
+   the small-sample factor n/(n - 1) of each window's noise estimate), eps_c =
+   sqrt(E|H^c - H|^2 / 2) / |H^c|; Bendat & Piersol's
+   sqrt(1 - gamma_c^2) / (|gamma_c| sqrt(2 n_c)) only where that model has no noise
+   estimate. (Until December 2026 eps_c was the latter everywhere; at the bottom of a sweep's
+   band, where the composite leans on long windows with few averages, it under-stated the
+   scatter by 1.4-1.7 x, ``benchmarks/loes_accuracy.py``.)
+   ``method["kernel_sd_rad_s"]`` records sqrt(sum w_i m2_i), m2_i the second moment of
+   window i's spectral kernel as the data see it (the taper's, measured by the slope
+   correction, plus the band-averaging cell; signed root, it may be negative), which the
+   LOES fit uses to compare like with like (``fqcheck.loes.smoothing``).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from itertools import combinations
+from typing import NamedTuple
 
 import numpy as np
 
 from fqcheck.errors import DataError
+from fqcheck.freqresp.conditioning import slope_corrected
 from fqcheck.freqresp.estimate import random_error
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.freqresp.spectra import Spectra, _cells, spectra
@@ -80,6 +103,28 @@ def default_windows(record_s: float, omega_min: float, omega_max: float) -> tupl
 
 
 _HANN_BANDWIDTH2 = 4.0 * np.pi**2 / 3.0  # T^2 x second moment of the Hann spectral window
+
+
+def band_second_moments(omega: np.ndarray, windows_s: np.ndarray,
+                        band_average: bool = True) -> np.ndarray:
+    """Second moment (rad/s)^2 of the band-averaging cell at each omega for each window
+    (J, n): M lines d = 2 pi / T apart, (M^2 - 1) d^2 / 12 (0 without band averaging)."""
+    t = np.asarray(windows_s, dtype=float)[:, None]
+    d = 2.0 * np.pi / t
+    m_sub = np.maximum(1.0, np.floor(_cells(omega)[None, :] / d))
+    if not band_average:
+        m_sub = np.ones_like(m_sub)
+    return np.asarray((m_sub**2 - 1.0) * d**2 / 12.0)
+
+
+def kernel_second_moments(omega: np.ndarray, windows_s: np.ndarray,
+                          band_average: bool = True) -> np.ndarray:
+    """Second moment (rad/s)^2 of each window's spectral kernel at each omega (J, n) for a
+    stationary input: the Hann window's 4 pi^2 / (3 T^2) (Parseval: int w'^2 / int w^2)
+    plus the band-averaging cell (:func:`band_second_moments`)."""
+    t = np.asarray(windows_s, dtype=float)[:, None]
+    return np.asarray(_HANN_BANDWIDTH2 / t**2
+                      + band_second_moments(omega, windows_s, band_average))
 
 
 def _coherence_weights(
@@ -207,6 +252,17 @@ def curvature(
     return out
 
 
+class Combined(NamedTuple):
+    """The result of :func:`combine`."""
+
+    G: np.ndarray
+    n_c: np.ndarray
+    weights: np.ndarray
+    valid: np.ndarray
+    H: np.ndarray
+    var: np.ndarray  # E|H^c - H|^2 under the composite's error model
+
+
 def combine(
     per_window: Sequence[Spectra],
     i_in: int = 0,
@@ -215,11 +271,11 @@ def combine(
     weighting: str = "correlated",
     noise_span: float = 0.1,
     bias_factor: float = 2.0,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Composite (G, n_c, weights, valid, H) from the spectra of several windows (module rule).
-
-    Returns the composite spectral matrix G (m, m, n_omega), n_c, the normalised
-    weights (n_windows, n_omega), the validity mask and H^c.
+) -> Combined:
+    """Composite (G, n_c, weights, valid, H, var) from the spectra of several windows
+    (module rule): the composite spectral matrix G (m, m, n_omega), n_c, the normalised
+    weights (n_windows, n_omega), the validity mask, H^c and the variance of H^c
+    (:func:`composite_variance`).
     """
     if weighting not in WEIGHTINGS:
         raise DataError(
@@ -246,11 +302,6 @@ def combine(
         with np.errstate(divide="ignore", invalid="ignore"):
             return G, G[i_in, i_out] / G[i_in, i_in].real
 
-    if weighting == "coherence":
-        weights = normalised(_coherence_weights(per_window, valid, i_in, i_out))
-        G, H = mean_h(weights)
-        return G, np.sum(weights * nd, axis=0), weights, valid, H
-
     guu = np.array([sp.G[i_in, i_in].real for sp in per_window])
     gyy = np.array([sp.G[i_out, i_out].real for sp in per_window])
     guy = np.array([sp.G[i_in, i_out] for sp in per_window])
@@ -258,15 +309,20 @@ def combine(
         g2 = np.nan_to_num(np.clip(np.abs(guy) ** 2 / (guu * gyy), 0.0, 1.0), nan=0.0)
         # random error of H_i from the incoherent output power, smoothed along log omega
         # so that a window's weight does not follow its own noise at that point
-        gvv = (1.0 - g2) * gyy * nd / np.maximum(nd - 1.0, 1e-9)
+        # (a window with a single average, n_d <= 1, has no noise estimate: left out)
+        known = nd > 1.0 + 1e-9
+        gvv = np.where(known, (1.0 - g2) * gyy * nd / np.maximum(nd - 1.0, 1e-9), 0.0)
         lw = np.log(np.maximum(omega, 1e-300))
         kern = np.exp(-0.5 * ((lw[:, None] - lw[None, :]) / noise_span) ** 2)
-        gvv_s = (gvv @ kern.T) / kern.sum(axis=1)[None, :]
-        var = gvv_s / (nd * guu)
-    d = 2.0 * np.pi / t[:, None]
-    m_sub = np.maximum(1.0, np.floor(_cells(omega)[None, :] / d))
-    second_moment = _HANN_BANDWIDTH2 / t[:, None] ** 2 + (m_sub**2 - 1.0) * d**2 / 12.0
+        gvv_s = (gvv @ kern.T) / (known @ kern.T)
+        var = np.where(known, gvv_s / (nd * guu), np.inf)
+    second_moment = kernel_second_moments(omega, t)
     kernel_sd = np.sqrt(second_moment)
+    if weighting == "coherence":
+        weights = normalised(_coherence_weights(per_window, valid, i_in, i_out))
+        G, H = mean_h(weights)
+        return Combined(G, np.sum(weights * nd, axis=0), weights, valid, H,
+                        composite_variance(weights, var, kernel_sd))
 
     # first pass: the composite that H'' is taken from
     if weighting == "bias":
@@ -295,7 +351,21 @@ def combine(
         weights = min_mse_weights(var, bias, kernel_sd, valid)
     G, H = mean_h(weights)
     n_c = np.sum(weights * nd, axis=0)
-    return G, n_c, weights, valid, H
+    return Combined(G, n_c, weights, valid, H, composite_variance(weights, var, kernel_sd))
+
+
+def composite_variance(weights: np.ndarray, var: np.ndarray, kernel_sd: np.ndarray
+                       ) -> np.ndarray:
+    """Variance of sum_i w_i H_i under the composite's error model,
+    w' (R o s s') w with R_ij = sqrt(2 sigma_i sigma_j / (sigma_i^2 + sigma_j^2)) (see
+    :func:`min_mse_weights`); inf where a weighted window has no noise estimate."""
+    sd = np.sqrt(np.where(np.isfinite(var), var, 0.0))
+    sa, sb = kernel_sd[:, None, :], kernel_sd[None, :, :]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        R = np.nan_to_num(np.sqrt(2.0 * sa * sb / (sa**2 + sb**2)), nan=1.0)
+    out = np.einsum("in,ijn,jn->n", weights * sd, R, weights * sd)
+    unknown = np.any((weights > 0) & ~np.isfinite(var), axis=0)
+    return np.asarray(np.where(unknown, np.inf, out))
 
 
 def record_windows(
@@ -340,11 +410,13 @@ def window_spectra(
     detrend: str,
     segments: Sequence[tuple[int, int]],
     band_average: bool,
+    slope_of: int | None = None,
 ) -> list[Spectra]:
     """The spectral matrices of ``signals`` for each window length (``spectra``), the
     inputs of ``combine``."""
     return [spectra(signals, sample_rate_hz, omega, w, overlap, taper=taper, detrend=detrend,
-                    segments=segments, band_average=band_average) for w in windows_s]
+                    segments=segments, band_average=band_average, slope_of=slope_of)
+            for w in windows_s]
 
 
 def composite(
@@ -361,6 +433,7 @@ def composite(
     min_periods: float = 1.0,
     weighting: str = "correlated",
     band_average: bool = True,
+    slope_correction: bool = True,
     name: str = "",
     input: str = "u",
     output: str = "y",
@@ -369,19 +442,36 @@ def composite(
 
     ``windows_s`` defaults to :func:`default_windows` of the longest segment (or half
     the record) and the grid's band. Windows longer than the longest segment are
-    dropped (a window never straddles a join). See the module docstring for the rule.
+    dropped (a window never straddles a join). ``slope_correction`` (default) removes the
+    taper-slope bias of each window (module docstring, step 1). See the module docstring
+    for the rule.
     """
     omega = np.asarray(omega, dtype=float)
     segs, wins = record_windows(len(np.asarray(u).ravel()), sample_rate_hz, omega, windows_s,
                                 segments)
     per = window_spectra([u, y], sample_rate_hz, omega, wins, overlap, taper=taper,
-                         detrend=detrend, segments=segs, band_average=band_average)
-    G, n_c, weights, _valid, H = combine(per, 0, 1, min_periods, weighting)
+                         detrend=detrend, segments=segs, band_average=band_average,
+                         slope_of=0 if slope_correction else None)
+    if slope_correction:
+        per = slope_corrected(per)
+    G, n_c, weights, _valid, H, var = combine(per, 0, 1, min_periods, weighting)
     guu, gyy = G[0, 0].real, G[1, 1].real
     with np.errstate(divide="ignore", invalid="ignore"):
         g2 = np.nan_to_num(np.clip(np.abs(G[0, 1]) ** 2 / (guu * gyy), 0.0, 1.0), nan=0.0)
-    eps = random_error(g2, n_c)
+        eps_model = np.sqrt(var / 2.0) / np.abs(H)
+    # the random error under the composite's own error model (module docstring, step 4);
+    # Bendat & Piersol's formula with n_c where that model has no noise estimate
+    eps = np.where(np.isfinite(eps_model), eps_model, random_error(g2, n_c))
     t_longest = max(sp.window_s for sp in per)
+    # the kernel's second moment as these data see it (the taper's, measured per window by
+    # the slope correction, plus the band-averaging cell); it may be negative where a
+    # sweep's frequencies sit near the windows' ends; kernel_sd_rad_s is its signed root
+    wins_s = np.array([sp.window_s for sp in per])
+    m2 = np.array([sp.taper_second_moment if sp.taper_second_moment is not None
+                   else np.full(len(omega), _HANN_BANDWIDTH2 / sp.window_s**2) for sp in per])
+    m2 = m2 + band_second_moments(omega, wins_s, band_average)
+    m2_c = np.sum(weights * m2, axis=0)
+    kernel_sd = np.sign(m2_c) * np.sqrt(np.abs(m2_c))
     return FrequencyResponse(
         name=name,
         input=input,
@@ -397,11 +487,13 @@ def composite(
             "taper": taper,
             "detrend": detrend,
             "band_average": band_average,
+            "slope_correction": slope_correction,
             "min_periods": min_periods,
             "weighting": weighting,
             "n_windows": [sp.n_windows for sp in per],
             "n_d": n_c.tolist(),
             "weights": weights.tolist(),
+            "kernel_sd_rad_s": kernel_sd.tolist(),
             "omega_supported_min": 2.0 * np.pi * min_periods / t_longest,
         },
     )

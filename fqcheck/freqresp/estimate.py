@@ -20,6 +20,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from fqcheck.freqresp.conditioning import slope_corrected
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.freqresp.spectra import Spectra, spectra
 
@@ -73,6 +74,7 @@ def estimate(
     detrend: str = "constant",
     segments: Sequence[tuple[int, int]] | None = None,
     band_average: bool = True,
+    slope_correction: bool = False,
     name: str = "",
     input: str = "u",
     output: str = "y",
@@ -81,6 +83,9 @@ def estimate(
 
     See the module docstring for the formulas; ``random_error`` is eps_r and
     ``method["n_d"]`` the effective number of averages at every frequency.
+    ``slope_correction=True``: the output conditioned on the slope-tapered input, as
+    every window of the composite (:mod:`fqcheck.freqresp.composite`, step 1); the plain
+    H1 by default.
     """
     sp = spectra(
         [u, y],
@@ -92,7 +97,10 @@ def estimate(
         detrend=detrend,
         segments=segments,
         band_average=band_average,
+        slope_of=0 if slope_correction else None,
     )
+    if slope_correction:
+        sp = slope_corrected([sp])[0]
     H, g2, eps = response_from_spectra(sp)
     return FrequencyResponse(
         name=name,
@@ -109,6 +117,7 @@ def estimate(
             "taper": taper,
             "detrend": detrend,
             "band_average": band_average,
+            "slope_correction": slope_correction,
             "n_windows": [sp.n_windows],
             "n_d": sp.n_d.tolist(),
         },

@@ -35,6 +35,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from fqcheck.freqresp.composite import combine, record_windows, window_spectra
+from fqcheck.freqresp.conditioning import conditioned_spectra
 from fqcheck.freqresp.estimate import random_error
 from fqcheck.freqresp.response import FrequencyResponse
 
@@ -52,24 +53,6 @@ class ConditionedResponses:
     second: FrequencyResponse
     multiple_coherence: np.ndarray
     input_correlation: np.ndarray
-
-
-def _ratio(num: np.ndarray, den: np.ndarray) -> np.ndarray:
-    """num / den, 0 where den is 0 (nothing to remove when the conditioning input is 0)."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.asarray(np.where(den > 0, num / np.where(den > 0, den, 1.0), 0.0))
-
-
-def conditioned_spectra(G: np.ndarray, a: int, b: int, y: int) -> np.ndarray:
-    """2x2 spectra of input ``b`` and output ``y`` conditioned on input ``a`` (module formulas).
-
-    ``G`` is an (m, m, n_omega) spectral matrix; returns [[G_bb.a, G_by.a], [G_yb.a, G_yy.a]].
-    """
-    gaa = G[a, a].real
-    gbb = G[b, b].real - _ratio(np.abs(G[a, b]) ** 2, gaa).real
-    gby = G[b, y] - _ratio(G[b, a] * G[a, y], gaa)
-    gyy = G[y, y].real - _ratio(np.abs(G[a, y]) ** 2, gaa).real
-    return np.array([[gbb + 0j, gby], [np.conj(gby), gyy + 0j]])
 
 
 def _coherence(C: np.ndarray) -> np.ndarray:
@@ -148,7 +131,7 @@ def conditioned(
     u1n, u2n, yn = names
 
     def fr(key: str, inp: str, other: str) -> FrequencyResponse:
-        Gc, n_c, w, _valid, H = pairs[key]
+        Gc, n_c, w, _valid, H, _var = pairs[key]
         g2 = _coherence(Gc)
         return FrequencyResponse(
             name=f"{yn}/{inp} | {other}",

@@ -60,6 +60,9 @@ class Spectra:
     window_s: float
     overlap: float
     taper: str
+    # (rad/s)^2 at each omega: the taper kernel's second moment as the data see it
+    # (``conditioning.slope_corrected``); None: the stationary value 4 pi^2 / (3 T^2)
+    taper_second_moment: np.ndarray | None = None
 
 
 def taper_window(n: int, taper: str = "hann") -> np.ndarray:
@@ -288,6 +291,7 @@ def spectra(
     detrend: str = "constant",
     segments: Segments | None = None,
     band_average: bool = True,
+    slope_of: int | None = None,
 ) -> Spectra:
     """Averaged auto and cross spectral densities of ``channels`` on the grid ``omega``.
 
@@ -295,6 +299,10 @@ def spectra(
     consecutive windows (default 0.8); ``detrend`` is removed from every window before
     the taper (``"constant"`` mean, ``"linear"``, ``"none"``); ``segments`` the
     ``[start, stop)`` sample ranges of concatenated sweeps (default: one record).
+    ``slope_of=i`` appends two more channels: channel i tapered by the taper's first and
+    second time derivatives dw/dt (1/s) and d^2w/dt^2 (1/s^2, central differences): the
+    regressor of the taper-slope correction and the measure of the kernel's second moment
+    as these data see it (:mod:`fqcheck.freqresp.conditioning`).
     """
     if sample_rate_hz <= 0 or not np.isfinite(sample_rate_hz):
         raise DataError(
@@ -325,7 +333,15 @@ def spectra(
     w = taper_window(n_win, taper)
     s2 = float(np.dot(w, w))
     idx = np.asarray(starts)[:, None] + np.arange(n_win)[None, :]
-    segs_data = _detrend(data[:, idx], detrend) * w  # (m, K, N)
+    detrended = _detrend(data[:, idx], detrend)  # (m, K, N)
+    segs_data = detrended * w
+    if slope_of is not None:
+        if not 0 <= slope_of < data.shape[0]:
+            raise DataError(f"slope_of={slope_of} is not a channel index", key="slope_of")
+        w_dot = np.gradient(w, dt)
+        w_ddot = np.gradient(w_dot, dt)
+        segs_data = np.concatenate([segs_data, (detrended[slope_of] * w_dot)[None],
+                                    (detrended[slope_of] * w_ddot)[None]], axis=0)
 
     d_omega = 2.0 * np.pi / (n_win * dt)
     if band_average:
@@ -334,7 +350,7 @@ def spectra(
         m_sub = np.ones(len(omega), dtype=int)
     X, owner = _band_transform(segs_data, dt, omega, m_sub, d_omega)  # (m, K, F)
 
-    n_ch = data.shape[0]
+    n_ch = segs_data.shape[0]
     scale = 2.0 * dt / (2.0 * np.pi * s2 * len(starts))
     G_sub = np.einsum("ikf,jkf->ijf", np.conj(X), X) * scale
     G = np.zeros((n_ch, n_ch, len(omega)), dtype=complex)

@@ -94,10 +94,16 @@ def test_delay_composite_matches_the_best_window_against_the_exact_response() ->
             float(np.sqrt(np.mean(np.degrees(e.imag) ** 2))),
         )
 
-    fr = composite(u, y, fs, omega)
+    # the weights on plain H1 windows (a stationary random input has no taper-slope bias)
+    fr = composite(u, y, fs, omega, slope_correction=False)
     assert fr.method["weighting"] == "correlated"
     gain, phase = rms(fr.H)
     singles = [rms(estimate(u, y, fs, omega, w).H) for w in fr.method["windows_s"]]
     assert gain <= 1.02 * min(s[0] for s in singles)
     assert phase <= 1.02 * min(s[1] for s in singles)
     assert gain < 0.8 and phase < 4.5
+    # the default's taper-slope correction costs one average per window: on this input
+    # measured 4.85 deg against 4.33 (+12 %); its purpose is the sweep bias
+    # (tests/freqresp/test_slope_correction.py)
+    g1, p1 = rms(composite(u, y, fs, omega).H)
+    assert g1 < 1.15 * gain and p1 < 1.15 * phase
