@@ -5,6 +5,7 @@
 """
 
 from fqcheck.loes.cost import convention
+from fqcheck.loes.crb import cramer_rao, fisher_information, record_lines
 from fqcheck.loes.fitting import fit
 from fqcheck.loes.forms import FORMS, Form, custom_form, get_form
 from fqcheck.loes.mismatch import mismatch
@@ -21,10 +22,13 @@ __all__ = [
     "PhugoidResult",
     "ResponseFit",
     "convention",
+    "cramer_rao",
     "custom_form",
+    "fisher_information",
     "fit",
     "fit_phugoid",
     "fit_report",
     "get_form",
     "mismatch",
+    "record_lines",
 ]

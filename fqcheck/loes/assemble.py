@@ -1,10 +1,18 @@
 """A polished solution -> FitResult: standard errors, correlations, warnings, rating.
 
 Uncertainty (free parameters p, J = dr/dp at the optimum, SVD J = U S V^T):
-  random error known at every cost point (eps_r > 0):  sigma_G = 8.686 eps_r dB,
-  sigma_phi = 57.3 eps_r deg, Sigma_r = S diag(sigma^2) S with S the residual weights,
+  random error known at every point of the objective (eps_r > 0): sigma_G = 8.686 eps_r dB,
+  sigma_phi = 57.3 eps_r deg, Sigma_r = S D R D S per response (S the residual weights,
+  D = diag(sigma), R the correlation of the estimate's errors along omega,
+  ``cost.error_correlation``; gain and phase errors independent),
       cov = (J^T J)^-1 J^T Sigma_r J (J^T J)^-1      (sandwich of the weighted LS estimator)
   otherwise:  cov = s^2 (J^T J)^-1,  s^2 = C / (m - n_free).
+What it covers: the random error of the frequency response (the composite's eps_r, which on
+a low-noise record also holds the leakage that lowers the coherence) propagated through the
+fit, its correlation between neighbouring points included. The estimator's biases are
+removed at their source rather than covered (the taper-slope correction of the composite,
+the fit's model of the spectral kernel, ``smoothing``); ``benchmarks/loes_accuracy.py``
+measures the coverage.
 Warnings: a parameter at a bound, |rho| > 0.95, right-half-plane poles or zeros, a
 negative delay, cost points dropped outside the coherent data, no convergence.
 """
@@ -15,12 +23,40 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from fqcheck.loes.cost import branch_offset
+from fqcheck.loes.cost import branch_offset, residuals
 from fqcheck.loes.factors import Quadratic, RealRoot
-from fqcheck.loes.problem import Problem, Solution, residuals
+from fqcheck.loes.problem import Problem, Solution
 from fqcheck.loes.result import FitResult, ParamResult, ResponseFit
 
 CORR_LIMIT = 0.95
+
+
+def residual_covariance(prob: Problem) -> np.ndarray | None:
+    """Covariance of the objective's residuals from the random error (None where it is
+    not known at every point): S D R D S per response, S the residual weights,
+    D = diag(sigma), R the errors' correlation along omega (``cost.error_correlation``),
+    gain and phase errors independent."""
+    blocks = []
+    for m in prob.measured:
+        sg, sp = m.sigma_gain_db, m.sigma_phase_deg
+        if not (np.all(np.isfinite(sg)) and np.all(sg > 0)):
+            return None
+        R = np.eye(len(m.omega)) if m.correlation is None else m.correlation
+        sw = np.sqrt(m.weight)
+        k = prob.conv.K if m.phase_weight is None else m.phase_weight
+        dg, dp = sw * sg, np.sqrt(k) * sw * sp
+        n = len(m.omega)
+        blk = np.zeros((2 * n, 2 * n))
+        blk[:n, :n] = R * np.outer(dg, dg)
+        blk[n:, n:] = R * np.outer(dp, dp)
+        blocks.append(blk)
+    size = sum(b.shape[0] for b in blocks)
+    out = np.zeros((size, size))
+    at = 0
+    for b in blocks:
+        out[at:at + b.shape[0], at:at + b.shape[0]] = b
+        at += b.shape[0]
+    return out
 
 
 def covariance(prob: Problem, values: dict[str, float], cost: float
@@ -38,17 +74,11 @@ def covariance(prob: Problem, values: dict[str, float], cost: float
     sinv = np.where(tiny, np.inf, 1.0 / np.where(tiny, 1.0, s))
     with np.errstate(invalid="ignore"):
         A = Vt.T * sinv  # (J^T J)^-1 = A A^T;  (J^T J)^-1 J^T = A U^T
-    sig_g = np.concatenate([mm.sigma_gain_db for mm in prob.measured])
-    with_noise = bool(np.all(np.isfinite(sig_g)) and np.all(sig_g > 0))
+    sigma_r = residual_covariance(prob)
     with np.errstate(invalid="ignore"):
-        if with_noise:
-            wts = np.concatenate([np.concatenate([np.sqrt(mm.weight),
-                                                  np.sqrt(prob.conv.K * mm.weight)])
-                                  for mm in prob.measured])
-            sig = np.concatenate([np.concatenate([mm.sigma_gain_db, mm.sigma_phase_deg])
-                                  for mm in prob.measured])
-            C = A @ (U.T * (wts * sig))  # (J^T J)^-1 J^T diag(std of each residual)
-            M = C @ C.T
+        if sigma_r is not None:
+            C = A @ U.T  # (J^T J)^-1 J^T
+            M = C @ sigma_r @ C.T
             basis = "random error"
         else:
             dof = m - n
@@ -72,6 +102,7 @@ def assemble(prob: Problem, sol: Solution, name: str, form_name: str, threshold:
             corr = cov / np.outer(se, se)
         message += f"; standard errors from the {basis}"
     else:
+        basis = ""
         se = np.full(len(free), np.nan)
         corr = np.full((len(free), len(free)), np.nan)
     stderr = dict(zip(free, se, strict=True))
@@ -94,16 +125,15 @@ def assemble(prob: Problem, sol: Solution, name: str, form_name: str, threshold:
                 notes.append(f"{free[a]} and {free[b]} are highly correlated (rho = {rho:+.3f}): "
                              "the data barely separate them")
     notes += physics_notes(prob, values)
-    for mm in prob.measured:
+    for mm in prob.rating_points:
         if mm.n_dropped:
             notes.append(f"response {mm.label!r}: {mm.n_dropped} of {prob.conv.n_points} cost "
                          "points lie outside the coherent data and were dropped")
     if not converged:
         notes.append(f"fit did not converge: {message}")
     per: list[ResponseFit] = []
-    for i, (form, mm) in enumerate(zip(prob.forms, prob.measured, strict=True)):
-        loc = prob.values_for(i, values)
-        g, ph = form.gain_phase(mm.omega, loc)
+    for i, mm in enumerate(prob.rating_points):
+        g, ph = prob.model_gain_phase(i, mm, values)
         off = branch_offset(mm.phase_deg, ph)
         r = residuals(mm, prob.conv, g, ph)
         per.append(ResponseFit(mm.label, mm.omega, mm.gain_db, mm.phase_deg, g, ph - off,
@@ -125,6 +155,7 @@ def assemble(prob: Problem, sol: Solution, name: str, form_name: str, threshold:
         message=message, n_starts=n_starts, n_best_basin=n_best, ill_posed=ill,
         correlation=np.asarray(corr), correlation_names=tuple(free),
         warnings=tuple(dict.fromkeys(notes)), coherence_threshold=threshold,
+        stderr_basis=basis if basis in ("random error", "residual variance") else "",
     )
 
 

@@ -39,7 +39,10 @@ CONVENTIONS: dict[str, CostConvention] = {
     "cifer": CostConvention(name="cifer", K=0.01745, normalise_20_over_n=True,
                             coherence_weighting=True, good_max=50.0, acceptable_max=100.0,
                             tag="[unverified]"),
+    # the seed's cost and rating, parameters from the statistically weighted misfit
+    "weighted": CostConvention(name="weighted", objective="weighted", tag="[seed]"),
 }
+OBJECTIVES = ("cost", "weighted")
 
 
 def convention(name: str = "seed", **overrides: object) -> CostConvention:
@@ -58,6 +61,9 @@ def convention(name: str = "seed", **overrides: object) -> CostConvention:
     conv = replace(base, **overrides)  # type: ignore[arg-type]
     if conv.n_points < 2 or conv.K < 0:
         raise FitError(f"convention {name}: n_points must be >= 2 and K >= 0", key="convention")
+    if conv.objective not in OBJECTIVES:
+        raise FitError(f"convention {name}: objective must be one of {', '.join(OBJECTIVES)}, "
+                       f"got {conv.objective!r}", key="convention.objective")
     return conv
 
 
@@ -77,8 +83,15 @@ class Measured:
     coherence: np.ndarray
     sigma_gain_db: np.ndarray  # NaN where the random error is unknown
     sigma_phase_deg: np.ndarray
-    weight: np.ndarray  # norm * W_i
+    weight: np.ndarray  # norm * W_i (the weighted objective: c_i / sigma_gain_db^2)
     n_dropped: int = 0
+    kernel_sd: np.ndarray | None = None  # rad/s, the estimate's spectral kernel (smoothing)
+    correlation: np.ndarray | None = None  # of the errors between the points (m x m)
+    phase_weight: float | None = None  # K of the residual; None: the convention's K
+
+    def smoothing(self) -> np.ndarray:
+        """The kernel sd at the points, rad/s (zeros: no smoothing)."""
+        return np.zeros(len(self.omega)) if self.kernel_sd is None else self.kernel_sd
 
 
 def coherent_points(fr: FrequencyResponse, threshold: float
@@ -136,6 +149,7 @@ def prepare(fr: FrequencyResponse, label: str, fit_range: tuple[float, float],
     lw, lp = np.log(w), np.log(pts)
     coh = np.interp(lp, lw, fr.coherence[idx])
     eps = np.interp(lp, lw, fr.random_error[idx])
+    sd = np.interp(lp, lw, kernel_sd(fr)[idx])
     n = len(pts)
     norm = 20.0 / n if conv.normalise_20_over_n else 1.0
     weight = norm * (cifer_weight(coh) if conv.coherence_weighting else np.ones(n))
@@ -143,7 +157,80 @@ def prepare(fr: FrequencyResponse, label: str, fit_range: tuple[float, float],
         label=label, omega=pts,
         gain_db=np.interp(lp, lw, g), phase_deg=np.interp(lp, lw, ph), coherence=coh,
         sigma_gain_db=DB_PER_EPS * eps, sigma_phase_deg=DEG_PER_EPS * eps,
-        weight=weight, n_dropped=int(conv.n_points - n),
+        weight=weight, n_dropped=int(conv.n_points - n), kernel_sd=sd,
+        correlation=error_correlation(pts, sd),
+    )
+
+
+def _method_array(fr: FrequencyResponse, key: str) -> np.ndarray | None:
+    v = fr.method.get(key) if fr.source != "model" else None
+    if v is None:
+        return None
+    arr = np.asarray(v, dtype=float)
+    return arr if arr.shape == fr.omega.shape else None
+
+
+def kernel_sd(fr: FrequencyResponse) -> np.ndarray:
+    """The estimate's spectral-kernel sd at each point (rad/s): ``method["kernel_sd_rad_s"]``
+    of a composite (signed: the root of a second moment that may be negative, ``smoothing``),
+    0 where unknown (a model, an estimate that does not record it)."""
+    arr = _method_array(fr, "kernel_sd_rad_s")
+    if arr is None:
+        return np.zeros(len(fr.omega))
+    return np.where(np.isfinite(arr), arr, 0.0)
+
+
+def error_correlation(omega: np.ndarray, sd: np.ndarray) -> np.ndarray:
+    """Correlation of the estimate's errors at two points, as of one white spectrum smoothed
+    by Gaussian kernels of sd s_a, s_b (the composite's model, ``freqresp.composite``):
+    rho_ab = sqrt(2 s_a s_b / S) exp(-(w_a - w_b)^2 / (2 S)), S = s_a^2 + s_b^2; the identity
+    where the kernels are unknown (s = 0)."""
+    sa, sb = np.abs(sd)[:, None], np.abs(sd)[None, :]
+    ss = sa**2 + sb**2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rho = np.sqrt(2.0 * sa * sb / ss) * np.exp(-((omega[:, None] - omega[None, :]) ** 2)
+                                                   / (2.0 * ss))
+    rho = np.where(ss > 0, rho, 0.0)
+    np.fill_diagonal(rho, 1.0)
+    return np.asarray(np.nan_to_num(rho, nan=0.0))
+
+
+WEIGHTED_NOISE_SPAN = 0.1  # sd in ln omega of the smoothing of eps^2 (the weights)
+
+
+def prepare_weighted(fr: FrequencyResponse, label: str, fit_range: tuple[float, float],
+                     threshold: float) -> Measured:
+    """The weighted objective's points: every coherent grid point of ``fr`` in the range,
+    residuals sqrt(c_k) dG / sigma_G and sqrt(c_k) dphi / sigma_phi, sigma from eps_r
+    (eps_r^2 smoothed along ln omega so that a point's weight does not follow its own
+    noise), c_k = 1 / sum_j R_kj the share of independent information of a point whose
+    error is correlated with its neighbours' (R: :func:`error_correlation`; 1 for points
+    a kernel apart). A full generalised least squares r' R^-1 r is not used: R of smooth
+    kernels is nearly singular (condition ~1e13 on a 30-per-decade grid) and its inverse
+    fits the noise of differences. FitError where eps_r is not known (a model response)."""
+    lo, hi = check_range(fit_range)
+    idx, w, g, ph = coherent_points(fr, threshold)
+    inside = (w >= lo * (1 - 1e-12)) & (w <= hi * (1 + 1e-12))
+    eps_all = fr.random_error[idx]
+    ok = inside & np.isfinite(eps_all) & (eps_all > 0)
+    if int(ok.sum()) < MIN_COHERENT_POINTS:
+        raise FitError(
+            f"response {label!r}: the weighted objective needs the random error at "
+            f"{MIN_COHERENT_POINTS} or more coherent points in the fit range [{lo:g}, {hi:g}] "
+            f"rad/s, found {int(ok.sum())} (a model response has none: use the seed "
+            "convention)", key="convention")
+    lw = np.log(w)
+    kern = np.exp(-0.5 * ((lw[ok][:, None] - lw[ok][None, :]) / WEIGHTED_NOISE_SPAN) ** 2)
+    eps = np.sqrt((kern @ eps_all[ok] ** 2) / kern.sum(axis=1))
+    sd = kernel_sd(fr)[idx][ok]
+    corr = error_correlation(w[ok], sd)
+    share = 1.0 / corr.sum(axis=1)
+    sig_g = DB_PER_EPS * eps
+    return Measured(
+        label=label, omega=w[ok], gain_db=g[ok], phase_deg=ph[ok],
+        coherence=fr.coherence[idx][ok], sigma_gain_db=sig_g, sigma_phase_deg=DEG_PER_EPS * eps,
+        weight=share / sig_g**2, kernel_sd=sd, correlation=corr,
+        phase_weight=(DB_PER_EPS / DEG_PER_EPS) ** 2,
     )
 
 
@@ -155,8 +242,10 @@ def branch_offset(measured_phase_deg: np.ndarray, loes_phase_deg: np.ndarray) ->
 
 def residuals(m: Measured, conv: CostConvention, loes_gain_db: np.ndarray,
               loes_phase_deg: np.ndarray) -> np.ndarray:
-    """Residual vector(s) [sqrt(w) dG, sqrt(w K) dphi]; rows for 2-D input."""
+    """Residual vector(s) [sqrt(w) dG, sqrt(w K) dphi]; rows for 2-D input (K: the
+    convention's, or ``m.phase_weight``)."""
     dg = m.gain_db - loes_gain_db
     dp = m.phase_deg + branch_offset(m.phase_deg, loes_phase_deg) - loes_phase_deg
     sw = np.sqrt(m.weight)
-    return np.concatenate([sw * dg, np.sqrt(conv.K) * sw * dp], axis=-1)
+    k = conv.K if m.phase_weight is None else m.phase_weight
+    return np.concatenate([sw * dg, np.sqrt(k) * sw * dp], axis=-1)

@@ -17,7 +17,15 @@ import numpy as np
 
 from fqcheck.errors import FitError
 from fqcheck.freqresp.response import FrequencyResponse
-from fqcheck.loes.cost import Measured, branch_offset, check_range, prepare
+from fqcheck.loes import smoothing
+from fqcheck.loes.cost import (
+    Measured,
+    branch_offset,
+    check_range,
+    prepare,
+    prepare_weighted,
+    residuals,
+)
 from fqcheck.loes.factors import Quadratic, RealRoot
 from fqcheck.loes.forms import DEG, LN10_DB, Form, get_form, suggest
 from fqcheck.loes.params import DEFAULT_BOUNDS, Parameter
@@ -28,47 +36,52 @@ from fqcheck.loes.result import CostConvention
 class Problem:
     forms: list[Form]
     labels: list[str]
-    measured: list[Measured]
+    measured: list[Measured]  # the points of the objective
     conv: CostConvention
     params: dict[str, Parameter]
     maps: list[dict[str, str]]  # per response: form parameter name -> full name
     fit_range: tuple[float, float]
     free: list[str] = field(default_factory=list)
+    rating_points: list[Measured] = field(default_factory=list)  # the convention's cost points
 
     def values_for(self, i: int, values: Mapping[str, object]) -> dict[str, object]:
         return {p: values[full] for p, full in self.maps[i].items()}
 
-    def residual_parts(self, values: Mapping[str, object]) -> list[np.ndarray]:
+    def model_gain_phase(self, i: int, m: Measured, values: Mapping[str, object]
+                         ) -> tuple[np.ndarray, np.ndarray]:
+        """The i-th LOES at ``m``'s points as the estimate sees it (``smoothing``)."""
+        return smoothing.gain_phase(self.forms[i], m.omega, self.values_for(i, values),
+                                    m.smoothing())
+
+    def residual_parts(self, values: Mapping[str, object],
+                       points: list[Measured] | None = None) -> list[np.ndarray]:
         out = []
-        for i, (form, m) in enumerate(zip(self.forms, self.measured, strict=True)):
-            g, ph = form.gain_phase(m.omega, self.values_for(i, values))
+        for i, m in enumerate(self.measured if points is None else points):
+            g, ph = self.model_gain_phase(i, m, values)
             out.append(residuals(m, self.conv, g, ph))
         return out
 
     def residual(self, values: Mapping[str, object]) -> np.ndarray:
         return np.concatenate(self.residual_parts(values), axis=-1)
 
-    def jacobian(self, values: Mapping[str, float]) -> np.ndarray:
+    def jacobian(self, values: Mapping[str, float],
+                 points: list[Measured] | None = None) -> np.ndarray:
         """d r / d p for the free parameters, natural units (m x n_free)."""
         blocks = []
         col = {n: j for j, n in enumerate(self.free)}
-        for i, (form, m) in enumerate(zip(self.forms, self.measured, strict=True)):
-            d = form.dlog(m.omega, self.values_for(i, values))
+        for i, m in enumerate(self.measured if points is None else points):
+            d = smoothing.dlog(self.forms[i], m.omega, self.values_for(i, values),
+                               m.smoothing())
             sw = np.sqrt(m.weight)
-            blk = np.zeros((2 * len(m.omega), len(self.free)))
+            k = self.conv.K if m.phase_weight is None else m.phase_weight
+            n = len(m.omega)
+            blk = np.zeros((2 * n, len(self.free)))
             for p, full in self.maps[i].items():
                 if full in col:
-                    blk[:, col[full]] = -np.concatenate(
-                        [sw * LN10_DB * d[p].real, np.sqrt(self.conv.K) * sw * DEG * d[p].imag])
+                    blk[:n, col[full]] = -sw * LN10_DB * d[p].real
+                    blk[n:, col[full]] = -np.sqrt(k) * sw * DEG * d[p].imag
             blocks.append(blk)
         return np.vstack(blocks)
-
-
-def residuals(m: Measured, conv: CostConvention, g: np.ndarray, ph: np.ndarray) -> np.ndarray:
-    dg = m.gain_db - g
-    dp = m.phase_deg + branch_offset(m.phase_deg, ph) - ph
-    sw = np.sqrt(m.weight)
-    return np.concatenate([sw * dg, np.sqrt(conv.K) * sw * dp], axis=-1)
 
 
 # --- set-up ---------------------------------------------------------------------------
@@ -155,9 +168,13 @@ def build(responses: Sequence[FrequencyResponse], forms: list[Form], labels: lis
                 raise FitError(f"initial value {val:g} of {n!r} is outside its bounds "
                                f"[{par.min:g}, {par.max:g}]", key=f"initial.{key}")
             par.initial = val
-    measured = [prepare(r, lab, fit_range, conv, threshold)
-                for r, lab in zip(responses, labels, strict=True)]
-    prob = Problem(forms, labels, measured, conv, params, maps, check_range(fit_range))
+    rating = [prepare(r, lab, fit_range, conv, threshold)
+              for r, lab in zip(responses, labels, strict=True)]
+    measured = rating if conv.objective == "cost" else [
+        prepare_weighted(r, lab, fit_range, threshold)
+        for r, lab in zip(responses, labels, strict=True)]
+    prob = Problem(forms, labels, measured, conv, params, maps, check_range(fit_range),
+                   rating_points=rating)
     prob.free = [n for n, p in params.items() if p.vary]
     return prob
 

@@ -28,6 +28,10 @@ class CostConvention:
     good_max: float = 25.0
     acceptable_max: float = 50.0
     tag: str = ""  # confidence tag of the convention's numbers, e.g. "[seed]", "[unverified]"
+    # what the parameters minimise: "cost" (this convention's C) or "weighted" (the
+    # statistically weighted misfit on the response's own grid, docs/loes.md; the cost
+    # and rating are still this convention's C at the result)
+    objective: str = "cost"
 
     def rating(self, cost: float) -> str:
         """'good', 'acceptable' or 'poor' against this convention's thresholds."""
@@ -42,10 +46,14 @@ class CostConvention:
     def describe(self) -> str:
         norm = "20/n" if self.normalise_20_over_n else "1"
         w = "coherence-weighted (CIFER)" if self.coherence_weighting else "unweighted"
+        est = ("; parameters from the statistically weighted misfit (inverse random error, "
+               "every coherent grid point, correlations)" if self.objective == "weighted"
+               else "")
         return (
             f"{self.name}: C = {norm} x sum[(dG dB)^2 + {self.K:g} (dphi deg)^2], "
             f"{self.n_points} log-spaced points, {w}; good <= {self.good_max:g}, "
             f"acceptable <= {self.acceptable_max:g}" + (f" {self.tag}" if self.tag else "")
+            + est
         )
 
 
@@ -114,6 +122,10 @@ class FitResult:
     correlation_names: tuple[str, ...] = ()
     warnings: tuple[str, ...] = ()
     coherence_threshold: float = 0.6  # points below it were not used in the fit
+    # what ParamResult.stderr (1 sigma) is made of: "random error" (the response's random
+    # error propagated through the fit, correlations along omega included), "residual
+    # variance" (the fit's residual scatter: no random error known), "" (none computed)
+    stderr_basis: str = ""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "params", MappingProxyType(dict(self.params)))
