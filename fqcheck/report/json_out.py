@@ -134,6 +134,7 @@ def _fit(fit: FitResult, results: Results) -> dict[str, Any]:
         "rating": fit.rating,
         "converged": bool(fit.converged),
         "message": fit.message,
+        "stderr_basis": fit.stderr_basis,
         "params": params,
         "per_response": per_response,
         "muad": {"inside": muad_inside(results, fit.name)},

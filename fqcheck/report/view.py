@@ -170,6 +170,19 @@ def _slug(s: str) -> str:
     return "".join(c if c.isascii() and c.isalnum() else f"_{ord(c):x}" for c in s)
 
 
+STDERR_NOTES = {
+    "random error": (
+        "Std. error: 1 σ of the measured response's random error (from its coherence, so "
+        "leakage that lowers the coherence is in it; correlation between neighbouring "
+        "frequencies included) propagated through the fit; value ± 1.96 std. errors is the "
+        "95 % interval. The estimator's known biases (taper slope, spectral smoothing) are "
+        "corrected in the value, not added here; the LOES mismatch is not in it."),
+    "residual variance": (
+        "Std. error: 1 σ from the fit's residual scatter (no random error is known for this "
+        "response, e.g. a model): it measures the mismatch, not a measurement error."),
+}
+
+
 def _fit_view(
     fit: FitResult, results: Results, figures: Figures, tables: Counter,
     checks: Iterable[dict[str, Any]], envelopes: plots.Envelopes | None,
@@ -209,6 +222,7 @@ def _fit_view(
         "per_response": [{"response": r.response, "cost": fmt(r.cost, 3)}
                          for r in fit.per_response],
         "params": _param_rows(fit),
+        "stderr_note": STDERR_NOTES.get(fit.stderr_basis, ""),
         "table": tables.next(f"Parameters of {fit.name}"),
         "bode": bode,
         "mismatch": mismatch,
