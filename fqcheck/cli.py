@@ -1,8 +1,9 @@
 """Command line: ``fqcheck run | validate | schema | criteria``.
 
-Exit codes (architecture.md): 0 every check and comparison passed; 1 the run
-completed but something failed (the report is written); 2 bad input (one
-message naming file, line and key; nothing written).
+Exit codes (architecture.md): 0 the campaign's claim is shown (every required check
+and comparison passes at the stated confidence); 1 the run completed but the claim
+failed or is inconclusive (the report is written and says which items and why); 2 bad
+input (one message naming file, line and key; nothing written); 3 a bug in fqcheck.
 """
 
 from __future__ import annotations
@@ -13,9 +14,13 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from fqcheck import __version__
 from fqcheck.errors import FqcheckError
+
+if TYPE_CHECKING:
+    from fqcheck.report.results import Results
 
 EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
@@ -30,13 +35,23 @@ def _cmd_run(args: argparse.Namespace) -> int:
     spec_path = Path(args.spec)
     out = Path(args.out) if args.out else _default_out(spec_path)
     results = pipeline.run_to(spec_path, out)
-    n_checks = len(results.checks)
-    n_failed = sum(not c.passed for c in results.checks)
-    n_cmp = len(results.comparisons)
-    n_cmp_failed = sum(c.verdict != "pass" for c in results.comparisons)
-    print(f"{results.verdict.upper()}: {n_checks - n_failed}/{n_checks} checks and "
-          f"{n_cmp - n_cmp_failed}/{n_cmp} comparisons pass; report in {out}/report.pdf")
+    print(summary_line(results, out))
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
+
+
+def summary_line(results: Results, out: Path) -> str:
+    """'INCONCLUSIVE: of 24 required items 20 pass, 0 fail, 4 inconclusive (3 informational);
+    report in DIR/report.pdf'."""
+    outcomes = [o for _, o in results.claim_outcomes]
+    n_info = len(results.checks) + len(results.comparisons) - len(outcomes)
+    n_advisory = sum(v.advisory for v in results.checks)
+    counts = ", ".join(f"{outcomes.count(k)} {k}" for k in ("pass", "fail", "inconclusive"))
+    info = ""
+    if n_info:
+        info = f" ({n_info} informational" + (f", {n_advisory} of them advisory" if n_advisory
+                                             else "") + ")"
+    return (f"{results.verdict.upper()}: of {len(outcomes)} required items {counts}{info}; "
+            f"report in {out}/report.pdf")
 
 
 def _count(n: int, noun: str) -> str:
@@ -64,12 +79,37 @@ def _cmd_schema(args: argparse.Namespace) -> int:
 
 
 def _cmd_criteria(args: argparse.Namespace) -> int:
-    from fqcheck.criteria.registry import list_criteria
+    """Every criterion, then each boundary it reads under ``--standard``: value, confidence
+    tag, document (edition) paragraph / table / figure and the confirming sources, with
+    the named alternatives of disputed numbers."""
+    from fqcheck.criteria.boundaries import default_boundaries, edition_sets, secondary_sources
+    from fqcheck.criteria.registry import criterion_boundaries, list_criteria
+    from fqcheck.report.summary import boundary_value_full
 
-    for item in list_criteria():
-        print(f"{item.id:24s} {item.title}")
+    bset = default_boundaries(args.standard)
+    print(f"Criteria and boundaries under {args.standard} (sets: "
+          f"{', '.join(edition_sets(args.standard))}; the later set wins a key)")
+    items = [i for i in list_criteria() if args.criterion in (None, i.id)]
+    if not items:
+        known = ", ".join(i.id for i in list_criteria())
+        raise FqcheckError(f"unknown criterion {args.criterion!r} (known: {known})")
+    for item in items:
+        print(f"\n{item.id} - {item.title}")
         for ref in item.references:
-            print(f"{'':24s}   {ref}")
+            print(f"  reference: {ref}")
+        for b in criterion_boundaries(item.id, bset):
+            flag = "  [UNVERIFIED: advisory]" if b.unverified else ""
+            print(f"  {b.name} = {boundary_value_full(b)}  [{b.confidence}]{flag}")
+            print(f"      {b.source}  (set {b.set})")
+            if b.note:
+                print(f"      note: {b.note}")
+            for a in b.alternatives:
+                print(f"      alternative {a.variant!r} = {boundary_value_full(a)} "
+                      f"[{a.confidence}]: {a.source}")
+    if args.sources:
+        print("\nSecondary sources (confirmed by):")
+        for sid, info in secondary_sources().items():
+            print(f"  {sid}: {info['what']}\n      where: {info['where']}")
     return EXIT_PASS
 
 
@@ -86,7 +126,13 @@ def build_parser() -> argparse.ArgumentParser:
     v.set_defaults(func=_cmd_validate)
     s = sub.add_parser("schema", help="print the spec's JSON Schema")
     s.set_defaults(func=_cmd_schema)
-    c = sub.add_parser("criteria", help="list the criteria and their references")
+    c = sub.add_parser("criteria", help="list the criteria and every boundary with its "
+                                        "document, edition and paragraph/table/figure")
+    c.add_argument("--standard", choices=("MIL-STD-1797A", "MIL-F-8785C"),
+                   default="MIL-STD-1797A", help="edition whose boundaries are listed")
+    c.add_argument("--criterion", help="list one criterion only")
+    c.add_argument("--sources", action="store_true",
+                   help="also list the secondary sources the boundaries cite")
     c.set_defaults(func=_cmd_criteria)
     return p
 
