@@ -46,15 +46,12 @@ frequencies (many averages, low random error). fqcheck's rule, exactly:
      1973: the bias of the coherence estimate is about (1 - gamma^2)^2 / n_d).
 4. The composite spectra are the weighted means G^c = sum w_i G_i / sum w_i; then
    H^c = G_uy^c / G_uu^c and gamma_c^2 = |G_uy^c|^2 / (G_uu^c G_yy^c) (consistent with
-   H^c by construction), n_c = sum w_i n_i / sum w_i. The random error is that of the
-   weighted mean under the composite's own error model, E|H^c - H|^2 = w' (R o s s') w
-   (:func:`composite_variance`, the quantity the ``"correlated"`` weights minimise, with
-   the small-sample factor n/(n - 1) of each window's noise estimate), eps_c =
-   sqrt(E|H^c - H|^2 / 2) / |H^c|; Bendat & Piersol's
-   sqrt(1 - gamma_c^2) / (|gamma_c| sqrt(2 n_c)) only where that model has no noise
-   estimate. (Until December 2026 eps_c was the latter everywhere; at the bottom of a sweep's
-   band, where the composite leans on long windows with few averages, it under-stated the
-   scatter by 1.4-1.7 x, ``benchmarks/loes_accuracy.py``.)
+   H^c by construction), n_c = sum w_i n_i / sum w_i and
+   eps_c = sqrt(1 - gamma_c^2) / (|gamma_c| sqrt(2 n_c)).
+   Because every window uses the same data, the estimates are strongly correlated and
+   n_c is not the sum of the n_i: eps_c is about the error of the best window there
+   (re-flown 717 column records, 16 seeds, q/col_force 0.3-10 rad/s: RMS of
+   |H/H_true - 1| / (sqrt 2 eps_c) 1.03 with the slope correction, 1.11 without).
    ``method["kernel_sd_rad_s"]`` records sqrt(sum w_i m2_i), m2_i the second moment of
    window i's spectral kernel as the data see it (the taper's, measured by the slope
    correction, plus the band-averaging cell; signed root, it may be negative), which the
@@ -260,7 +257,6 @@ class Combined(NamedTuple):
     weights: np.ndarray
     valid: np.ndarray
     H: np.ndarray
-    var: np.ndarray  # E|H^c - H|^2 under the composite's error model
 
 
 def combine(
@@ -272,10 +268,9 @@ def combine(
     noise_span: float = 0.1,
     bias_factor: float = 2.0,
 ) -> Combined:
-    """Composite (G, n_c, weights, valid, H, var) from the spectra of several windows
-    (module rule): the composite spectral matrix G (m, m, n_omega), n_c, the normalised
-    weights (n_windows, n_omega), the validity mask, H^c and the variance of H^c
-    (:func:`composite_variance`).
+    """Composite (G, n_c, weights, valid, H) from the spectra of several windows (module
+    rule): the composite spectral matrix G (m, m, n_omega), n_c, the normalised weights
+    (n_windows, n_omega), the validity mask and H^c.
     """
     if weighting not in WEIGHTINGS:
         raise DataError(
@@ -321,8 +316,7 @@ def combine(
     if weighting == "coherence":
         weights = normalised(_coherence_weights(per_window, valid, i_in, i_out))
         G, H = mean_h(weights)
-        return Combined(G, np.sum(weights * nd, axis=0), weights, valid, H,
-                        composite_variance(weights, var, kernel_sd))
+        return Combined(G, np.sum(weights * nd, axis=0), weights, valid, H)
 
     # first pass: the composite that H'' is taken from
     if weighting == "bias":
@@ -350,22 +344,7 @@ def combine(
     else:
         weights = min_mse_weights(var, bias, kernel_sd, valid)
     G, H = mean_h(weights)
-    n_c = np.sum(weights * nd, axis=0)
-    return Combined(G, n_c, weights, valid, H, composite_variance(weights, var, kernel_sd))
-
-
-def composite_variance(weights: np.ndarray, var: np.ndarray, kernel_sd: np.ndarray
-                       ) -> np.ndarray:
-    """Variance of sum_i w_i H_i under the composite's error model,
-    w' (R o s s') w with R_ij = sqrt(2 sigma_i sigma_j / (sigma_i^2 + sigma_j^2)) (see
-    :func:`min_mse_weights`); inf where a weighted window has no noise estimate."""
-    sd = np.sqrt(np.where(np.isfinite(var), var, 0.0))
-    sa, sb = kernel_sd[:, None, :], kernel_sd[None, :, :]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        R = np.nan_to_num(np.sqrt(2.0 * sa * sb / (sa**2 + sb**2)), nan=1.0)
-    out = np.einsum("in,ijn,jn->n", weights * sd, R, weights * sd)
-    unknown = np.any((weights > 0) & ~np.isfinite(var), axis=0)
-    return np.asarray(np.where(unknown, np.inf, out))
+    return Combined(G, np.sum(weights * nd, axis=0), weights, valid, H)
 
 
 def record_windows(
@@ -454,14 +433,11 @@ def composite(
                          slope_of=0 if slope_correction else None)
     if slope_correction:
         per = slope_corrected(per)
-    G, n_c, weights, _valid, H, var = combine(per, 0, 1, min_periods, weighting)
+    G, n_c, weights, _valid, H = combine(per, 0, 1, min_periods, weighting)
     guu, gyy = G[0, 0].real, G[1, 1].real
     with np.errstate(divide="ignore", invalid="ignore"):
         g2 = np.nan_to_num(np.clip(np.abs(G[0, 1]) ** 2 / (guu * gyy), 0.0, 1.0), nan=0.0)
-        eps_model = np.sqrt(var / 2.0) / np.abs(H)
-    # the random error under the composite's own error model (module docstring, step 4);
-    # Bendat & Piersol's formula with n_c where that model has no noise estimate
-    eps = np.where(np.isfinite(eps_model), eps_model, random_error(g2, n_c))
+    eps = random_error(g2, n_c)
     t_longest = max(sp.window_s for sp in per)
     # the kernel's second moment as these data see it (the taper's, measured per window by
     # the slope correction, plus the band-averaging cell); it may be negative where a

@@ -131,7 +131,7 @@ def conditioned(
     u1n, u2n, yn = names
 
     def fr(key: str, inp: str, other: str) -> FrequencyResponse:
-        Gc, n_c, w, _valid, H, _var = pairs[key]
+        Gc, n_c, w, _valid, H = pairs[key]
         g2 = _coherence(Gc)
         return FrequencyResponse(
             name=f"{yn}/{inp} | {other}",
