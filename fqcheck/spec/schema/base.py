@@ -16,7 +16,7 @@ from pydantic import (
 SCHEMA_VERSION = 1
 ID_PATTERN = r"^[A-Za-z_][A-Za-z0-9_\-]*$"
 FORMATS = ("csv", "mat", "hdf5", "parquet")
-COST_CONVENTIONS = ("seed", "mil1797a", "dryden", "cifer")
+COST_CONVENTIONS = ("seed", "mil1797a", "dryden", "cifer", "weighted")
 COMPARISON_KINDS = ("redesign_transparency", "same_type_rating", "model_validation",
                     "model_following")
 

@@ -19,7 +19,7 @@ from fqcheck.spec.schema.base import NonEmpty, NonNegativeNumber, PositiveNumber
 class CostSettings(StrictModel):
     """LOES matching cost.  ``None`` means: the convention's own value (criteria.md sec. 1)."""
 
-    convention: Literal["seed", "mil1797a", "dryden", "cifer"] = "seed"
+    convention: Literal["seed", "mil1797a", "dryden", "cifer", "weighted"] = "seed"
     K: NonNegativeNumber | None = None
     n_points: Annotated[StrictInt, Field(ge=2)] | None = None
     normalise_20_over_n: StrictBool | None = None
@@ -29,7 +29,7 @@ class CostSettings(StrictModel):
 class CostOverride(StrictModel):
     """A fit's override of ``settings.cost``: only the keys given replace the settings."""
 
-    convention: Literal["seed", "mil1797a", "dryden", "cifer"] | None = None
+    convention: Literal["seed", "mil1797a", "dryden", "cifer", "weighted"] | None = None
     K: NonNegativeNumber | None = None
     n_points: Annotated[StrictInt, Field(ge=2)] | None = None
     normalise_20_over_n: StrictBool | None = None
