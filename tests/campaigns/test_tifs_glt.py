@@ -56,7 +56,13 @@ def test_tifs_row_differences_from_design_are_reported(run, rec):
     for name in ("tau", "zeta_sp"):
         assert diffs[name]["significant"]
         assert diffs[name]["difference"] > 0  # TIFS: more delay, more damping
-        assert diffs[name]["outcome"] == "fail"  # shown beyond the Table 1 tolerance
+    assert diffs["tau"]["outcome"] == "fail"  # shown beyond the Table 1 tolerance
+    # zeta_sp: 0.80 against 0.70 (truth 0.81), tolerance 0.05. Its standard error counts the
+    # correlation of the response's errors between neighbouring cost points (0.016 -> 0.028;
+    # without it the benchmark's 95 % intervals covered 1/T_theta2 and omega_sp in 69-88 %
+    # of runs, benchmarks/loes_accuracy.py), so 0.098 +- 0.069 no longer clears the
+    # tolerance at 95 %: not shown beyond it, never shown within it
+    assert diffs["zeta_sp"]["outcome"] in ("fail", "inconclusive")
     assert "Decided by: parameters" in c["reasons"][0]
     # the model computer's row reproduces the design within the Table 1 tolerances
     assert comparison(run[0], "model_vs_design")["verdict"] == "pass"
