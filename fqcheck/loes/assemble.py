@@ -128,6 +128,11 @@ def assemble(prob: Problem, sol: Solution, name: str, form_name: str, threshold:
                              "the data barely separate them")
     notes += physics_notes(prob, values)
     for mm in prob.rating_points:
+        if mm.n_interpolated:
+            notes.append(f"response {mm.label!r}: {mm.n_interpolated} of {len(mm.omega)} cost "
+                         "points are not on the response's grid and were interpolated "
+                         "between its points (identify with include=loes.cost_frequencies("
+                         "range, convention) to fit the estimate itself, as fqcheck run does)")
         if mm.n_dropped:
             notes.append(f"response {mm.label!r}: {mm.n_dropped} of {prob.conv.n_points} cost "
                          "points lie outside the coherent data and were dropped")

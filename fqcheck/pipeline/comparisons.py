@@ -7,6 +7,7 @@ from collections.abc import Mapping
 
 from fqcheck import compare, criteria, freqresp, loes
 from fqcheck.compare.transparency import Side, Tolerances
+from fqcheck.errors import DataError
 from fqcheck.spec import Spec
 
 
@@ -45,8 +46,13 @@ def _compare(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
     def side(ref: str, with_checks: bool = True) -> Side:
         return _side(spec, responses, fits, checks, ref, with_checks)
 
-    result = compare.compare(
-        id=cmp.id, kind=cmp.kind, baseline=side(cmp.baseline), candidate=side(cmp.candidate),
-        spread=[side(s, with_checks=False) for s in cmp.spread or ()],
-        tolerances=tol, confidence=spec.settings.confidence)
+    try:
+        result = compare.compare(
+            id=cmp.id, kind=cmp.kind, baseline=side(cmp.baseline),
+            candidate=side(cmp.candidate),
+            spread=[side(s, with_checks=False) for s in cmp.spread or ()],
+            tolerances=tol, confidence=spec.settings.confidence)
+    except DataError as err:  # units of different quantities: bad input, located
+        key = f"comparisons[{index}].{err.key or 'candidate'}"
+        raise spec.error(err.message, key, err.hint, DataError) from err
     return dataclasses.replace(result, required=True if cmp.required is None else cmp.required)

@@ -6,19 +6,22 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from fqcheck import freqresp
+from fqcheck import freqresp, loes
 from fqcheck.data import Finding, TimeHistory
+from fqcheck.data import units as units_
 from fqcheck.errors import FqcheckError
+from fqcheck.freqresp import units as fr_units
+from fqcheck.freqresp.grid import merge_points
 from fqcheck.pipeline.cache import NO_CACHE, StageCache, array_digest
 from fqcheck.pipeline.campaign import Data, convention, frozen
 from fqcheck.spec import Spec
+from fqcheck.spec.schema import ModelDataset
 
 
 def _cost_points(spec: Spec, rid: str) -> np.ndarray:
     """The cost frequencies of every fit of response ``rid``: putting them on the
     response's grid makes the fit see the estimate itself, not an interpolation."""
-    pts = [np.logspace(np.log10(f.range[0]), np.log10(f.range[1]),
-                       convention(spec, fid).n_points)
+    pts = [loes.cost_frequencies(f.range, convention(spec, fid))
            for fid, f in spec.fits.items() if rid in f.response_ids]
     return np.concatenate(pts) if pts else np.zeros(0)
 
@@ -36,13 +39,8 @@ def grid(spec: Spec, rid: str, band: tuple[float, float] | None) -> np.ndarray:
                            "empty frequency grid", f"responses.{rid}.omega")
     n = int(np.ceil(g.points_per_decade * np.log10(hi / lo))) + 1
     base = freqresp.log_grid(lo, hi, max(n, 2))
-    extra = _cost_points(spec, rid)
-    extra = extra[(extra >= lo) & (extra <= hi)]
-    if extra.size == 0:
-        return base
     # a grid point within 0.1 % of a cost point gives way to it
-    dist = np.min(np.abs(np.log(base[:, None] / extra[None, :])), axis=1)
-    return np.unique(np.concatenate([base[dist > 1e-3], extra]))
+    return merge_points(base, _cost_points(spec, rid))
 
 
 def identify(spec: Spec, data: Data, cache: StageCache = NO_CACHE
@@ -66,8 +64,9 @@ def identify_one(spec: Spec, data: Data, rid: str, cache: StageCache = NO_CACHE
     r = spec.responses[rid]
     key = f"responses.{rid}"
     if r.dataset in data.models:
-        return freqresp.model_response(data.models[r.dataset], grid(spec, rid, None), name=rid,
-                                       input=r.input or "input", output=r.output or "output")
+        return _model_in_canonical_units(spec, rid, freqresp.model_response(
+            data.models[r.dataset], grid(spec, rid, None), name=rid,
+            input=r.input or "input", output=r.output or "output"))
     h = data.histories[r.dataset]
     if r.input is None or r.output is None:
         raise spec.error("a response of time histories names its input and output channels",
@@ -101,6 +100,18 @@ def _estimate(spec: Spec, rid: str, h: TimeHistory,
     else:
         fr = _conditioned(spec, rid, h, omega)
     return _filter_removed(spec, rid, h, fr)
+
+
+def _model_in_canonical_units(spec: Spec, rid: str,
+                              fr: freqresp.FrequencyResponse) -> freqresp.FrequencyResponse:
+    """A model's response in the canonical units of the units its dataset states (a model
+    whose units are not stated keeps them so)."""
+    ds = spec.datasets[spec.responses[rid].dataset]
+    assert isinstance(ds, ModelDataset)
+    stated = fr_units.with_units(fr, ds.units.input, ds.units.output)
+    target = [units_.canonical(u, spec.settings.units) for u in (ds.units.input,
+                                                                 ds.units.output)]
+    return fr_units.convert(stated, *target)
 
 
 def _conditioned(spec: Spec, rid: str, h: TimeHistory,

@@ -46,6 +46,7 @@ from fqcheck.spec.schema.datasets import (
     Matrix,
     ModelDataset,
     ModelSpec,
+    ModelUnits,
     Segment,
     SimulateDataset,
     Simulation,
@@ -57,6 +58,7 @@ from fqcheck.spec.schema.document import (
     UNION_TAGS,
     SpecDocument,
 )
+from fqcheck.spec.schema.scaling import ChannelOverride, ChannelSets, DatasetDefaults, TestMatrix
 from fqcheck.spec.schema.settings import (
     AircraftClass,
     Category,
@@ -68,6 +70,7 @@ from fqcheck.spec.schema.settings import (
     OmegaOverride,
     Settings,
 )
+from fqcheck.spec.schema.units import CanonicalUnits, UnitsText
 
 __all__ = [
     "COMPARISON_KINDS",
@@ -79,7 +82,10 @@ __all__ = [
     "SCHEMA_VERSION",
     "UNION_TAGS",
     "AircraftClass",
+    "CanonicalUnits",
     "Category",
+    "ChannelOverride",
+    "ChannelSets",
     "ChannelSpec",
     "Check",
     "Comparison",
@@ -88,6 +94,7 @@ __all__ = [
     "CostSettings",
     "CustomForm",
     "Dataset",
+    "DatasetDefaults",
     "FileDataset",
     "FilterRemoved",
     "Fit",
@@ -98,6 +105,7 @@ __all__ = [
     "Matrix",
     "ModelDataset",
     "ModelSpec",
+    "ModelUnits",
     "NonEmpty",
     "NonNegativeNumber",
     "Number",
@@ -117,7 +125,9 @@ __all__ = [
     "SpecDocument",
     "StateSpaceSpec",
     "StrictModel",
+    "TestMatrix",
     "Text",
     "TimingCheck",
     "TransferFunctionSpec",
+    "UnitsText",
 ]
