@@ -20,6 +20,7 @@ from fqcheck.spec.schema import (
     SimulateDataset,
     SpecDocument,
 )
+from fqcheck.spec.schema.settings import check_grid
 
 Where = Callable[[str, str, str | None], SpecError]  # (key, message, hint) -> located error
 REF_RE = re.compile(r"^(phugoid|fits)\.([A-Za-z_][A-Za-z0-9_\-]*)\.([^.\s]+)$")
@@ -49,16 +50,23 @@ def channel_names(doc: SpecDocument, dataset_id: str) -> tuple[str, ...]:
 
 
 def campaign_root(spec_path: Path) -> Path:
-    """The campaign tree: the parent of the spec file's directory (lexical, absolute)."""
-    return Path(os.path.normpath(spec_path.absolute().parent.parent))
+    """The campaign tree: the parent of the spec file's directory, every symbolic link
+    resolved (where the directory really is)."""
+    return Path(os.path.realpath(spec_path.absolute().parent / os.pardir))
 
 
 def resolve_data_path(spec_path: Path, file: str) -> Path:
-    """``file`` relative to the spec file's directory, normalised lexically (symlinks kept)."""
+    """``file`` relative to the spec file's directory, with every symbolic link resolved
+    (``..`` after a link goes where the file system goes): where the bytes live."""
     p = Path(os.path.expanduser(file))
     if not p.is_absolute():
         p = spec_path.absolute().parent / p
-    return Path(os.path.normpath(p))
+    return Path(os.path.realpath(p))
+
+
+def _lexical(spec_path: Path, file: str) -> Path:
+    p = Path(os.path.expanduser(file))
+    return Path(os.path.normpath(p if p.is_absolute() else spec_path.absolute().parent / p))
 
 
 def data_format(ds: FileDataset) -> str | None:
@@ -96,15 +104,22 @@ def check(
         if isinstance(ds, FileDataset):
             path = resolve_data_path(spec_path, ds.file)
             if not doc.allow_outside_paths and os.path.commonpath([root, path]) != str(root):
-                raise where(f"{key}.file", f"data file {ds.file!r} is outside the campaign "
-                            f"directory {root}", "move the data under the campaign directory or "
-                            "set 'allow_outside_paths: true'")
+                via = "" if path == _lexical(spec_path, ds.file) else f" (a link to {path})"
+                raise where(f"{key}.file", f"data file {ds.file!r}{via} is outside the "
+                            f"campaign directory {root}", "move the data under the campaign "
+                            "directory or set 'allow_outside_paths: true'")
             if data_format(ds) is None:
                 raise where(f"{key}.file", f"cannot tell the format of {ds.file!r} from its "
                             "extension", "add 'format: csv|mat|hdf5|parquet'")
-            if check_files and not path.is_file():
-                what = "is a directory" if path.is_dir() else "does not exist"
-                raise where(f"{key}.file", f"data file {ds.file!r} {what} ({path})", None)
+            if check_files:
+                try:
+                    is_file, is_dir = path.is_file(), path.is_dir()
+                except OSError as exc:  # a name longer than the file system allows ...
+                    raise where(f"{key}.file", f"cannot use data file {ds.file!r}: "
+                                f"{exc.strerror or exc}", None) from None
+                if not is_file:
+                    what = "is a directory" if is_dir else "does not exist"
+                    raise where(f"{key}.file", f"data file {ds.file!r} {what} ({path})", None)
             _check_own_times(ds, key, where)
         elif isinstance(ds, SimulateDataset):
             src = ds.simulate.input
@@ -123,10 +138,11 @@ def check(
         if r.omega is not None:
             grid = doc.settings.omega.model_dump() | {
                 k: getattr(r.omega, k) for k in r.omega.model_fields_set}
-            if not grid["min"] < grid["max"]:
-                raise where(f"{key}.omega", f"the grid needs min < max, got min={grid['min']:g}, "
-                            f"max={grid['max']:g} (keys not given come from settings.omega)",
-                            None)
+            try:
+                check_grid(grid["min"], grid["max"], grid["points_per_decade"])
+            except ValueError as exc:
+                raise where(f"{key}.omega", f"the grid {exc} (keys not given come from "
+                            "settings.omega)", None) from None
         ds = doc.datasets[r.dataset]
         if isinstance(ds, ModelDataset):
             for k in ("input", "output", "windows", "overlap", "coherence_threshold",

@@ -119,7 +119,8 @@ class Spec(SpecDocument):
                 self.data_path(dataset), name=dataset, time=ds.time,
                 channels={n: c for n, c in ds.channels.items() if c.time is None},
                 segments=ds.segments, sample_rate_hz=ds.sample_rate_hz,
-                format=self.data_format(dataset), condition=ds.condition)
+                format=self.data_format(dataset), condition=ds.condition,
+                allow_external=self.allow_outside_paths)
         except FqcheckError as err:
             raise self.locate(err, dataset) from err
 
@@ -141,7 +142,8 @@ class Spec(SpecDocument):
         assert c.time is not None
         key = f"channels.{channel}"
         try:
-            with open_table(self.data_path(dataset), self.data_format(dataset)) as table:
+            with open_table(self.data_path(dataset), self.data_format(dataset),
+                            allow_external=self.allow_outside_paths) as table:
                 got: dict[str, np.ndarray] = {}
                 for k, col in (("time", c.time), ("column", c.column)):
                     try:
@@ -416,6 +418,15 @@ def _describe(err: Mapping[str, Any], path: KeyPath, data: Any,
     if typ == "model_kind":
         return ("a model is either a transfer function {num, den, delay} or a state space "
                 "{A, B, C, D, delay, input, output}, not both or neither"), None
+    ctx = err.get("ctx") or {}
+    if typ == "too_long":
+        return (f"{ctx.get('actual_length', '?')} items; at most {ctx.get('max_length')} "
+                "(fqcheck's limit, docs/reliability.md)"), None
+    if typ == "string_too_long":
+        got = err.get("input")
+        n = len(got) if isinstance(got, str) else "?"
+        return (f"a string of {n} characters; at most {ctx.get('max_length')} "
+                "(fqcheck's limit, docs/reliability.md)"), None
     msg = _clean(err["msg"])
     hint = None
     if typ == "literal_error":

@@ -18,7 +18,9 @@ It is stricter than ``yaml.safe_load`` on purpose:
 - ``1e-3`` is the float 0.001 (YAML 1.1 would read it as a string).
 - Merge keys ``<<: *anchor`` are supported; explicit keys override merged ones.
 - Alias expansion is capped at ``MAX_NODES`` constructed nodes (a "billion
-  laughs" document is a SpecError, not an out-of-memory).
+  laughs" document is a SpecError, not an out-of-memory); nesting, in the text or
+  through aliases, at ``MAX_DEPTH`` levels; an alias or merge key inside the node it
+  names (a recursive document) is a SpecError.
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from fqcheck.errors import SpecError
 
 KeyPath = tuple[str | int, ...]
 MAX_NODES = 200_000
+MAX_DEPTH = 64
 
 _CORE = "tag:yaml.org,2002:"
 _SCALAR_TAGS = {_CORE + t for t in ("str", "int", "float", "bool", "null")}
@@ -50,7 +53,22 @@ _FLOAT_RE = re.compile(
 
 
 class _Loader(yaml.SafeLoader):
-    """SafeLoader without timestamp resolution and with ``1e-3`` floats."""
+    """SafeLoader without timestamp resolution and with ``1e-3`` floats, whose composer
+    refuses nesting deeper than ``MAX_DEPTH`` (PyYAML composes recursively)."""
+
+    file: str | None = None
+    _depth = 0
+
+    def compose_node(self, parent: Node | None, index: Any) -> Node | None:
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                mark = self.peek_event().start_mark
+                raise SpecError(f"the document nests deeper than {MAX_DEPTH} levels",
+                                file=self.file, line=mark.line + 1)
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
 
 
 _Loader.yaml_implicit_resolvers = {
@@ -70,6 +88,7 @@ class _Builder:
         self.file = file
         self.lines: dict[KeyPath, int] = {}
         self.count = 0
+        self.active: set[int] = set()  # ids of the nodes being built (a cycle check)
 
     def error(self, message: str, node: Node, key: KeyPath = (),
               hint: str | None = None) -> SpecError:
@@ -81,6 +100,26 @@ class _Builder:
         if self.count > MAX_NODES:
             raise self.error(f"the document expands to more than {MAX_NODES} nodes "
                              "(alias/anchor explosion?)", node, path)
+        if isinstance(node, ScalarNode):
+            return self.scalar(node, path)
+        if id(node) in self.active:
+            raise self.error("recursive alias: an alias (*name) inside the node its anchor "
+                             "names", node, path, hint="an anchor can only be used after "
+                             "its node ends")
+        self._enter(node, path)
+        try:
+            return self.collection(node, path)
+        finally:
+            self.active.discard(id(node))
+
+    def _enter(self, node: Node, path: KeyPath) -> None:
+        """Mark ``node`` as being built; nesting (by aliases and merges too) is capped."""
+        if len(self.active) >= MAX_DEPTH:
+            raise self.error(f"the document nests deeper than {MAX_DEPTH} levels (through "
+                             "aliases or merge keys)", node, path[:4])
+        self.active.add(id(node))
+
+    def collection(self, node: Node, path: KeyPath) -> Any:
         if isinstance(node, MappingNode):
             if node.tag != _CORE + "map":
                 raise self.error(f"YAML tag {_tag_name(node.tag)} is not allowed in a spec", node,
@@ -95,7 +134,9 @@ class _Builder:
                 self.lines.setdefault((*path, i), item.start_mark.line + 1)
                 out.append(self.build(item, (*path, i)))
             return out
-        assert isinstance(node, ScalarNode)
+        raise self.error(f"unexpected YAML node {type(node).__name__}", node, path)
+
+    def scalar(self, node: ScalarNode, path: KeyPath) -> Any:
         if node.tag not in _SCALAR_TAGS:
             raise self.error(f"YAML tag {_tag_name(node.tag)} is not allowed in a spec", node,
                              path, hint="fqcheck specs use plain mappings, lists and scalars")
@@ -131,16 +172,29 @@ class _Builder:
                 self.lines[(*path, key)] = line
             out[key] = self.build(vnode, (*path, key))
         for src in merged:
-            for k, v in self.mapping(src, path, merged_in=True).items():
+            self._enter(src, path)
+            try:
+                merged_items = self.mapping(src, path, merged_in=True)
+            finally:
+                self.active.discard(id(src))
+            for k, v in merged_items.items():
                 out.setdefault(k, v)
         return out
 
     def _merge_sources(self, vnode: Node, path: KeyPath) -> list[MappingNode]:
         if isinstance(vnode, MappingNode):
-            return [vnode]
-        if isinstance(vnode, SequenceNode) and all(isinstance(n, MappingNode) for n in vnode.value):
-            return list(vnode.value)
-        raise self.error("a merge key '<<' needs a mapping or a list of mappings", vnode, path)
+            sources = [vnode]
+        elif isinstance(vnode, SequenceNode) and all(isinstance(n, MappingNode)
+                                                     for n in vnode.value):
+            sources = list(vnode.value)
+        else:
+            raise self.error("a merge key '<<' needs a mapping or a list of mappings", vnode,
+                             path)
+        for src in sources:
+            if id(src) in self.active:
+                raise self.error("recursive merge: '<<' merges a mapping into itself", vnode,
+                                 path, hint="an anchor can only be used after its node ends")
+        return sources
 
 
 def _one_line(text: str) -> str:
@@ -177,6 +231,7 @@ def load_yaml(text: str, file: str | Path | None = None) -> tuple[Any, dict[KeyP
     fname = str(file) if file is not None else None
     try:
         loader = _Loader(text)
+        loader.file = fname
     except yaml.reader.ReaderError as exc:  # a control character: checked before parsing
         where = text[: exc.position].count("\n") + 1
         char = exc.character if isinstance(exc.character, int) else ord(exc.character)

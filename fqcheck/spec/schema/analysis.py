@@ -8,7 +8,6 @@ from pydantic import (
     BeforeValidator,
     Discriminator,
     Field,
-    Strict,
     StrictBool,
     StrictInt,
     Tag,
@@ -17,14 +16,20 @@ from pydantic import (
 )
 
 from fqcheck.spec.schema.base import (
+    MAX_PARAMS,
+    Fraction,
+    FrequencyPair,
     Id,
+    LongText,
     NonEmpty,
     NonNegativeNumber,
     Number,
+    NumberOrText,
     Pair,
     PositiveNumber,
     StrictModel,
     Text,
+    Windows,
     as_pair,
     increasing_pair,
     positive_pair,
@@ -54,10 +59,10 @@ class Response(StrictModel):
     dataset: Id
     input: Id | None = None
     output: Id | None = None
-    windows: Annotated[list[PositiveNumber], Field(min_length=1)] | None = None
-    overlap: Annotated[float, Strict(), Field(ge=0, lt=1)] = 0.8
+    windows: Windows | None = None
+    overlap: Annotated[Number, Field(ge=0, lt=1)] = 0.8
     omega: OmegaOverride | None = None
-    coherence_threshold: Annotated[float, Strict(), Field(gt=0, lt=1)] | None = None
+    coherence_threshold: Fraction | None = None
     conditioned_on: Id | None = None
     filter_removed: FilterRemoved | None = None
 
@@ -66,9 +71,10 @@ class Polynomial(StrictModel):
     """Factors of a custom form's polynomial: ``s`` integrators, real roots (s + a) and
     quadratics (s^2 + 2 zeta w s + w^2) named by their parameters."""
 
-    s: Annotated[StrictInt, Field(ge=0)] = 0
-    real: list[Id] = []
-    quadratic: list[Annotated[tuple[Id, Id], BeforeValidator(as_pair)]] = []
+    s: Annotated[StrictInt, Field(ge=0, le=10)] = 0
+    real: Annotated[list[Id], Field(max_length=MAX_PARAMS)] = []
+    quadratic: Annotated[list[Annotated[tuple[Id, Id], BeforeValidator(as_pair)]],
+                         Field(max_length=MAX_PARAMS)] = []
 
 
 class CustomForm(StrictModel):
@@ -79,8 +85,9 @@ class CustomForm(StrictModel):
     gain: Id = "K"
     delay: Id | None = "tau"
     rhp_zeros_expected: StrictBool = False
-    bounds: dict[Text, Annotated[Pair, BeforeValidator(as_pair)]] = {}
-    description: Text = ""
+    bounds: Annotated[dict[Text, Annotated[Pair, BeforeValidator(as_pair)]],
+                      Field(max_length=MAX_PARAMS)] = {}
+    description: LongText = ""
 
     @property
     def param_names(self) -> tuple[str, ...]:
@@ -103,7 +110,7 @@ def _form_kind(v: Any) -> str:
 
 FormSpec = Annotated[
     Annotated[NonEmpty, Tag("<form name>")]
-    | Annotated[list[NonEmpty], Field(min_length=1), Tag("<form list>")]
+    | Annotated[list[NonEmpty], Field(min_length=1, max_length=MAX_PARAMS), Tag("<form list>")]
     | Annotated[CustomForm, Tag("<custom form>")],
     Discriminator(_form_kind),
 ]
@@ -113,12 +120,12 @@ class Fit(StrictModel):
     """A LOES fit of one response, or a simultaneous fit of several."""
 
     response: Id | None = None
-    responses: Annotated[list[Id], Field(min_length=1)] | None = None
+    responses: Annotated[list[Id], Field(min_length=1, max_length=MAX_PARAMS)] | None = None
     form: FormSpec
-    range: Annotated[Pair, Field(description="[lo, hi] in rad/s, 0 < lo < hi")]
-    fixed: dict[Text, Number | Text] = {}
-    initial: dict[Text, Number] = {}
-    bounds: dict[Text, Pair] = {}
+    range: Annotated[FrequencyPair, Field(description="[lo, hi] in rad/s, 0 < lo < hi")]
+    fixed: Annotated[dict[Text, NumberOrText], Field(max_length=MAX_PARAMS)] = {}
+    initial: Annotated[dict[Text, Number], Field(max_length=MAX_PARAMS)] = {}
+    bounds: Annotated[dict[Text, Pair], Field(max_length=MAX_PARAMS)] = {}
     cost: CostOverride | None = None
 
     @field_validator("range")

@@ -7,7 +7,6 @@ from typing import Annotated, Any, Literal
 from pydantic import (
     Discriminator,
     Field,
-    Strict,
     Tag,
     field_validator,
     model_validator,
@@ -15,18 +14,30 @@ from pydantic import (
 
 from fqcheck.data.models import TransferFunctionModel
 from fqcheck.spec.schema.base import (
+    MAX_ITEMS,
+    Fraction,
+    FreeMapping,
+    FrequencyPair,
     Id,
     NonEmpty,
     NonNegativeNumber,
-    Pair,
-    PositiveNumber,
     StrictModel,
-    Text,
+    Windows,
     increasing_pair,
     positive_pair,
 )
 from fqcheck.spec.schema.datasets import TransferFunctionSpec
 from fqcheck.spec.schema.settings import AircraftClass, Category, Level
+
+
+def _boundaries_kind(v: Any) -> str:
+    return "<boundary set name>" if isinstance(v, str) else "<inline boundaries>"
+
+
+#: A boundary set by name, or boundaries given inline (a mapping checked as free values).
+BoundariesSpec = Annotated[Annotated[NonEmpty, Tag("<boundary set name>")]
+                           | Annotated[FreeMapping, Tag("<inline boundaries>")],
+                           Discriminator(_boundaries_kind)]
 
 
 class Check(StrictModel):
@@ -36,11 +47,11 @@ class Check(StrictModel):
     criterion: NonEmpty
     fit: Id | None = None
     response: Id | None = None
-    boundaries: NonEmpty | dict[Text, Any] | None = None
+    boundaries: BoundariesSpec | None = None
     category: Category | None = None
     aircraft_class: AircraftClass | None = None
     required_level: Level | None = None
-    options: dict[Text, Any] = {}
+    options: FreeMapping = {}
     id: NonEmpty  # last, so a missing criterion/subject is reported before the auto id
 
     @model_validator(mode="before")
@@ -71,8 +82,8 @@ class Comparison(StrictModel):
                   "model_following"]
     baseline: Id
     candidate: Id
-    spread: list[Id] | None = None
-    tolerances: dict[Text, Any] = {}
+    spread: Annotated[list[Id], Field(max_length=MAX_ITEMS)] | None = None
+    tolerances: FreeMapping = {}
     id: NonEmpty  # last, like Check.id
 
     @model_validator(mode="before")
@@ -111,10 +122,11 @@ class TimingCheck(StrictModel):
     input: Id
     output: Id
     relation: RelationSpec = "same"
-    band: Annotated[Pair, Field(description="[lo, hi] in rad/s, 0 < lo < hi")] | None = None
-    coherence_threshold: Annotated[float, Strict(), Field(gt=0, lt=1)] | None = None
+    band: Annotated[FrequencyPair,
+                    Field(description="[lo, hi] in rad/s, 0 < lo < hi")] | None = None
+    coherence_threshold: Fraction | None = None
     tolerance_s: NonNegativeNumber = 0.0
-    windows: Annotated[list[PositiveNumber], Field(min_length=1)] | None = None
+    windows: Windows | None = None
     id: NonEmpty  # last, like Check.id
 
     @model_validator(mode="before")

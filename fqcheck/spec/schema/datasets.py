@@ -17,17 +17,26 @@ from pydantic import (
 
 from fqcheck.data.models import TransferFunctionModel
 from fqcheck.spec.schema.base import (
+    MAX_CHANNELS,
+    MAX_COEFFICIENTS,
+    MAX_MAGNITUDE,
+    MAX_PARAMS,
+    MAX_SEGMENTS,
+    MAX_STATES,
+    Coefficient,
     Id,
-    NonEmpty,
+    LongText,
     NonNegativeNumber,
     Number,
+    NumberOrText,
     Pair,
+    PathText,
     PositiveNumber,
     StrictModel,
     Text,
 )
 
-Condition = dict[str, Number | Text]
+Condition = Annotated[dict[Text, NumberOrText], Field(max_length=MAX_PARAMS)]
 
 
 class ChannelSpec(StrictModel):
@@ -38,11 +47,11 @@ class ChannelSpec(StrictModel):
     not samples of the channel).
     """
 
-    column: NonEmpty
+    column: PathText
     units: Text = ""
     scale: Number = 1.0
     delay: Number = 0.0
-    time: NonEmpty | None = None
+    time: PathText | None = None
 
     @field_validator("scale")
     @classmethod
@@ -58,14 +67,14 @@ Segment = Annotated[Pair, Field(json_schema_extra={"description": "[t0, t1] in s
 class FileDataset(StrictModel):
     """Measured time histories in a data file."""
 
-    file: NonEmpty
+    file: PathText
     format: Literal["csv", "mat", "hdf5", "parquet"] | None = None
-    time: NonEmpty | None = "time"
+    time: PathText | None = "time"
     sample_rate_hz: PositiveNumber | None = None
-    channels: Annotated[dict[Id, ChannelSpec], Field(min_length=1)]
-    segments: list[Segment] | None = None
+    channels: Annotated[dict[Id, ChannelSpec], Field(min_length=1, max_length=MAX_CHANNELS)]
+    segments: Annotated[list[Segment], Field(max_length=MAX_SEGMENTS)] | None = None
     condition: Condition = {}
-    description: Text = ""
+    description: LongText = ""
 
     @field_validator("segments")
     @classmethod
@@ -90,14 +99,16 @@ class FileDataset(StrictModel):
         return self
 
 
-Matrix = list[list[Number]]
+Coefficients = Annotated[list[Coefficient], Field(min_length=1, max_length=MAX_COEFFICIENTS)]
+Matrix = Annotated[list[Annotated[list[Coefficient], Field(max_length=MAX_STATES)]],
+                   Field(max_length=MAX_STATES)]
 
 
 class TransferFunctionSpec(StrictModel):
     """H(s) = num(s) / den(s) e^(-delay s), coefficients in descending powers of s."""
 
-    num: Annotated[list[Number], Field(min_length=1)]
-    den: Annotated[list[Number], Field(min_length=1)]
+    num: Coefficients
+    den: Coefficients
     delay: NonNegativeNumber = 0.0
 
     @field_validator("den")
@@ -126,8 +137,8 @@ class StateSpaceSpec(StrictModel):
     C: Matrix
     D: Matrix
     delay: NonNegativeNumber = 0.0
-    input: Annotated[StrictInt, Field(ge=0)] = 0
-    output: Annotated[StrictInt, Field(ge=0)] = 0
+    input: Annotated[StrictInt, Field(ge=0, le=MAX_STATES)] = 0
+    output: Annotated[StrictInt, Field(ge=0, le=MAX_STATES)] = 0
 
     @model_validator(mode="after")
     def _shapes(self) -> StateSpaceSpec:
@@ -196,7 +207,7 @@ class ModelDataset(StrictModel):
 
     model: ModelSpec
     condition: Condition = {}
-    description: Text = ""
+    description: LongText = ""
 
 
 class SimulationInput(StrictModel):
@@ -211,7 +222,7 @@ class Simulation(StrictModel):
     input: SimulationInput
     output: Id
     noise_std: NonNegativeNumber = 0.0
-    seed: StrictInt = 0
+    seed: Annotated[StrictInt, Field(ge=0, le=int(MAX_MAGNITUDE))] = 0
 
     @model_validator(mode="after")
     def _proper(self) -> Simulation:
@@ -226,7 +237,7 @@ class Simulation(StrictModel):
 class SimulateDataset(StrictModel):
     simulate: Simulation
     condition: Condition = {}
-    description: Text = ""
+    description: LongText = ""
 
 
 DATASET_KINDS = ("file", "model", "simulate")

@@ -14,7 +14,15 @@ from pydantic import (
 )
 
 from fqcheck.spec.schema.analysis import CustomForm, Fit, Phugoid, Response
-from fqcheck.spec.schema.base import SCHEMA_VERSION, Id, NonEmpty, StrictModel, Text
+from fqcheck.spec.schema.base import (
+    MAX_ITEMS,
+    SCHEMA_VERSION,
+    Id,
+    LongText,
+    NonEmpty,
+    StrictModel,
+    Text,
+)
 from fqcheck.spec.schema.checks import Check, Comparison, TimingCheck
 from fqcheck.spec.schema.datasets import (
     Dataset,
@@ -33,17 +41,17 @@ class SpecDocument(StrictModel):
     fqcheck: StrictInt
     title: NonEmpty
     aircraft: Text = ""
-    purpose: Text = ""
+    purpose: LongText = ""
     data_date: Text = ""
     allow_outside_paths: StrictBool = False
     settings: Settings = Settings()
-    datasets: Annotated[dict[Id, Dataset], Field(min_length=1)]
-    responses: dict[Id, Response] = {}
-    fits: dict[Id, Fit] = {}
-    phugoid: dict[Id, Phugoid] = {}
-    checks: list[Check] = []
-    comparisons: list[Comparison] = []
-    timing_checks: list[TimingCheck] = []
+    datasets: Annotated[dict[Id, Dataset], Field(min_length=1, max_length=MAX_ITEMS)]
+    responses: Annotated[dict[Id, Response], Field(max_length=MAX_ITEMS)] = {}
+    fits: Annotated[dict[Id, Fit], Field(max_length=MAX_ITEMS)] = {}
+    phugoid: Annotated[dict[Id, Phugoid], Field(max_length=MAX_ITEMS)] = {}
+    checks: Annotated[list[Check], Field(max_length=MAX_ITEMS)] = []
+    comparisons: Annotated[list[Comparison], Field(max_length=MAX_ITEMS)] = []
+    timing_checks: Annotated[list[TimingCheck], Field(max_length=MAX_ITEMS)] = []
 
     @model_validator(mode="before")
     @classmethod
@@ -71,4 +79,6 @@ UNION_TAGS: dict[str, type[BaseModel] | None] = {
     "<file dataset>": FileDataset, "<model dataset>": ModelDataset,
     "<simulate dataset>": SimulateDataset,
     "<relation name>": None, "<reference transfer function>": TransferFunctionSpec,
+    "<number>": None, "<text>": None,
+    "<boundary set name>": None, "<inline boundaries>": None,
 }

@@ -2,18 +2,47 @@
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Any, Literal
 
 from pydantic import (
     Field,
-    Strict,
     StrictBool,
     StrictInt,
     field_validator,
     model_validator,
 )
 
-from fqcheck.spec.schema.base import NonEmpty, NonNegativeNumber, PositiveNumber, StrictModel
+from fqcheck.spec.schema.base import (
+    MAX_COST_POINTS,
+    MAX_GRID_POINTS,
+    MAX_POINTS_PER_DECADE,
+    Fraction,
+    Frequency,
+    NonEmpty,
+    NonNegativeNumber,
+    StrictModel,
+)
+
+CostPoints = Annotated[StrictInt, Field(ge=2, le=MAX_COST_POINTS)]
+PointsPerDecade = Annotated[StrictInt, Field(ge=1, le=MAX_POINTS_PER_DECADE)]
+
+
+def grid_points(omega_min: float, omega_max: float, points_per_decade: int) -> int:
+    """Points of the log grid from ``omega_min`` to ``omega_max`` (the identification's
+    ``ceil(ppd * decades) + 1``; decades by a difference of logs, which cannot overflow)."""
+    decades = math.log10(omega_max) - math.log10(omega_min)
+    return math.ceil(points_per_decade * decades) + 1
+
+
+def check_grid(omega_min: float, omega_max: float, points_per_decade: int) -> None:
+    """ValueError unless min < max and the grid has at most MAX_GRID_POINTS points."""
+    if not omega_min < omega_max:
+        raise ValueError(f"needs min < max, got min={omega_min:g}, max={omega_max:g}")
+    n = grid_points(omega_min, omega_max, points_per_decade)
+    if n > MAX_GRID_POINTS:
+        raise ValueError(f"{points_per_decade} points per decade from {omega_min:g} to "
+                         f"{omega_max:g} rad/s make {n} points; at most {MAX_GRID_POINTS}")
 
 
 class CostSettings(StrictModel):
@@ -21,7 +50,7 @@ class CostSettings(StrictModel):
 
     convention: Literal["seed", "mil1797a", "cifer"] = "seed"
     K: NonNegativeNumber | None = None
-    n_points: Annotated[StrictInt, Field(ge=2)] | None = None
+    n_points: CostPoints | None = None
     normalise_20_over_n: StrictBool | None = None
     coherence_weighting: StrictBool | None = None
 
@@ -31,7 +60,7 @@ class CostOverride(StrictModel):
 
     convention: Literal["seed", "mil1797a", "cifer"] | None = None
     K: NonNegativeNumber | None = None
-    n_points: Annotated[StrictInt, Field(ge=2)] | None = None
+    n_points: CostPoints | None = None
     normalise_20_over_n: StrictBool | None = None
     coherence_weighting: StrictBool | None = None
 
@@ -39,23 +68,22 @@ class CostOverride(StrictModel):
 class OmegaGrid(StrictModel):
     """Log-spaced frequency grid, rad/s."""
 
-    min: PositiveNumber = 0.05
-    max: PositiveNumber = 50.0
-    points_per_decade: Annotated[StrictInt, Field(ge=1, le=1000)] = 30
+    min: Frequency = 0.05
+    max: Frequency = 50.0
+    points_per_decade: PointsPerDecade = 30
 
     @model_validator(mode="after")
     def _ordered(self) -> OmegaGrid:
-        if not self.min < self.max:
-            raise ValueError(f"needs min < max, got min={self.min:g}, max={self.max:g}")
+        check_grid(self.min, self.max, self.points_per_decade)
         return self
 
 
 class OmegaOverride(StrictModel):
     """A response's override of ``settings.omega``: only the keys given replace the settings."""
 
-    min: PositiveNumber | None = None
-    max: PositiveNumber | None = None
-    points_per_decade: Annotated[StrictInt, Field(ge=1, le=1000)] | None = None
+    min: Frequency | None = None
+    max: Frequency | None = None
+    points_per_decade: PointsPerDecade | None = None
 
 
 Category = Literal["A", "B", "C"]
@@ -64,7 +92,7 @@ Level = Literal[1, 2, 3]
 
 
 class Settings(StrictModel):
-    coherence_threshold: Annotated[float, Strict(), Field(gt=0, lt=1)] = 0.6
+    coherence_threshold: Fraction = 0.6
     cost: CostSettings = CostSettings()
     boundaries: NonEmpty = "mil-std-1797a"
     category: Category = "A"
