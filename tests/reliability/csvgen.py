@@ -50,7 +50,9 @@ def corrupted_csv(recipe: Mapping[str, Any] | None = None) -> str:
     ``delete_rows``: [t0, t1] (a dropout); ``swap_rows_at``: t (time goes back);
     ``repeat_row_at``: t (a duplicated stamp); ``truncate_row_at``: t (a ragged row);
     ``header_only``: true; ``jitter``: relative std of the time stamps;
-    ``replace_with_noise``: column (white noise unrelated to the input, same rms).
+    ``replace_with_noise``: column (white noise unrelated to the input, same rms);
+    ``long_field``: {column, t, chars} (a cell of ``chars`` digits, e.g. over the csv
+    module's 128 KiB field limit).
     """
     r = dict(recipe or {})
     table = sweep_table(r.get("rate_hz", 50.0), r.get("duration_s", 60.0))
@@ -76,6 +78,9 @@ def corrupted_csv(recipe: Mapping[str, Any] | None = None) -> str:
 
     for s in r.get("set", ()):
         rows[index(s["t"])][cols.index(s["column"])] = str(s["value"])
+    if "long_field" in r:
+        lf = r["long_field"]
+        rows[index(lf["t"])][cols.index(lf["column"])] = "1" * int(lf["chars"])
     if "truncate_row_at" in r:
         rows[index(r["truncate_row_at"])] = rows[index(r["truncate_row_at"])][:-1]
     if "swap_rows_at" in r and len(rows) >= 2:

@@ -17,6 +17,10 @@ from fqcheck.errors import DataError
 # "fdata[:, 5]": column 5 (0-based) of the matrix fdata
 COLUMN_RE = re.compile(r"^(?P<name>.+?)\s*\[\s*:\s*,\s*(?P<col>-?\d+)\s*\]$")
 
+#: The most samples a variable may hold (5.5 h at 1 kHz); a file declaring more is refused
+#: before anything is read (an HDF5 dataset can declare terabytes it does not hold).
+MAX_SAMPLES = 20_000_000
+
 
 class Table(Protocol):
     """An opened data file: variable names and 1-D float arrays by name."""
@@ -59,6 +63,20 @@ def suggest(name: str, valid: Iterable[str]) -> str | None:
     return None
 
 
+def check_size(path: Path, variable: str, n_values: int) -> None:
+    """A DataError if a variable would read more than MAX_SAMPLES values."""
+    if n_values > MAX_SAMPLES:
+        raise DataError(f"variable {variable!r} declares {n_values} values; fqcheck reads at "
+                        f"most {MAX_SAMPLES:,} per variable", file=path)
+
+
+def check_numeric(path: Path, variable: str, dtype: np.dtype) -> None:
+    """A DataError unless ``dtype`` is real numbers (checked before reading the data)."""
+    if dtype.kind not in "biuf":
+        kind = "complex" if dtype.kind == "c" else f"non-numeric ({dtype})"
+        raise DataError(f"variable {variable!r} is {kind}, not real numbers", file=path)
+
+
 def missing(path: Path, what: str, name: str, valid: Iterable[str]) -> DataError:
     return DataError(f"no {what} {name!r}", file=path, hint=suggest(name, valid))
 
@@ -73,9 +91,9 @@ def split_address(variable: str) -> tuple[str, int | None]:
 
 def to_vector(path: Path, variable: str, arr: np.ndarray, col: int | None) -> np.ndarray:
     """A numeric array as a 1-D float vector; ``col`` picks a column of a matrix (0-based)."""
-    if arr.dtype.kind not in "biuf":
-        kind = "complex" if arr.dtype.kind == "c" else f"non-numeric ({arr.dtype})"
-        raise DataError(f"variable {variable!r} is {kind}, not real numbers", file=path)
+    check_numeric(path, variable, arr.dtype)
+    check_size(path, variable, int(arr.shape[0]) if col is not None and arr.ndim == 2
+               else int(arr.size))
     arr = np.asarray(arr, dtype=float)
     if col is not None:
         if arr.ndim != 2:

@@ -2,7 +2,9 @@
 
 Delimiter: ',' (else ';' or a tab if the header has no comma).  Leading lines
 starting with '#' are comments.  Cells are parsed with Python's ``float`` (so
-``nan``/``inf`` are read, and rejected later by the time-history checks).
+``nan``/``inf`` are read, and rejected later by the time-history checks).  A file of more
+than ``MAX_CSV_BYTES``, a field longer than the csv module's limit (128 KiB) or more than
+``MAX_SAMPLES`` rows is refused.
 """
 
 from __future__ import annotations
@@ -12,13 +14,20 @@ from pathlib import Path
 
 import numpy as np
 
-from fqcheck.data.readers._common import missing
+from fqcheck.data.readers._common import MAX_SAMPLES, missing
 from fqcheck.errors import DataError
+
+MAX_CSV_BYTES = 2 << 30
 
 
 class CsvTable:
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, allow_external: bool = False) -> None:
         self.path = path
+        size = path.stat().st_size
+        if size > MAX_CSV_BYTES:
+            raise DataError(f"the CSV file is {size:,} bytes; fqcheck reads at most "
+                            f"{MAX_CSV_BYTES:,}", file=path, hint="store a record this "
+                            "large as HDF5 or Parquet")
         raw = path.read_bytes()
         if b"\x00" in raw[:65536]:
             raise DataError("not a CSV text file (binary content: NUL bytes)", file=path)
@@ -37,7 +46,14 @@ class CsvTable:
         header_line = lines[first]
         delim = "," if "," in header_line else (";" if ";" in header_line else
                                                  ("\t" if "\t" in header_line else ","))
-        rows = list(csv.reader(lines[first:], delimiter=delim))
+        if len(lines) - first - 1 > MAX_SAMPLES:
+            raise DataError(f"the CSV file has {len(lines) - first - 1:,} rows; fqcheck reads "
+                            f"at most {MAX_SAMPLES:,}", file=path)
+        reader = csv.reader(lines[first:], delimiter=delim)
+        try:
+            rows = list(reader)
+        except csv.Error as exc:  # e.g. a field over csv.field_size_limit() (128 KiB)
+            raise DataError(f"line {first + reader.line_num}: {exc}", file=path) from None
         header = [h.strip() for h in rows[0]]
         self._header_lineno = first + 1
         seen: set[str] = set()

@@ -3,7 +3,9 @@
 Variables by name; ``name[:, k]`` is column k (0-based) of a matrix, e.g.
 SIDPAC's ``fdata[:, 5]``; ``s.f`` is field ``f`` of struct ``s``.  v7.3 files
 store arrays transposed (MATLAB is column-major); they are transposed back, so
-both versions address the same MATLAB matrix the same way.
+both versions address the same MATLAB matrix the same way.  A v7.3 file is HDF5 and
+follows the HDF5 reader's rules: no external links, external storage or virtual
+datasets unless allowed, declared sizes checked before reading.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from fqcheck.data.readers._common import (
     split_address,
     to_vector,
 )
+from fqcheck.data.readers.hdf5_reader import check_dataset, lookup, read_vector
 from fqcheck.errors import DataError
 
 _HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
@@ -41,8 +44,9 @@ def is_hdf5(path: Path) -> bool:
 
 
 class MatTable:
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, allow_external: bool = False) -> None:
         self.path = path
+        self.allow_external = allow_external
         self._h5: Any = None
         self._vars: dict[str, Any] = {}
         if is_hdf5(path):
@@ -78,13 +82,18 @@ class MatTable:
         name, col = split_address(variable)
         if self._h5 is not None:
             key = name.replace(".", "/")
-            obj = self._h5.get(key)
+            try:
+                obj = lookup(self._h5py, self._h5, key, self.path, self.allow_external,
+                             what="variable")
+            except DataError:
+                raise
+            except Exception as exc:
+                raise DataError(f"cannot open variable {name!r} ({one_line(exc)})",
+                                file=self.path) from None
             if not isinstance(obj, self._h5py.Dataset):
                 raise missing(self.path, "variable", name, self.names())
-            arr = np.asarray(obj[()])
-            if arr.ndim >= 2:
-                arr = arr.T
-            return to_vector(self.path, variable, arr, col)
+            check_dataset(obj, name, self.path, self.allow_external)
+            return read_vector(obj, name, variable, self.path, col, transposed=True)
         node: Any = self._vars
         for part in name.split("."):
             if not isinstance(node, dict) or part not in node:

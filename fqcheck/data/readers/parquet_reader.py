@@ -7,12 +7,12 @@ from typing import Any
 
 import numpy as np
 
-from fqcheck.data.readers._common import missing, one_line, optional_module
+from fqcheck.data.readers._common import check_size, missing, one_line, optional_module
 from fqcheck.errors import DataError
 
 
 class ParquetTable:
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, allow_external: bool = False) -> None:
         self.path = path
         pa: Any = optional_module("pyarrow", "parquet", path, "Parquet files")
         pq: Any = optional_module("pyarrow.parquet", "parquet", path, "Parquet files")
@@ -22,6 +22,7 @@ class ParquetTable:
         except (pa.ArrowException, OSError) as exc:
             raise DataError(f"not a readable Parquet file ({one_line(exc)})", file=path) from None
         self._names = list(self._file.schema_arrow.names)
+        self._rows = int(self._file.metadata.num_rows)
 
     def names(self) -> list[str]:
         return list(self._names)
@@ -30,6 +31,7 @@ class ParquetTable:
         pa = self._pa
         if variable not in self._names:
             raise missing(self.path, "column", variable, self._names)
+        check_size(self.path, variable, self._rows)
         try:
             col = self._file.read(columns=[variable]).column(0)
         except (pa.ArrowException, OSError) as exc:

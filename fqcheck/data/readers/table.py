@@ -22,9 +22,9 @@ _TABLES: dict[str, tuple[str, str]] = {
     "hdf5": ("hdf5_reader", "Hdf5Table"), "parquet": ("parquet_reader", "ParquetTable")}
 
 
-def _table_class(fmt: str) -> Callable[[Path], Table]:
+def _table_class(fmt: str) -> Callable[[Path, bool], Table]:
     module, name = _TABLES[fmt]
-    cls: Callable[[Path], Table] = getattr(
+    cls: Callable[[Path, bool], Table] = getattr(
         importlib.import_module(f"fqcheck.data.readers.{module}"), name)
     return cls
 
@@ -60,16 +60,25 @@ def reader_libraries(path: str | Path, format: str | None = None) -> tuple[str, 
 
 
 @contextmanager
-def open_table(path: str | Path, format: str | None = None) -> Iterator[Table]:
-    """Open a data file for reading variables one by one (``table.get(name)``)."""
+def open_table(path: str | Path, format: str | None = None, *,
+               allow_external: bool = False) -> Iterator[Table]:
+    """Open a data file for reading variables one by one (``table.get(name)``).
+
+    ``allow_external``: an HDF5 (or MATLAB v7.3) file may make the reader read other files
+    (external links, external storage, virtual datasets); refused unless True."""
     p = Path(path)
     fmt = detect_format(p, format)
-    if not p.exists():
+    try:
+        exists, is_dir = p.exists(), p.is_dir()
+    except OSError as exc:  # a name longer than the file system allows ...
+        raise DataError(f"cannot use the data file ({one_line(exc.strerror or exc)})", file=p,
+                        key="file") from None
+    if not exists:
         raise DataError("data file not found", file=p, key="file")
-    if p.is_dir():
+    if is_dir:
         raise DataError("is a directory, not a data file", file=p, key="file")
     try:
-        table: Table = _table_class(fmt)(p)
+        table: Table = _table_class(fmt)(p, allow_external)
     except DataError as err:  # the file opened but is not what its format says
         raise err.located(file=p, key="file") from None
     except PermissionError:
@@ -84,11 +93,12 @@ def open_table(path: str | Path, format: str | None = None) -> Iterator[Table]:
 
 
 def read_table(path: str | Path, format: str | None = None, *,
-               variables: Sequence[str]) -> Mapping[str, np.ndarray]:
+               variables: Sequence[str], allow_external: bool = False
+               ) -> Mapping[str, np.ndarray]:
     """The named variables of a data file as 1-D float arrays, {name: values}.
 
     Names are CSV/Parquet column names, MATLAB variable names (``fdata[:, 5]`` for a
     column, 0-based; ``s.f`` for a struct field) or HDF5 dataset paths.
     """
-    with open_table(path, format) as table:
+    with open_table(path, format, allow_external=allow_external) as table:
         return {v: table.get(v) for v in dict.fromkeys(variables)}

@@ -81,18 +81,20 @@ def load_time_history(
     sample_rate_hz: float | None = None,
     format: str | None = None,
     condition: Mapping[str, object] | None = None,
+    allow_external: bool = False,
 ) -> TimeHistory:
     """Read, check and assemble one dataset.  ``channels`` maps a channel name to a
     ChannelSpec or anything with ``column, units, scale, delay`` (attributes or keys).
     ``time=None`` builds the time base from ``sample_rate_hz`` (t = k / rate).
     Errors are DataErrors with ``file`` the data file and ``key`` relative to the
-    dataset (``time``, ``channels.q.column``, ``segments[1]``, ``sample_rate_hz``)."""
+    dataset (``time``, ``channels.q.column``, ``segments[1]``, ``sample_rate_hz``).
+    ``allow_external``: see ``open_table``."""
     p = Path(path)
     specs = {n: _channel(n, c) for n, c in channels.items()}
     if not specs:
         raise DataError("no channels to read", file=p, key="channels")
     raw: dict[str, np.ndarray] = {}
-    with open_table(p, format) as table:
+    with open_table(p, format, allow_external=allow_external) as table:
         if time is not None:
             try:
                 t = table.get(time)
