@@ -1,11 +1,20 @@
-"""Atomic replacement of a report directory.
+"""Atomic replacement of a report directory, and the rule that keeps it from destroying.
 
-A run writes everything into a fresh temporary directory beside the target and
-swaps it into place at the very end, so a run that is killed or fails at any
-point leaves the previous report complete. On Linux the swap is one
+**What may be replaced.** ``--out`` is replaced only when it does not exist, is empty, or
+holds an fqcheck report and nothing else: the marker file ``MARKER`` (which every report
+directory gets) and the report's own files. A report written before the marker existed
+(the three report files and a ``results.json`` that starts as fqcheck writes it) counts
+too. Anything else in the directory (flight data, specs, notes, a file system root) is
+an error naming ``--out`` and what is there, before any work is done, and again just
+before the swap.
+
+**How.** A run writes everything into a fresh temporary directory beside the target and
+swaps it into place at the very end, so a run that is killed or fails at any point
+leaves the previous report complete. On Linux the swap is one
 ``renameat2(RENAME_EXCHANGE)`` system call (both directories always exist); elsewhere it
-falls back to two renames, whose only window leaves the previous report intact
-as ``<dir>.previous``.
+falls back to two renames, whose only window leaves the previous report intact as
+``<dir>.previous``. SIGINT is held back during the swap itself, so an interrupt lands
+either before it (the previous report is intact) or after it (``committed`` says so).
 
 The temporary directory is ``.<dir>.tmp-<pid>-<random>`` (hidden). A run killed before
 or during the swap can leave one behind (holding the unfinished new report, or the old
@@ -19,8 +28,11 @@ import contextlib
 import ctypes
 import ctypes.util
 import os
+import re
 import shutil
+import signal
 import tempfile
+import threading
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -28,6 +40,18 @@ from fqcheck.errors import ReportError
 
 _AT_FDCWD = -100
 _RENAME_EXCHANGE = 2
+
+#: The file that marks a directory as an fqcheck report (fqcheck may replace it).
+MARKER = ".fqcheck-report"
+MARKER_TEXT = ("This directory holds a report written by fqcheck. `fqcheck run` replaces it "
+               "as a whole:\nkeep nothing else here.\n")
+#: The files a report directory holds besides the marker.
+REPORT_FILES = ("report.pdf", "report.html", "results.json")
+_LEGACY_JSON = re.compile(rb'^\{\s*"schema_version": \d+,\s*"fqcheck_version": "')
+_HINT = "give --out a new or empty directory, or the directory of an earlier fqcheck report"
+
+#: Report directories (resolved) this process has swapped into place.
+committed: set[Path] = set()
 
 
 def _exchange(a: Path, b: Path) -> bool:
@@ -46,39 +70,105 @@ def _exchange(a: Path, b: Path) -> bool:
     return rc == 0
 
 
+def _error(out_dir: Path, message: str, hint: str | None = _HINT) -> ReportError:
+    return ReportError(message, file=str(out_dir), key="--out", hint=hint)
+
+
+def _listing(names: list[str]) -> str:
+    shown = sorted(names)[:4]
+    more = len(names) - len(shown)
+    return ", ".join(repr(n) for n in shown) + (f" and {more} more" if more else "")
+
+
+def holds_report(out_dir: Path) -> bool:
+    """True if ``out_dir`` is a directory holding an fqcheck report and nothing else."""
+    try:
+        names = os.listdir(out_dir)
+    except OSError:
+        return False
+    return bool(names) and _is_report(out_dir, names)
+
+
+def _is_report(out_dir: Path, names: list[str]) -> bool:
+    if set(names) - {MARKER, *REPORT_FILES}:
+        return False
+    if MARKER in names:
+        return (out_dir / MARKER).is_file()
+    try:  # written before the marker existed: results.json as fqcheck starts it
+        with open(out_dir / "results.json", "rb") as f:
+            return bool(_LEGACY_JSON.match(f.read(256)))
+    except OSError:
+        return False
+
+
+def check_replaceable(out_dir: Path) -> None:
+    """ReportError unless ``out_dir`` is absent, empty or an fqcheck report (module rule)."""
+    try:
+        target = out_dir.resolve()
+        if not target.exists():
+            return
+        if not target.is_dir():
+            raise _error(out_dir, f"{out_dir} exists and is not a directory")
+        names = os.listdir(target)
+    except OSError as exc:
+        raise _error(out_dir, f"cannot use the report directory: {exc.strerror or exc}",
+                     "choose another directory with --out") from None
+    if target == target.parent:
+        raise _error(out_dir, f"{target} is the root of the file system; fqcheck does not "
+                     "replace it")
+    if not names or _is_report(target, names):
+        return
+    foreign = [n for n in names if n not in (MARKER, *REPORT_FILES)] or names
+    raise _error(out_dir, f"{out_dir} holds {_listing(foreign)}, which fqcheck did not "
+                 "write; it replaces only an empty directory or its own report (marked by "
+                 f"{MARKER})")
+
+
 def _check_writable(out_dir: Path) -> Path:
-    parent = out_dir.resolve().parent
-    probe = parent
-    while not probe.exists():
-        probe = probe.parent
-    if not probe.is_dir():
-        raise ReportError(
-            f"cannot write the report: {probe} is a file, not a directory",
-            file=str(out_dir),
-            key="--out",
-            hint="choose another directory with --out",
-        )
-    if not os.access(probe, os.W_OK | os.X_OK):
-        raise ReportError(
-            f"cannot write the report: {probe} is not writable",
-            file=str(out_dir),
-            key="--out",
-            hint="choose another directory with --out",
-        )
-    if out_dir.exists() and not out_dir.is_dir():
-        raise ReportError(f"{out_dir} exists and is not a directory", file=str(out_dir),
-                          key="--out")
+    try:
+        parent = out_dir.resolve().parent
+        probe = parent
+        while not probe.exists():
+            probe = probe.parent
+        is_dir = probe.is_dir()
+        writable = os.access(probe, os.W_OK | os.X_OK)
+    except OSError as exc:  # e.g. a name longer than the file system allows
+        raise _error(out_dir, f"cannot use the report directory: {exc.strerror or exc}",
+                     "choose another directory with --out") from None
+    if not is_dir:
+        raise _error(out_dir, f"cannot write the report: {probe} is a file, not a directory",
+                     "choose another directory with --out")
+    if not writable:
+        raise _error(out_dir, f"cannot write the report: {probe} is not writable",
+                     "choose another directory with --out")
+    check_replaceable(out_dir)
     return parent
 
 
 def check_output_dir(out_dir: Path) -> None:
-    """Raise ReportError now (before any work) if ``out_dir`` cannot be written."""
+    """Raise ReportError now (before any work) if ``out_dir`` cannot be written or may not
+    be replaced."""
     _check_writable(out_dir)
 
 
 @contextlib.contextmanager
+def _sigint_held() -> Iterator[None]:
+    """Hold SIGINT back (it is delivered when the block ends), where the platform can."""
+    can = hasattr(signal, "pthread_sigmask") and threading.current_thread() is \
+        threading.main_thread()
+    if can:
+        old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        if can:
+            signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+@contextlib.contextmanager
 def atomic_directory(out_dir: Path) -> Iterator[Path]:
-    """Yield a temporary directory; on normal exit it replaces ``out_dir`` atomically.
+    """Yield a temporary directory (holding the marker); on normal exit it replaces
+    ``out_dir`` atomically.
 
     On an exception the temporary directory is removed and ``out_dir`` is untouched.
     """
@@ -88,30 +178,36 @@ def atomic_directory(out_dir: Path) -> Iterator[Path]:
         tmp = Path(tempfile.mkdtemp(prefix=f"{_tmp_prefix(out_dir)}{os.getpid()}-",
                                     dir=parent))
     except OSError as exc:
-        raise ReportError(f"cannot create the report directory: {exc.strerror}",
-                          file=str(out_dir), key="--out") from None
+        raise _error(out_dir, f"cannot create the report directory: {exc.strerror}",
+                     None) from None
     try:
+        (tmp / MARKER).write_text(MARKER_TEXT, encoding="utf-8")
         yield tmp
+        os.chmod(tmp, 0o755)
+        check_replaceable(out_dir)  # again: files may have appeared during the run
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
-    os.chmod(tmp, 0o755)
     target = out_dir.resolve()
-    if target.exists():
-        if not _exchange(tmp, target):
-            previous = target.with_name(target.name + ".previous")
-            shutil.rmtree(previous, ignore_errors=True)
-            os.rename(target, previous)
+    with _sigint_held():
+        if target.exists():
+            if not _exchange(tmp, target):
+                previous = target.with_name(target.name + ".previous")
+                shutil.rmtree(previous, ignore_errors=True)
+                os.rename(target, previous)
+                os.rename(tmp, target)
+                tmp = previous
+        else:
             os.rename(tmp, target)
-            tmp = previous
+            tmp = Path()
+        committed.add(target)
+    if tmp != Path():
         shutil.rmtree(tmp, ignore_errors=True)  # now holds the old report
-    else:
-        os.rename(tmp, target)
     _remove_stale(parent, out_dir)
 
 
 def _tmp_prefix(out_dir: Path) -> str:
-    return f".{out_dir.name}.tmp-"
+    return f".{out_dir.resolve().name}.tmp-"
 
 
 def _alive(pid: int) -> bool:

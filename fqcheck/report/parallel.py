@@ -1,4 +1,4 @@
-"""Draw the report's figures in a fork-based process pool.
+"""Draw the report's figures in forked worker processes.
 
 Each job is ``(fig_id, make)``: ``make()`` builds a matplotlib Figure and
 ``plots.to_svg(fig, fig_id)`` turns it into SVG text. The children are forked
@@ -11,6 +11,11 @@ back. A figure's SVG depends on nothing but its job (fixed hash salt, ids from
 each figure when it is asked for (``PendingSVGs.get``), so the PDF layout can run in
 this process while the figures are drawn in the others.
 
+Faults: the workers ignore SIGINT (Ctrl-C reaches the whole process group; this process
+alone answers it, and ends the workers). A worker that dies (killed, out of memory)
+breaks the pool (``concurrent.futures`` notices at once, nothing hangs); every figure it
+had not delivered is then drawn here, serially, to the same bytes.
+
 ``FQCHECK_JOBS`` sets the number of processes (1 = serial, in this process);
 default: the CPUs this process may use. Without ``fork`` (Windows, macOS
 spawn) the figures are drawn serially.
@@ -20,12 +25,13 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 from collections.abc import Callable, Sequence
-from multiprocessing.pool import AsyncResult, Pool
+from concurrent.futures import Future, ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from typing import Any
 
-from fqcheck.errors import ReportError
-from fqcheck.report import plots
+from fqcheck.report import environment, plots
 
 #: A figure job: the figure's XML id and the function that draws it.
 Job = tuple[str, Callable[[], Any]]
@@ -47,7 +53,7 @@ def _run(index: int) -> Outcome:
 def _run_pickled(index: int) -> Outcome:
     out = _run(index)
     if isinstance(out, BaseException):
-        try:  # an exception that does not pickle must not hang the pool
+        try:  # an exception that does not pickle must not break the pool
             import pickle
 
             pickle.dumps(out)
@@ -56,18 +62,15 @@ def _run_pickled(index: int) -> Outcome:
     return out
 
 
+def _worker_init() -> None:
+    """In each worker: Ctrl-C is the parent's to answer."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def processes_wanted(n_jobs: int) -> int:
     """Processes for ``n_jobs`` figures: ``FQCHECK_JOBS``, else the usable CPUs."""
-    raw = os.environ.get("FQCHECK_JOBS", "").strip()
-    if raw:
-        try:
-            n = int(raw)
-        except ValueError as exc:
-            raise ReportError(f"FQCHECK_JOBS={raw!r} is not a whole number",
-                              key="FQCHECK_JOBS") from exc
-        if n < 1:
-            raise ReportError(f"FQCHECK_JOBS={raw!r} must be at least 1", key="FQCHECK_JOBS")
-    else:
+    n = environment.jobs()
+    if n is None:
         try:
             n = len(os.sched_getaffinity(0))
         except (AttributeError, OSError):
@@ -75,28 +78,22 @@ def processes_wanted(n_jobs: int) -> int:
     return max(1, min(n, n_jobs))
 
 
-def render_svgs(jobs: Sequence[Job], processes: int | None = None) -> list[Outcome]:
-    """The SVG of every job, in job order; a job that raised gives its exception."""
+def _can_fork() -> bool:
+    return "fork" in multiprocessing.get_all_start_methods()
+
+
+def _serial(jobs: Sequence[Job], index: int) -> Outcome:
     global _JOBS
-    n = processes_wanted(len(jobs)) if processes is None else max(1, min(processes, len(jobs)))
-    if n <= 1 or "fork" not in multiprocessing.get_all_start_methods():
-        _JOBS = jobs
-        try:
-            return [_run(i) for i in range(len(jobs))]
-        finally:
-            _JOBS = ()
     _JOBS = jobs
     try:
-        with multiprocessing.get_context("fork").Pool(n) as pool:
-            # largest first would balance better, but order of submission does not change
-            # the bytes: every result lands at its own index
-            return list(pool.map(_run_pickled, range(len(jobs)), chunksize=1))
+        return _run(index)
     finally:
         _JOBS = ()
 
 
 class PendingSVGs:
-    """Figures being drawn: ``get(i)`` waits for job ``i`` (drawn here if serial).
+    """Figures being drawn: ``get(i)`` waits for job ``i`` (drawn here if serial, or if
+    the worker drawing it died).
 
     ``processes`` counts this one, which lays out the PDF meanwhile: the figures get
     ``processes - 1`` workers (default: the usable CPUs, ``FQCHECK_JOBS``). On two cores
@@ -104,23 +101,29 @@ class PendingSVGs:
     report, three renders each), which made three processes share two cores.
     """
 
-    def __init__(self, jobs: Sequence[Job], processes: int | None = None) -> None:
+    def __init__(self, jobs: Sequence[Job], processes: int | None = None,
+                 *, beside: bool = True) -> None:
         global _JOBS
         self._jobs = list(jobs)
         self._done: dict[int, Outcome] = {}
-        self._pool: Pool | None = None
-        self._async: list[AsyncResult[Outcome]] = []
+        self._pool: ProcessPoolExecutor | None = None
+        self._futures: list[Future[Outcome]] = []
         total = processes_wanted(len(jobs) + 1) if processes is None else max(1, processes)
-        workers = min(total - 1, len(jobs))
-        if workers >= 1 and "fork" in multiprocessing.get_all_start_methods():
+        workers = min(total - 1 if beside else total, len(jobs))
+        if workers >= (1 if beside else 2) and _can_fork():
             _JOBS = self._jobs
             try:
-                self._pool = multiprocessing.get_context("fork").Pool(workers)
+                self._pool = ProcessPoolExecutor(
+                    workers, mp_context=multiprocessing.get_context("fork"),
+                    initializer=_worker_init)
+                # submitted in document order: the layout asks for them in that order; with
+                # fork every worker starts at the first submit, holding _JOBS
+                self._futures = [self._pool.submit(_run_pickled, i)
+                                 for i in range(len(self._jobs))]
+            except BrokenProcessPool:
+                self.close()
             finally:
                 _JOBS = ()  # the children hold their own copy from the fork
-            # submitted in document order: the layout asks for them in that order
-            self._async = [self._pool.apply_async(_run_pickled, (i,))
-                           for i in range(len(self._jobs))]
 
     def __len__(self) -> int:
         return len(self._jobs)
@@ -128,15 +131,13 @@ class PendingSVGs:
     def get(self, index: int) -> Outcome:
         """The SVG of job ``index``, or the exception it raised."""
         if index not in self._done:
-            if self._pool is None:
-                global _JOBS
-                _JOBS = self._jobs
+            out: Outcome | None = None
+            if self._pool is not None and index < len(self._futures):
                 try:
-                    self._done[index] = _run(index)
-                finally:
-                    _JOBS = ()
-            else:
-                self._done[index] = self._async[index].get()
+                    out = self._futures[index].result()
+                except BrokenProcessPool:  # a worker died: draw what is missing here
+                    self.close()
+            self._done[index] = out if out is not None else _serial(self._jobs, index)
         return self._done[index]
 
     def all(self) -> list[Outcome]:
@@ -148,10 +149,27 @@ class PendingSVGs:
     def close(self) -> None:
         """End the processes (unfinished jobs are abandoned)."""
         if self._pool is not None:
-            self._pool.terminate()
-            self._pool.join()
-            self._pool = None
-            self._async = []
+            pool, self._pool = self._pool, None
+            for f in self._futures:
+                f.cancel()
+            self._futures = []
+            processes = list(getattr(pool, "_processes", {}).values())
+            pool.shutdown(wait=False, cancel_futures=True)
+            for p in processes:  # abandoned figures: do not wait for them to draw
+                if p.is_alive():
+                    p.terminate()
+            for p in processes:
+                p.join(timeout=5)
+
+
+def render_svgs(jobs: Sequence[Job], processes: int | None = None) -> list[Outcome]:
+    """The SVG of every job, in job order; a job that raised gives its exception."""
+    n = processes_wanted(len(jobs)) if processes is None else max(1, min(processes, len(jobs)))
+    pending = PendingSVGs(jobs, n, beside=False)
+    try:
+        return pending.all()
+    finally:
+        pending.close()
 
 
 def start_svgs(jobs: Sequence[Job], processes: int | None = None) -> PendingSVGs:

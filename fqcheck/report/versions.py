@@ -80,9 +80,10 @@ def native_versions() -> dict[str, str]:
     except Exception:  # provenance must never fail a run
         blas = []
     if blas:
-        out["blas"] = ", ".join(
+        # sorted: the libraries' load order varies between runs, the report must not
+        out["blas"] = ", ".join(sorted(
             f"{i.get('internal_api', '?')} {i.get('version', '?')}" for i in blas
-        )
+        ))
     return out
 
 

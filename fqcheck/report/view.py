@@ -11,7 +11,6 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-import os
 from collections.abc import Callable, Iterable, Mapping
 from datetime import UTC, date, datetime
 from typing import Any
@@ -21,9 +20,8 @@ from markupsafe import Markup
 from fqcheck import __version__
 from fqcheck.compare.comparison import Comparison
 from fqcheck.criteria.verdict import Verdict
-from fqcheck.errors import ReportError
 from fqcheck.loes.result import FitResult
-from fqcheck.report import plots, summary
+from fqcheck.report import environment, plots, summary
 from fqcheck.report.formatting import fmt, fmt_value
 from fqcheck.report.json_out import all_boundaries, muad_inside
 from fqcheck.report.numbering import Counter, Figures, Numbered
@@ -42,14 +40,9 @@ def _figure(counter: Figures, caption: str, make: Callable[[], Any]) -> Numbered
 def document_datetime(results: Results) -> datetime:
     """The date stamped into the report's metadata: ``SOURCE_DATE_EPOCH`` when set
     (reproducible-builds convention), else the data date, else 1980-01-01 UTC."""
-    epoch = os.environ.get("SOURCE_DATE_EPOCH", "").strip()
-    if epoch:
-        try:
-            return datetime.fromtimestamp(int(epoch), tz=UTC)
-        except (ValueError, OverflowError, OSError) as exc:
-            raise ReportError(
-                f"SOURCE_DATE_EPOCH={epoch!r} is not a Unix time", key="SOURCE_DATE_EPOCH"
-            ) from exc
+    epoch = environment.source_date_epoch()
+    if epoch is not None:
+        return datetime.fromtimestamp(epoch, tz=UTC)
     try:
         d = date.fromisoformat(results.data_date.strip()[:10])
         return datetime(d.year, d.month, d.day, tzinfo=UTC)

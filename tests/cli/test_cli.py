@@ -33,7 +33,8 @@ def _spec(tmp_path: Path, doc: dict) -> Path:
 def test_run_passes_and_writes_the_three_files(tmp_path: Path, capsys) -> None:
     out = tmp_path / "out"
     assert cli.main(["run", str(_spec(tmp_path, MODEL_SPEC)), "--out", str(out)]) == 0
-    assert {p.name for p in out.iterdir()} == {"report.pdf", "report.html", "results.json"}
+    assert {p.name for p in out.iterdir()} == {".fqcheck-report", "report.pdf", "report.html",
+                                              "results.json"}
     results = json.loads((out / "results.json").read_text())
     assert results["verdict"] == "pass"
     # the model's own parameters: zeta 0.41, omega 20.4 rad/s, delay 0.01 s (Level 1)
