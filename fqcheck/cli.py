@@ -2,40 +2,197 @@
 
 Exit codes (architecture.md): 0 every check and comparison passed; 1 the run
 completed but something failed (the report is written); 2 bad input (one
-message naming file, line and key; nothing written).
+message naming file, line and key; nothing written); 3 a bug in fqcheck; 130
+interrupted (Ctrl-C: one line saying what is on disk).
+
+What reaches the terminal is one line per message: control characters from the spec
+or the arguments are shown escaped, a library's warning is one ``fqcheck: warning:``
+line (the pipeline turns its own warnings into findings of the report), and no
+traceback is ever printed unless ``FQCHECK_DEBUG=1``.
 """
 
 from __future__ import annotations
 
-import argparse
-import json
 import os
+import signal
 import sys
-from collections.abc import Sequence
-from pathlib import Path
 
-from fqcheck import __version__
-from fqcheck.errors import FqcheckError
 
-EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+def _interrupted_at_start_up(signum: int, frame: object) -> None:
+    os.write(2, b"fqcheck: interrupted; nothing written\n")
+    os._exit(130)
+
+
+# Ctrl-C while the command line loads (before main() installs its handler): nothing is
+# written yet, so end at once, quietly. Only for the command itself, not an importer.
+if __name__ == "__main__" or os.path.basename(sys.argv[0] if sys.argv else "") == "fqcheck":
+    signal.signal(signal.SIGINT, _interrupted_at_start_up)
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import logging  # noqa: E402
+import threading  # noqa: E402
+import unicodedata  # noqa: E402
+import warnings  # noqa: E402
+from collections.abc import Iterator, Sequence  # noqa: E402
+from contextlib import contextmanager  # noqa: E402
+from pathlib import Path  # noqa: E402
+from types import FrameType  # noqa: E402
+from typing import Any, NoReturn  # noqa: E402
+
+from fqcheck import __version__  # noqa: E402
+from fqcheck.errors import FqcheckError, ReportError  # noqa: E402
+
+EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
+
+
+def safe(text: object) -> str:
+    """``text`` on one line, its control and bidirectional-formatting characters escaped
+    (``\\x1b``, ``\\u202e``), so nothing from a spec can drive the terminal."""
+    out = []
+    for ch in str(text):
+        cat = unicodedata.category(ch)
+        if cat == "Cc" or (cat == "Cf" and ch not in "\u200d"):
+            code = ord(ch)
+            out.append(f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}")
+        else:
+            out.append(ch)
+    return "".join(out)
+
+
+def _say(line: str, stream: Any = None) -> None:
+    print(safe(line), file=stream if stream is not None else sys.stdout, flush=True)
+
+
+class _Interrupts:
+    """SIGINT raises KeyboardInterrupt and is remembered: an exception that follows an
+    interrupt (an import it broke, say) is the interrupt, not a bug."""
+
+    def __init__(self) -> None:
+        self.seen = False
+
+    def handler(self, signum: int, frame: FrameType | None) -> None:
+        self.seen = True
+        raise KeyboardInterrupt
+
+    @contextmanager
+    def installed(self) -> Iterator[None]:
+        self.seen = False
+        if threading.current_thread() is not threading.main_thread():
+            yield
+            return
+        previous = signal.signal(signal.SIGINT, self.handler)
+        try:
+            yield
+        finally:
+            signal.signal(signal.SIGINT, previous)
+
+
+class _Messages:
+    """Warnings and log records as single ``fqcheck: warning:`` lines, each said once."""
+
+    def __init__(self) -> None:
+        self.said: set[str] = set()
+
+    def warn(self, text: str) -> None:
+        line = "fqcheck: warning: " + " ".join(str(text).split())
+        if line not in self.said:
+            self.said.add(line)
+            _say(line, sys.stderr)
+
+    def showwarning(self, message: Warning | str, category: type[Warning], filename: str,
+                    lineno: int, file: Any = None, line: str | None = None) -> None:
+        self.warn(f"{message} ({category.__name__}, {Path(filename).name}:{lineno})")
+
+    @contextmanager
+    def installed(self) -> Iterator[None]:
+        previous = warnings.showwarning
+        warnings.showwarning = self.showwarning
+        handler = _LogHandler(self)
+        root = logging.getLogger()
+        root.addHandler(handler)
+        try:
+            yield
+        finally:
+            root.removeHandler(handler)
+            warnings.showwarning = previous
+
+
+class _LogHandler(logging.Handler):
+    def __init__(self, messages: _Messages) -> None:
+        super().__init__(logging.WARNING)
+        self.messages = messages
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            self.messages.warn(f"{record.name}: {record.getMessage()}")
+        except Exception:  # a log message that cannot be formatted is not worth a crash
+            self.handleError(record)
+
+
+_interrupts = _Interrupts()
+
+
+def _check_environment() -> None:
+    """Refuse malformed environment variables before anything reads them (numpy reads
+    SOURCE_DATE_EPOCH at import); an empty SOURCE_DATE_EPOCH is the same as none."""
+    if "SOURCE_DATE_EPOCH" in os.environ and not os.environ["SOURCE_DATE_EPOCH"].strip():
+        del os.environ["SOURCE_DATE_EPOCH"]
+    from fqcheck.report import environment
+
+    environment.check()
 
 
 def _default_out(spec_path: Path) -> Path:
     return Path("reports") / spec_path.stem
 
 
+class _RunState:
+    """What is on disk if a run stops now (for the interrupt message)."""
+
+    def __init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        self.out: Path | None = None
+        self.previous = False
+
+    def interrupted(self) -> str:
+        if self.out is not None:
+            from fqcheck.report import atomic
+
+            try:
+                target = self.out.resolve()
+            except OSError:
+                target = self.out
+            if target in atomic.committed:
+                return "interrupted; the new report is complete"
+            if self.previous:
+                return "interrupted; the previous report is intact"
+        return "interrupted; nothing written"
+
+
+_state = _RunState()
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
+    spec_path = Path(args.spec)
+    if args.out is not None and not args.out.strip():
+        raise ReportError("is empty", key="--out", hint="give the report directory")
+    out = Path(args.out) if args.out is not None else _default_out(spec_path)
+    from fqcheck.report import atomic
+
+    _state.out = out
+    _state.previous = atomic.holds_report(out)
     from fqcheck import pipeline
 
-    spec_path = Path(args.spec)
-    out = Path(args.out) if args.out else _default_out(spec_path)
     results = pipeline.run_to(spec_path, out)
     n_checks = len(results.checks)
     n_failed = sum(not c.passed for c in results.checks)
     n_cmp = len(results.comparisons)
     n_cmp_failed = sum(c.verdict != "pass" for c in results.comparisons)
-    print(f"{results.verdict.upper()}: {n_checks - n_failed}/{n_checks} checks and "
-          f"{n_cmp - n_cmp_failed}/{n_cmp} comparisons pass; report in {out}/report.pdf")
+    _say(f"{results.verdict.upper()}: {n_checks - n_failed}/{n_checks} checks and "
+         f"{n_cmp - n_cmp_failed}/{n_cmp} comparisons pass; report in {out}/report.pdf")
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
 
 
@@ -44,15 +201,18 @@ def _count(n: int, noun: str) -> str:
 
 
 def _cmd_validate(args: argparse.Namespace) -> int:
+    """Load the spec and run every stage without writing the report: whatever ``run``
+    would refuse, ``validate`` refuses."""
     from fqcheck import pipeline
 
     spec = pipeline.load(Path(args.spec))
+    pipeline.run(spec)
     counts = [_count(len(spec.datasets), "dataset"), _count(len(spec.responses), "response"),
               _count(len(spec.fits), "fit"), _count(len(spec.checks), "check"),
               _count(len(spec.comparisons), "comparison")]
     if spec.timing_checks:
         counts.append(_count(len(spec.timing_checks), "timing check"))
-    print(f"{args.spec}: valid ({', '.join(counts)})")
+    _say(f"{args.spec}: valid ({', '.join(counts)})")
     return EXIT_PASS
 
 
@@ -73,15 +233,25 @@ def _cmd_criteria(args: argparse.Namespace) -> int:
     return EXIT_PASS
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line (and exit 2) like any other bad input."""
+
+    def error(self, message: str) -> NoReturn:
+        _say(f"fqcheck: error: {self.prog}: {message} (hint: {self.prog} --help)", sys.stderr)
+        raise SystemExit(EXIT_BAD_INPUT)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="fqcheck", description=__doc__.splitlines()[0])
+    p = _Parser(prog="fqcheck", description=__doc__.splitlines()[0])
     p.add_argument("--version", action="version", version=f"fqcheck {__version__}")
-    sub = p.add_subparsers(dest="command", required=True)
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
     r = sub.add_parser("run", help="run a campaign spec and write its report")
     r.add_argument("spec", help="the campaign's YAML spec")
-    r.add_argument("--out", help="report directory (default reports/<spec stem>/)")
+    r.add_argument("--out", help="report directory (default reports/<spec stem>/); replaced "
+                   "only if empty or an earlier fqcheck report")
     r.set_defaults(func=_cmd_run)
-    v = sub.add_parser("validate", help="check a spec without running it")
+    v = sub.add_parser("validate", help="check a spec by running it, without writing a "
+                       "report")
     v.add_argument("spec")
     v.set_defaults(func=_cmd_validate)
     s = sub.add_parser("schema", help="print the spec's JSON Schema")
@@ -92,21 +262,44 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    _state.reset()
+    messages = _Messages()
+    with _interrupts.installed(), messages.installed():
+        try:
+            args = build_parser().parse_args(argv)
+            _check_environment()
+            return int(args.func(args))
+        except SystemExit as exc:  # argparse: --help, --version, a usage error
+            return int(exc.code) if isinstance(exc.code, int) else EXIT_BAD_INPUT
+        except FqcheckError as exc:
+            if _interrupts.seen:
+                return _interrupted()
+            _say(f"fqcheck: error: {exc}", sys.stderr)
+            return EXIT_BAD_INPUT
+        except KeyboardInterrupt:
+            return _interrupted()
+        except BaseException as exc:  # a bug, not bad input: say so in one line
+            if _interrupts.seen:  # e.g. an ImportError from an import Ctrl-C broke
+                return _interrupted()
+            if os.environ.get("FQCHECK_DEBUG"):
+                raise
+            if not isinstance(exc, Exception):
+                raise
+            _say("fqcheck: internal error (please report; set FQCHECK_DEBUG=1 for the "
+                 f"traceback): {type(exc).__name__}: {exc}", sys.stderr)
+            return EXIT_INTERNAL
+
+
+def _interrupted() -> int:
+    main_thread = threading.current_thread() is threading.main_thread()
+    if main_thread:  # a second Ctrl-C must not cut the line short
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
-        return int(args.func(args))
-    except FqcheckError as exc:
-        print(f"fqcheck: error: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except KeyboardInterrupt:
-        print("fqcheck: interrupted; nothing written", file=sys.stderr)
-        return 130
-    except Exception as exc:  # a bug, not bad input: say so in one line
-        if os.environ.get("FQCHECK_DEBUG"):
-            raise
-        print(f"fqcheck: internal error (please report; set FQCHECK_DEBUG=1 for the traceback): "
-              f"{type(exc).__name__}: {exc}", file=sys.stderr)
-        return EXIT_INTERNAL
+        _say(f"fqcheck: {_state.interrupted()}", sys.stderr)
+    finally:
+        if main_thread:
+            signal.signal(signal.SIGINT, _interrupts.handler)
+    return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

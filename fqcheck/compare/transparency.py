@@ -77,21 +77,31 @@ class Side:
         return self.responses or (self.response,)
 
 
+def _is_number(v: object) -> bool:
+    """A finite int or float (a bool, a string or NaN/inf is not a tolerance)."""
+    return isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+
+
 def _per_param(value: object, key: str) -> float | dict[str, float] | None:
     if value is None:
         return None
     if isinstance(value, Mapping):
+        for k, v in value.items():
+            if not _is_number(v) or v < 0:
+                raise ValueError(f"{key}.{k} must be a finite number >= 0, got {v!r}")
         return {str(k): float(v) for k, v in value.items()}
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ValueError(f"{key} must be a number or a mapping parameter -> number")
-    return float(value)
+    if not _is_number(value) or value < 0:  # type: ignore[operator]
+        raise ValueError(f"{key} must be a finite number >= 0 or a mapping parameter -> "
+                         f"number, got {value!r}")
+    return float(value)  # type: ignore[arg-type]
 
 
 def _band(value: object, key: str) -> tuple[float, float] | None:
     if value is None:
         return None
-    if not isinstance(value, list | tuple) or len(value) != 2:
-        raise ValueError(f"{key} must be [low, high] in rad/s")
+    if not isinstance(value, list | tuple) or len(value) != 2 or not all(
+            _is_number(v) for v in value):
+        raise ValueError(f"{key} must be [low, high] in rad/s (two numbers), got {value!r}")
     lo, hi = float(value[0]), float(value[1])
     if not 0 < lo < hi:
         raise ValueError(f"{key} must satisfy 0 < low < high")
@@ -150,8 +160,8 @@ class Tolerances:
             kwargs[key] = _per_param(kwargs.get(key), key)
         for key in ("coherence_threshold", "muad_sigma", "spread_fraction", "criteria_rel"):
             v = kwargs.get(key)
-            if v is not None and (isinstance(v, bool) or not isinstance(v, int | float) or v < 0):
-                raise ValueError(f"{key} must be a number >= 0")
+            if v is not None and (not _is_number(v) or v < 0):  # type: ignore[operator]
+                raise ValueError(f"{key} must be a finite number >= 0, got {v!r}")
         for key in ("require_muad", "allow_level_change"):
             if not isinstance(kwargs.get(key, True), bool):
                 raise ValueError(f"{key} must be true or false")

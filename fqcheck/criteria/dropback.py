@@ -42,6 +42,7 @@ REFERENCES = ("Gibson dropback, satisfactory precision-tracking region [1src]",
               "DB/q_ss = T_theta2 - 2 zeta_sp/omega_sp - tau [derived]")
 KEY = "dropback.satisfactory.region"
 PARAMS = ("inv_T_theta2", "zeta_sp", "omega_sp", "tau")
+MAX_SAMPLES = 2_000_000  # of the simulated step-and-release (usually ~10 000)
 
 
 def dropback_closed_form(inv_T_theta2: float, zeta_sp: float, omega_sp: float,
@@ -86,7 +87,11 @@ def simulate_step_release(
     hold = round(hold / dt) * dt
     t_on = 0.0
     t_end = t_on + hold + 15.0 * ts + tau
-    t = np.arange(0, round(t_end / dt) + 1) * dt
+    n = round(t_end / dt) + 1 if math.isfinite(t_end / dt) else math.inf
+    if not 2 <= n <= MAX_SAMPLES:
+        raise ValueError(f"the simulated step-and-release would take {n:.3g} samples "
+                         f"(at most {MAX_SAMPLES})")
+    t = np.arange(0, n) * dt
     u = ((t >= t_on + tau - dt / 2) & (t < t_on + tau + hold - dt / 2)).astype(float)
     _, q, _ = signal.lsim(_rational(inv_T_theta2, zeta_sp, omega_sp), U=u, T=t, interp=False)
     theta = np.concatenate(([0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * dt)))
@@ -117,6 +122,9 @@ def evaluate(
         return not_evaluated(id, ID, inputs, options,
                              "dropback needs a stable short period and 1/T_theta2 > 0 "
                              f"(got {v0}).")
+    if not v0["tau"] >= 0:  # type: ignore[operator]
+        return not_evaluated(id, ID, inputs, options,
+                             f"dropback needs a delay tau >= 0 (got {v0['tau']:g} s).")
     ref = bset.get(KEY)
     if ref is None:
         raise SpecError("missing the dropback region", key=KEY)
@@ -134,7 +142,10 @@ def evaluate(
 
     base = base_from(inputs, PARAMS)
     x, y = point(v0)  # type: ignore[arg-type]
-    t, _, theta, t_rel = simulate_step_release(*(v0[n] for n in PARAMS))  # type: ignore[arg-type]
+    try:
+        t, _, theta, t_rel = simulate_step_release(*(v0[n] for n in PARAMS))  # type: ignore[arg-type]
+    except ValueError as exc:
+        return not_evaluated(id, ID, inputs, options, f"dropback: {exc}.")
     db_sim = dropback_from_history(t, theta, t_rel)
     passed = point_in_polygon(x, y, poly)
     uncertain, _ = level_uncertainty(base, inside, passed)

@@ -193,8 +193,11 @@ class Options:
             v = getattr(self, name)
             if v is not None and (isinstance(v, bool) or not isinstance(v, int | float)):
                 raise SpecError(f"must be a number, got {v!r}", key=name)
+            if v is not None and not math.isfinite(v):
+                raise SpecError(f"must be a finite number, got {v!r}", key=name)
         if not (isinstance(self.muad_band, list | tuple) and all(
-                isinstance(b, int | float) and not isinstance(b, bool) for b in self.muad_band)):
+                isinstance(b, int | float) and not isinstance(b, bool) and math.isfinite(b)
+                for b in self.muad_band)):
             raise SpecError("must be [low, high] rad/s with 0 < low < high", key="muad_band")
         if not 0.0 <= float(self.coherence_threshold) <= 1.0:
             raise SpecError("must lie in [0, 1]", key="coherence_threshold")

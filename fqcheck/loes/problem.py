@@ -144,9 +144,15 @@ def build(responses: Sequence[FrequencyResponse], forms: list[Form], labels: lis
     for key, v in fixed.items():
         val = _number(v, f"fixed.{key}")
         for n in resolve(key, "fixed"):
-            if params[n].kind == "gain" and val == 0:
+            par = params[n]
+            if par.kind == "gain" and val == 0:
                 raise FitError(f"fixed gain {key!r} must be nonzero", key=f"fixed.{key}")
-            params[n].value, params[n].vary = val, False
+            if par.kind == "delay" and not val >= par.min:  # e^(+0.5 s) is no delay
+                raise FitError(f"fixed delay {val:g} s of {n!r} is below its lower bound "
+                               f"{par.min:g} s", key=f"fixed.{key}",
+                               hint=f"a delay is not negative; widen its bounds ('bounds: "
+                               f"{{{key}: [lo, hi]}}') if the value is meant")
+            par.value, par.vary = val, False
     for key, v in initial.items():
         val = _number(v, f"initial.{key}")
         for n in resolve(key, "initial"):

@@ -87,8 +87,16 @@ def identify_phugoids(c: Campaign) -> None:
         h = c.histories.get(p.dataset)
         if h is None:
             raise c.spec.error(f"dataset {p.dataset!r} has no time histories", f"{key}.dataset")
+        t0, t1 = float(h.time_s[0]), float(h.time_s[-1])
+        record = f"the record of dataset {p.dataset!r} runs from {t0:.6g} to {t1:.6g} s"
+        if not t0 <= p.release < t1:
+            raise c.spec.error(f"release {p.release:g} s is outside the record ({record})",
+                               f"{key}.release")
+        if p.end is not None and p.end > t1:
+            raise c.spec.error(f"end {p.end:g} s is beyond the record ({record})", f"{key}.end")
         try:
             c.phugoids[pid] = loes.fit_phugoid(h.time_s, h[p.channel], p.release, p.end)
         except FqcheckError as err:
-            raise c.spec.error(err.message, f"{key}.{err.key or 'release'}", err.hint,
+            sub = {"t_release": "release", "t_end": "end"}.get(err.key or "", err.key)
+            raise c.spec.error(err.message, f"{key}.{sub or 'release'}", err.hint,
                                type(err)) from err

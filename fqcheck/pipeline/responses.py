@@ -54,6 +54,7 @@ def identify_responses(c: Campaign) -> None:
             raise spec.error("a response of time histories names its input and output channels",
                              f"{key}.{'input' if r.input is None else 'output'}")
         longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
+        check_windows(c, f"{key}.windows", r.windows, h, longest)
         try:
             band = freqresp.default_band(h.sample_rate_hz, h.duration_s, longest)
             if r.conditioned_on is None:
@@ -65,8 +66,29 @@ def identify_responses(c: Campaign) -> None:
         except FqcheckError as err:
             if err.file is not None and err.line is not None:
                 raise
-            raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
+            sub = _SPEC_KEYS.get(err.key or "", err.key)
+            raise spec.error(err.message, f"{key}.{sub}" if sub else key, err.hint,
                              type(err)) from err
+
+
+# the library's argument names -> the response's spec keys
+_SPEC_KEYS = {"windows_s": "windows", "window_s": "windows", "omega": "omega"}
+
+
+def check_windows(c: Campaign, key: str, windows: list[float] | None, h: TimeHistory,
+                   longest_s: float) -> None:
+    """Every window a spec gives holds at least 4 samples and fits in the longest segment
+    (one that does not is an error, never silently dropped)."""
+    for i, w in enumerate(windows or ()):
+        n = round(w * h.sample_rate_hz)
+        if n < 4:
+            raise c.spec.error(f"window {w:g} s holds {n} sample(s) at {h.sample_rate_hz:g} "
+                               "Hz; a window needs at least 4", f"{key}[{i}]")
+        if n > round(longest_s * h.sample_rate_hz):
+            what = "record" if len(h.segments) == 1 else "longest segment"
+            raise c.spec.error(f"window {w:g} s is longer than the {what} of dataset "
+                               f"{h.name!r} ({longest_s:.4g} s)", f"{key}[{i}]",
+                               "a window must fit in one segment; give shorter windows")
 
 
 def _conditioned(c: Campaign, rid: str, h: TimeHistory,

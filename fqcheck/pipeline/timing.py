@@ -8,6 +8,7 @@ from fqcheck import freqresp
 from fqcheck.data import Finding
 from fqcheck.errors import FqcheckError
 from fqcheck.pipeline.campaign import Campaign
+from fqcheck.pipeline.responses import check_windows
 from fqcheck.report.results import TimingCheckResult
 from fqcheck.spec.schema import FileDataset, TimingCheck, TransferFunctionSpec
 
@@ -80,6 +81,7 @@ def _timing_check(c: Campaign, index: int) -> TimingCheckResult:
     h = c.histories[tc.dataset]
     g = spec.settings.omega
     longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
+    check_windows(c, f"{key}.windows", tc.windows, h, longest)
     threshold = (tc.coherence_threshold if tc.coherence_threshold is not None
                  else spec.settings.coherence_threshold)
     try:
@@ -102,8 +104,8 @@ def _timing_check(c: Campaign, index: int) -> TimingCheckResult:
     except FqcheckError as err:
         if err.file is not None and err.line is not None:
             raise
-        where = {"omega_band": "band", "omega": "band", "model": "relation"}.get(
-            err.key or "", err.key)
+        where = {"omega_band": "band", "omega": "band", "model": "relation",
+                 "windows_s": "windows", "window_s": "windows"}.get(err.key or "", err.key)
         raise spec.error(err.message, f"{key}.{where}" if where else key, err.hint,
                          type(err)) from err
     ds = spec.datasets[tc.dataset]
