@@ -3,10 +3,17 @@
 #
 #     campaign/specs/case.yaml     the spec text below
 #     campaign/data/...            files: {path: {csv: recipe} | {text: ...} | {hex: ...}
-#                                         | {dir: true}} (recipe: tests/reliability/csvgen.py)
-#     campaign/out/                a previous report (sentinel files) that must survive
+#                                         | {dir: true} | {symlink: target} | {h5: recipe}
+#                                         | {raw_floats: column}} (recipes: csvgen.py and
+#                                         h5gen.py in tests/reliability; "{campaign}" in a
+#                                         target or recipe is the campaign directory)
+#     campaign/out/                a previous report (its marker and sentinel files) that
+#                                  must survive
 #
-# runs `fqcheck run campaign/specs/case.yaml --out campaign/out` (or `args`) and requires:
+# runs `fqcheck run campaign/specs/case.yaml --out campaign/out` (or `args`; `cwd: campaign`
+# runs it from the campaign folder; `env` sets environment variables; `expand: {NAME: [piece,
+# count]}` writes the piece `count` times for <<NAME>> in the spec and args, `{i}` numbered)
+# and, unless `args` or `run_only` is given, `fqcheck validate` on the spec, and requires:
 # exit 2, exactly one stderr line "fqcheck: error: <file>:<line>: <key>: <message>",
 # with expect.key (null: no key), expect.line (when given), expect.message and expect.hint
 # fragments; no traceback; the campaign directory byte-identical afterwards.
@@ -1400,3 +1407,762 @@
       - {dataset: flt, input: F, output: d}
       - {dataset: flt, input: F, output: d, band: [1, 10]}
   expect: {key: "timing_checks[1].id", line: 11, message: "timing check id 'timing:flt:F:d' is used twice"}
+
+# === issue 20: the second round of hardening ==================================================
+# --- --out: a rule that cannot destroy (fqcheck replaces only an empty directory or its own
+# report); each spec below is valid, so the output rule is the only error ------------------
+
+- id: out_dot_in_the_campaign_folder
+  # `fqcheck run specs/case.yaml --out .` from the campaign folder once deleted the data,
+  # the specs and the notes in it
+  files: {notes.txt: {text: "flight cards, do not lose\n"}, data/good.csv: {csv: {}}}
+  cwd: campaign
+  args: [run, "{spec}", --out, "."]
+  spec: &valid_model |
+    fqcheck: 1
+    title: A valid model campaign
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+  expect: {key: "--out", file: ".", message: "which fqcheck did not write",
+           hint: "new or empty directory"}
+
+- id: out_specs_directory
+  args: [run, "{spec}", --out, "{campaign}/specs"]
+  spec: *valid_model
+  expect: {key: "--out", file: "specs", message: "holds 'case.yaml', which fqcheck did not write"}
+
+- id: out_data_directory
+  files: {data/good.csv: {csv: {}}}
+  args: [run, "{spec}", --out, "{campaign}/data/"]
+  spec: *valid_model
+  expect: {key: "--out", file: "data", message: "holds 'good.csv', which fqcheck did not write"}
+
+- id: out_campaign_root
+  args: [run, "{spec}", --out, "{campaign}"]
+  spec: *valid_model
+  expect: {key: "--out", file: "campaign", message: "'data', 'out', 'specs'"}
+
+- id: out_filesystem_root
+  # was an internal error that left a temporary directory in /
+  args: [run, "{spec}", --out, "/"]
+  spec: *valid_model
+  expect: {key: "--out", file: "/", message: "is the root of the file system"}
+
+- id: out_report_with_a_foreign_file
+  # an earlier report, and a file someone put beside it: replacing would delete the file
+  files: {out/notes.txt: {text: "my notes on the report\n"}}
+  run_only: true  # validate writes no report
+  spec: *valid_model
+  expect: {key: "--out", file: "out", message: "holds 'notes.txt', which fqcheck did not write"}
+
+- id: out_name_too_long
+  args: [run, "{spec}", --out, "{campaign}/<<X>>"]
+  expand: {X: [x, 300]}
+  spec: *valid_model
+  expect: {key: "--out", file: "xxxxxxxx", message: "File name too long"}
+
+- id: out_empty_string
+  args: [run, "{spec}", --out, ""]
+  spec: *valid_model
+  expect: {key: null, file: "--out", message: "is empty"}
+
+- id: out_usage_error_is_one_line
+  args: [run]
+  spec: *valid_model
+  expect: {key: null, file: "fqcheck run", message: "the following arguments are required: spec",
+           hint: "--help"}
+
+# --- YAML that recursed -------------------------------------------------------------------
+
+- id: yaml_recursive_alias
+  spec: |
+    fqcheck: 1
+    title: An anchor used inside itself
+    datasets:
+      m: &m {model: {num: [1], den: [1, 1]}, condition: {again: *m}}
+  expect: {key: datasets.m.condition.again, line: 4, message: "recursive alias"}
+
+- id: yaml_recursive_merge
+  spec: |
+    fqcheck: 1
+    title: A mapping merged into itself
+    datasets:
+      m: &m {model: {num: [1], den: [1, 1]}, <<: *m}
+  expect: {key: datasets.m, line: 4, message: "recursive merge"}
+
+- id: yaml_nesting_thousands_deep
+  spec: "fqcheck: 1\ntitle: deep\nx: <<O>><<C>>\n"
+  expand: {O: ["[", 5000], C: ["]", 5000]}
+  expect: {key: null, line: 3, message: "nests deeper than 64 levels"}
+
+- id: yaml_nesting_deep_block_mappings
+  spec: "fqcheck: 1\ntitle: deep\nx:\n<<N>>"
+  expand: {N: ["  - ", 200]}
+  expect: {key: null, message: "nests deeper than 64 levels"}
+
+- id: yaml_nesting_deep_through_aliases
+  # each anchor nests the one before 30 levels deeper: small text, deep document
+  spec: |
+    fqcheck: 1
+    title: deep by aliases
+    a0: &a0 [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]
+    a1: &a1 [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[*a0]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]
+    a2: &a2 [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[*a1]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]
+  expect: {line: 3, message: "nests deeper than 64 levels (through aliases"}
+
+- id: yaml_merge_chain_too_deep
+  spec: "fqcheck: 1\ntitle: merges\nk0: &k0 {v: 1}\n<<M>>"
+  expand: {M: ["k{i}: &k{i} {<<: *k{p}}\n", 100]}
+  # a chain of 100 merges, each of the one before
+  expect: {message: "nests deeper than"}
+
+# --- names longer than the file system allows ----------------------------------------------
+
+- id: spec_file_name_too_long
+  args: [run, "{campaign}/specs/<<Y>>.yaml", --out, "{out}"]
+  expand: {Y: [y, 300]}
+  spec: *valid_model
+  expect: {key: null, file: "yyyyyyyy", message: "File name too long"}
+
+- id: data_file_name_too_long
+  spec: |
+    fqcheck: 1
+    title: A data file name of 300 characters
+    datasets:
+      flt:
+        file: ../data/<<Z>>.csv
+        channels: {F: {column: force}}
+  expand: {Z: [z, 300]}
+  expect: {key: datasets.flt.file, line: 5, message: "File name too long"}
+
+# --- the environment ----------------------------------------------------------------------
+
+- id: env_source_date_epoch_word
+  env: {SOURCE_DATE_EPOCH: "yesterday"}
+  spec: *valid_model
+  expect: {key: null, file: "SOURCE_DATE_EPOCH", message: "'yesterday' is not a Unix time"}
+
+- id: env_source_date_epoch_overflow
+  env: {SOURCE_DATE_EPOCH: "99999999999999999999"}
+  spec: *valid_model
+  expect: {key: null, file: "SOURCE_DATE_EPOCH", message: "is not a Unix time"}
+
+- id: env_source_date_epoch_fraction
+  env: {SOURCE_DATE_EPOCH: "1700000000.5"}
+  spec: *valid_model
+  expect: {key: null, file: "SOURCE_DATE_EPOCH", message: "is not a Unix time"}
+
+- id: env_source_date_epoch_negative
+  env: {SOURCE_DATE_EPOCH: "-99999999999"}
+  spec: *valid_model
+  expect: {key: null, file: "SOURCE_DATE_EPOCH", message: "is not a Unix time"}
+
+- id: env_fqcheck_jobs_word
+  env: {FQCHECK_JOBS: "many"}
+  spec: *valid_model
+  expect: {key: null, file: "FQCHECK_JOBS", message: "'many' is not a whole number"}
+
+# --- data files that broke the readers ----------------------------------------------------
+
+- id: data_csv_field_over_128_kib
+  files: {data/good.csv: {csv: {long_field: {column: pos, t: 5.0, chars: 200000}}}}
+  spec: &flt_csv |
+    fqcheck: 1
+    title: Flight record
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}, d: {column: pos}}
+    responses:
+      r: {dataset: flt, input: F, output: d}
+  expect: {key: datasets.flt.file, line: 5, message: "field larger than field limit"}
+
+- id: data_hdf5_enormous_declared_shape
+  files: {data/flight.h5: {h5: {kind: huge_shape}}}
+  spec: &flt_h5 |
+    fqcheck: 1
+    title: Flight record in HDF5
+    datasets:
+      flt:
+        file: ../data/flight.h5
+        channels: {F: {column: force}, d: {column: pos}}
+    responses:
+      r: {dataset: flt, input: F, output: d}
+  expect: {key: datasets.flt.channels.d.column, line: 6,
+           message: "declares 1099511627776 values; fqcheck reads at most 20,000,000"}
+
+- id: data_hdf5_enormous_matrix_column
+  files: {data/flight.h5: {h5: {kind: huge_matrix}}}
+  spec: |
+    fqcheck: 1
+    title: A column of a matrix that declares 2^31 rows
+    datasets:
+      flt:
+        file: ../data/flight.h5
+        channels: {F: {column: force}, d: {column: "pos[:, 1]"}}
+  expect: {key: datasets.flt.channels.d.column, line: 6, message: "declares 2147483648 values"}
+
+- id: data_hdf5_corrupt_chunk
+  files: {data/flight.h5: {h5: {kind: corrupt_chunk}}}
+  spec: *flt_h5
+  expect: {key: datasets.flt.channels.d.column, line: 6, message: "cannot read dataset 'pos'"}
+
+- id: data_mat73_corrupt_chunk
+  files: {data/flight.mat: {h5: {kind: corrupt_chunk, mat73: true}}}
+  spec: &flt_mat |
+    fqcheck: 1
+    title: Flight record in MATLAB v7.3
+    datasets:
+      flt:
+        file: ../data/flight.mat
+        channels: {F: {column: force}, d: {column: pos}}
+    responses:
+      r: {dataset: flt, input: F, output: d}
+  expect: {key: datasets.flt.channels.d.column, line: 6, message: "cannot read dataset 'pos'"}
+
+# --- reading what it should not: links resolved, other files refused -----------------------
+
+- id: data_symlink_to_a_file_outside
+  files: {../elsewhere/flight.csv: {csv: {}},
+          data/good.csv: {symlink: "{campaign}/../elsewhere/flight.csv"}}
+  spec: *flt_csv
+  expect: {key: datasets.flt.file, line: 5, message: "(a link to ", hint: "allow_outside_paths"}
+
+- id: data_symlink_to_a_directory_outside
+  files: {../elsewhere/flight.csv: {csv: {}}, data/flights: {symlink: "../../elsewhere"}}
+  spec: |
+    fqcheck: 1
+    title: A directory link out of the campaign
+    datasets:
+      flt:
+        file: ../data/flights/flight.csv
+        channels: {F: {column: force}, d: {column: pos}}
+  expect: {key: datasets.flt.file, line: 5, message: "outside the campaign directory"}
+
+- id: data_symlink_to_a_system_file
+  files: {data/good.csv: {symlink: "/etc/passwd"}}
+  spec: *flt_csv
+  expect: {key: datasets.flt.file, line: 5, message: "(a link to /etc/passwd)"}
+
+- id: data_hdf5_external_link
+  files: {../elsewhere/other.h5: {h5: {kind: good}},
+          data/flight.h5: {h5: {kind: external_link, target: "{campaign}/../elsewhere/other.h5"}}}
+  spec: *flt_h5
+  expect: {key: datasets.flt.channels.d.column, line: 6, message: "is an external link to",
+           hint: "allow_outside_paths: true"}
+
+- id: data_hdf5_external_storage_in_a_system_file
+  # the dataset's bytes would come from /etc/passwd (once they did, into the report)
+  files: {data/flight.h5: {h5: {kind: external_storage, target: /etc/passwd}}}
+  spec: *flt_h5
+  expect: {key: datasets.flt.channels.d.column, line: 6,
+           message: "keeps its data in the external file(s) '/etc/passwd'"}
+
+- id: data_hdf5_external_storage_beside_it
+  # refused even inside the campaign: the spec names one file, the bytes are in another
+  files: {data/pos.bin: {raw_floats: pos},
+          data/flight.h5: {h5: {kind: external_storage, target: "{campaign}/data/pos.bin"}}}
+  spec: *flt_h5
+  expect: {key: datasets.flt.channels.d.column, line: 6, message: "external file(s)"}
+
+- id: data_hdf5_virtual_dataset
+  files: {../elsewhere/src.h5: {h5: {kind: good}},
+          data/flight.h5: {h5: {kind: virtual, target: "{campaign}/../elsewhere/src.h5"}}}
+  spec: *flt_h5
+  expect: {key: datasets.flt.channels.d.column, line: 6, message: "is a virtual dataset"}
+
+- id: data_mat73_external_link
+  files: {../elsewhere/other.h5: {h5: {kind: good}},
+          data/flight.mat: {h5: {kind: external_link, mat73: true,
+                                 target: "{campaign}/../elsewhere/other.h5"}}}
+  spec: *flt_mat
+  expect: {key: datasets.flt.channels.d.column, line: 6, message: "is an external link to"}
+
+- id: data_mat73_virtual_dataset
+  files: {../elsewhere/src.h5: {h5: {kind: good}},
+          data/flight.mat: {h5: {kind: virtual, mat73: true,
+                                 target: "{campaign}/../elsewhere/src.h5"}}}
+  spec: *flt_mat
+  expect: {key: datasets.flt.channels.d.column, line: 6, message: "is a virtual dataset"}
+
+# --- numbers: finite, bounded, inside the parameter's domain ---------------------------------
+
+- id: number_fixed_omega_1e300
+  spec: |
+    fqcheck: 1
+    title: Fixed omega 1e300
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30], fixed: {omega: 1e300}}
+  expect: {key: fits.f.fixed.omega, line: 8, message: "larger in magnitude than 1e+15"}
+
+- id: number_fixed_omega_1e200
+  spec: |
+    fqcheck: 1
+    title: Fixed omega 1e200
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30], fixed: {omega: 1e200}}
+  expect: {key: fits.f.fixed.omega, line: 8, message: "larger in magnitude"}
+
+- id: number_fixed_gain_1e300
+  spec: |
+    fqcheck: 1
+    title: Fixed gain 1e300
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30], fixed: {K: 1.0e+300}}
+  expect: {key: fits.f.fixed.K, line: 8, message: "larger in magnitude than 1e+15"}
+
+- id: number_fixed_negative_tau_in_a_dropback_check
+  # once tried to allocate 3 PiB for the step-and-release
+  spec: |
+    fqcheck: 1
+    title: Negative fixed delay
+    datasets:
+      m: {model: {num: [2.0, 1.6], den: [1, 2.8, 4.0], delay: 0.1}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: pitch_rate_sp, range: [0.3, 30], fixed: {tau: -0.5}}
+    checks:
+      - {criterion: dropback, fit: f}
+  expect: {key: fits.f.fixed.tau, line: 8, message: "fixed delay -0.5 s of 'tau' is below its lower bound 0 s",
+           hint: "a delay is not negative"}
+
+- id: number_fixed_nan
+  spec: |
+    fqcheck: 1
+    title: Fixed NaN
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30], fixed: {zeta: .nan}}
+  expect: {key: fits.f.fixed.zeta, line: 8, message: "must be a finite number"}
+
+- id: number_initial_inf
+  spec: |
+    fqcheck: 1
+    title: Initial infinity
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30], initial: {omega: .inf}}
+  expect: {key: fits.f.initial.omega, line: 8, message: "must be a finite number"}
+
+- id: number_bounds_infinite
+  spec: |
+    fqcheck: 1
+    title: Bounds to infinity
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30], bounds: {omega: [1, .inf]}}
+  expect: {key: "fits.f.bounds.omega[1]", line: 8, message: "must be a finite number"}
+
+- id: number_condition_nan
+  spec: |
+    fqcheck: 1
+    title: NaN airspeed
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16]}, condition: {V_tas_mps: .nan}}
+  expect: {key: datasets.m.condition.V_tas_mps, line: 4, message: "must be a finite number"}
+
+- id: number_omega_grid_extreme
+  # float infinity to integer: 5e-324 to 1.7e308 rad/s
+  spec: |
+    fqcheck: 1
+    title: Extreme grid
+    settings:
+      omega: {min: 5.0e-324, max: 1.7e+308}
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+    responses:
+      r: {dataset: m}
+  expect: {key: settings.omega.min, line: 4, message: "greater than or equal to 0.000001"}
+
+- id: number_omega_grid_too_many_points
+  spec: |
+    fqcheck: 1
+    title: A million-point grid
+    settings:
+      omega: {min: 1.0e-6, max: 1.0e+6, points_per_decade: 1000}
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+  expect: {key: settings.omega, line: 4, message: "make 12001 points; at most 5000"}
+
+- id: number_response_grid_too_many_points
+  spec: |
+    fqcheck: 1
+    title: A response's grid override
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+    responses:
+      r: {dataset: m, omega: {min: 1.0e-5, points_per_decade: 1000}}
+  expect: {key: responses.r.omega, line: 6, message: "at most 5000"}
+
+- id: number_fit_range_beyond_any_frequency
+  spec: |
+    fqcheck: 1
+    title: Fit range to 1e300
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: first_over_first, range: [0.3, 1.0e+300]}
+  expect: {key: "fits.f.range[1]", line: 8, message: "larger in magnitude"}
+
+- id: number_model_coefficient_1e300
+  spec: |
+    fqcheck: 1
+    title: Coefficient 1e300
+    datasets:
+      m: {model: {num: [1], den: [1, 1.0e+300, 1.0e+300]}}
+  expect: {key: "datasets.m.model.den[1]", line: 4, message: "larger in magnitude than 1e+100"}
+
+- id: number_tolerance_nan_is_not_a_pass
+  # muad_sigma .nan turned a fail (464 % of the envelope) into PASS, recorded nowhere
+  spec: &two_models |
+    fqcheck: 1
+    title: Two clearly different models
+    datasets:
+      a: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+      b: {model: {num: [100], den: [1, 4, 100], delay: 0.12}}
+    responses:
+      a: {dataset: a}
+      b: {dataset: b}
+    fits:
+      a: {response: a, form: second_order, range: [0.3, 30]}
+      b: {response: b, form: second_order, range: [0.3, 30]}
+    comparisons:
+      - kind: redesign_transparency
+        baseline: a
+        candidate: b
+        tolerances: {muad_sigma: .nan}
+  expect: {key: "comparisons[0].tolerances.muad_sigma", line: 16, message: "must be a finite number, got nan"}
+
+- id: number_tolerance_inf
+  spec: |
+    fqcheck: 1
+    title: Infinite tolerance
+    datasets:
+      a: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+      b: {model: {num: [100], den: [1, 4, 100], delay: 0.12}}
+    responses:
+      a: {dataset: a}
+      b: {dataset: b}
+    fits:
+      a: {response: a, form: second_order, range: [0.3, 30]}
+      b: {response: b, form: second_order, range: [0.3, 30]}
+    comparisons:
+      - {kind: redesign_transparency, baseline: a, candidate: b, tolerances: {spread_fraction: .inf}}
+  expect: {key: "comparisons[0].tolerances.spread_fraction", line: 13, message: "must be a finite number, got inf"}
+
+- id: number_tolerance_nan_per_parameter
+  spec: |
+    fqcheck: 1
+    title: NaN parameter tolerance
+    datasets:
+      a: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+      b: {model: {num: [100], den: [1, 4, 100], delay: 0.12}}
+    responses:
+      a: {dataset: a}
+      b: {dataset: b}
+    fits:
+      a: {response: a, form: second_order, range: [0.3, 30]}
+      b: {response: b, form: second_order, range: [0.3, 30]}
+    comparisons:
+      - kind: model_validation
+        baseline: a
+        candidate: b
+        tolerances: {param_rel: {omega: .nan, zeta: 0.1}}
+  expect: {key: "comparisons[0].tolerances.param_rel", line: 16, message: "omega: must be a finite number"}
+
+- id: number_tolerance_band_of_strings
+  spec: |
+    fqcheck: 1
+    title: A band as text
+    datasets:
+      a: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+      b: {model: {num: [100], den: [1, 4, 100], delay: 0.12}}
+    responses:
+      a: {dataset: a}
+      b: {dataset: b}
+    fits:
+      a: {response: a, form: second_order, range: [0.3, 30]}
+      b: {response: b, form: second_order, range: [0.3, 30]}
+    comparisons:
+      - {kind: redesign_transparency, baseline: a, candidate: b, tolerances: {band: ["0.1", "10"]}}
+  expect: {key: "comparisons[0].tolerances", line: 13, message: "band must be [low, high] in rad/s (two numbers)"}
+
+- id: number_criterion_option_inf
+  spec: |
+    fqcheck: 1
+    title: Infinite pilot delay
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - {criterion: neal_smith, response: r, options: {pilot_delay_s: .inf}}
+  expect: {key: "checks[0].options.pilot_delay_s", line: 10, message: "must be a finite number"}
+
+- id: number_inline_boundary_nan
+  spec: |
+    fqcheck: 1
+    title: NaN in an inline boundary
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - criterion: equivalent_time_delay
+        fit: f
+        boundaries: {equivalent_delay.level1: {max: .nan}}
+  expect: {key: "checks[0].boundaries.equivalent_delay.level1", line: 12, message: "max: must be a finite number"}
+
+- id: number_simulation_seed_negative
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Negative seed
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}, d: {column: pos}}
+      sim:
+        simulate: {model: {num: [1], den: [1, 1]}, input: {dataset: flt, channel: F},
+                   output: y, noise_std: 0.1, seed: -1}
+  expect: {key: datasets.sim.simulate.seed, line: 9, message: "greater than or equal to 0"}
+
+# --- limits on every size the spec controls (docs/reliability.md) ---------------------------
+
+- id: limit_title_two_megabytes
+  # a 2 MB title ran past several minutes
+  spec: "fqcheck: 1\ntitle: <<T>>\ndatasets:\n  m: {model: {num: [1], den: [1, 1]}}\n"
+  expand: {T: [x, 2000000]}
+  expect: {key: title, line: 2, message: "a string of 2000000 characters; at most 500"}
+
+- id: limit_purpose_too_long
+  spec: "fqcheck: 1\ntitle: t\npurpose: <<T>>\ndatasets:\n  m: {model: {num: [1], den: [1, 1]}}\n"
+  expand: {T: [y, 20001]}
+  expect: {key: purpose, line: 3, message: "at most 20000"}
+
+- id: limit_id_too_long
+  spec: "fqcheck: 1\ntitle: t\ndatasets:\n  m<<I>>: {model: {num: [1], den: [1, 1]}}\n"
+  expand: {I: [i, 64]}
+  expect: {key: datasets, line: 4, message: "invalid id"}
+
+- id: limit_thousands_of_windows
+  # a response asking for thousands of windows ran past several minutes
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Two thousand windows
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}, d: {column: pos}}
+    responses:
+      r: {dataset: flt, input: F, output: d, windows: [<<W>>2.0]}
+  expand: {W: ["2.0, ", 2000]}
+  expect: {key: responses.r.windows, line: 8, message: "2001 items; at most 12"}
+
+- id: limit_cost_points
+  spec: |
+    fqcheck: 1
+    title: A hundred million cost points
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30], cost: {n_points: 100000000}}
+  expect: {key: fits.f.cost.n_points, line: 8, message: "less than or equal to 1000"}
+
+- id: limit_model_order
+  spec: "fqcheck: 1\ntitle: t\ndatasets:\n  m: {model: {num: [1], den: [<<C>>1]}}\n"
+  expand: {C: ["1, ", 40]}
+  expect: {key: datasets.m.model.den, line: 4, message: "41 items; at most 31"}
+
+- id: limit_state_space_size
+  spec: "fqcheck: 1\ntitle: t\ndatasets:\n  m: {model: {A: [<<R>>[0]], B: [[1]], C: [[1]], D: [[0]]}}\n"
+  expand: {R: ["[0], ", 40]}
+  expect: {key: datasets.m.model.A, line: 4, message: "41 items; at most 30"}
+
+- id: limit_segments
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Two hundred segments
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}}
+        segments: [<<S>>[59.9, 60]]
+  expand: {S: ["[{p}.1, {p}.2], ", 150]}
+  expect: {key: datasets.flt.segments, line: 7, message: "151 items; at most 100"}
+
+- id: limit_custom_form_integrators
+  spec: |
+    fqcheck: 1
+    title: A million integrators
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, range: [0.3, 30], form: {denominator: {s: 1000000}}}
+  expect: {key: fits.f.form.denominator.s, line: 8, message: "less than or equal to 10"}
+
+- id: limit_option_list
+  spec: |
+    fqcheck: 1
+    title: A huge option
+    datasets:
+      m: {model: {num: [41.616], den: [1, 16.728, 416.16], delay: 0.01}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - {criterion: muad, fit: f, options: {muad_band: [<<L>>1]}}
+  expand: {L: ["1, ", 1500]}
+  expect: {key: "checks[0].options.muad_band", line: 10, message: "1501 items (at most 1000)"}
+
+- id: limit_control_character_in_title
+  # "\e[31m" and "\a" in a quoted string: refused, and shown escaped, never raw
+  spec: |
+    fqcheck: 1
+    title: "Campaign \e[31mRED\a"
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+  expect: {key: title, line: 2, message: "control character U+001B"}
+
+- id: limit_control_character_in_a_column_is_echoed_escaped
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Escape in a column name
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: "force\e]0;owned\a"}}
+  expect: {key: datasets.flt.channels.F.column, line: 6, message: "control character U+001B"}
+
+- id: limit_bidi_override_echoed_escaped
+  # U+202E would reverse the rest of the terminal line; it is shown as \u202e
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Right-to-left override in a column
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: "force\u202Eevil"}}
+  expect: {key: datasets.flt.channels.F.column, line: 6, message: "no column 'force\\u202eevil'"}
+
+# --- messages that name their key ------------------------------------------------------------
+
+- id: message_window_longer_than_the_record
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A 100 s window on a 60 s record
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}, d: {column: pos}}
+    responses:
+      r: {dataset: flt, input: F, output: d, windows: [10, 100]}
+  expect: {key: "responses.r.windows[1]", line: 8, message: "window 100 s is longer than the record"}
+
+- id: message_window_longer_than_every_segment
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A window longer than each segment
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}, d: {column: pos}}
+        segments: [[0, 25], [30, 55]]
+    responses:
+      r: {dataset: flt, input: F, output: d, windows: [30]}
+  expect: {key: "responses.r.windows[0]", line: 9, message: "longer than the longest segment"}
+
+- id: message_window_too_short
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A 10 ms window at 50 Hz
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}, d: {column: pos}}
+    responses:
+      r: {dataset: flt, input: F, output: d, windows: [0.01]}
+  expect: {key: "responses.r.windows[0]", line: 8, message: "holds 0 sample(s) at 50 Hz"}
+
+- id: message_timing_window_too_short
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: A timing check's window too short
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}, d: {column: pos}}
+    timing_checks:
+      - {dataset: flt, input: F, output: d, windows: [0.01]}
+  expect: {key: "timing_checks[0].windows[0]", line: 8, message: "holds 0 sample(s) at 50 Hz"}
+
+- id: message_pull_and_release_beyond_the_record
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: Release after the record ends
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}, d: {column: pos}}
+    phugoid:
+      p: {dataset: flt, channel: d, release: 100}
+  expect: {key: phugoid.p.release, line: 8, message: "release 100 s is outside the record"}
+
+- id: message_pull_and_release_end_beyond_the_record
+  files: {data/good.csv: {csv: {}}}
+  spec: |
+    fqcheck: 1
+    title: The phugoid's end after the record ends
+    datasets:
+      flt:
+        file: ../data/good.csv
+        channels: {F: {column: force}, d: {column: pos}}
+    phugoid:
+      p: {dataset: flt, channel: d, release: 10, end: 100}
+  expect: {key: phugoid.p.end, line: 8, message: "end 100 s is beyond the record"}

@@ -15,8 +15,11 @@ from typing import Any
 import yaml
 from reliability.csvgen import corrupted_csv
 
+from fqcheck.report.atomic import MARKER, MARKER_TEXT
+
 CASES_FILE = Path(__file__).with_name("cases.yaml")
 PREVIOUS_REPORT = {
+    MARKER: MARKER_TEXT.encode("utf-8"),
     "report.pdf": b"%PDF-1.4\n% the previous report, which a failed run must not touch\n",
     "report.html": b"<html><body>previous report</body></html>\n",
     "results.json": b'{"verdict": "pass", "previous": true}\n',
@@ -40,6 +43,22 @@ class Built:
     out: Path
     argv: list[str]
     needs_non_root: bool
+    cwd: Path
+    env: dict[str, str]
+
+
+def expand(text: str, expansions: Mapping[str, Any] | None) -> str:
+    """``<<NAME>>`` in ``text`` -> ``expansions[NAME]`` = [piece, count]: the piece repeated
+    ``count`` times, ``{i}`` in it numbered 1, 2, ... and ``{p}`` the number before."""
+    for name, (piece, count) in (expansions or {}).items():
+        piece = str(piece)
+        if "{i}" in piece or "{p}" in piece:
+            body = "".join(piece.replace("{i}", str(k)).replace("{p}", str(k - 1))
+                           for k in range(1, int(count) + 1))
+        else:
+            body = piece * int(count)
+        text = text.replace(f"<<{name}>>", body)
+    return text
 
 
 def build(case: Mapping[str, Any], tmp: Path) -> Built:
@@ -50,17 +69,31 @@ def build(case: Mapping[str, Any], tmp: Path) -> Built:
     if "spec_hex" in case:
         spec.write_bytes(bytes.fromhex(case["spec_hex"].replace(" ", "")))
     else:
-        spec.write_text(case["spec"], encoding="utf-8")
+        spec.write_text(expand(case["spec"], case.get("expand")), encoding="utf-8")
     out = campaign / "out"
     out.mkdir()
     for name, data in PREVIOUS_REPORT.items():
         (out / name).write_bytes(data)
     needs_non_root = False
+    subst = {"spec": str(spec), "out": str(out), "campaign": str(campaign)}
     for rel, what in (case.get("files") or {}).items():
         path = campaign / rel
         path.parent.mkdir(parents=True, exist_ok=True)
         if what.get("dir"):
             path.mkdir()
+        elif "symlink" in what:
+            os.symlink(what["symlink"].format(**subst), path)
+        elif "h5" in what:
+            from reliability.h5gen import write_h5
+
+            recipe = {k: v.format(**subst) if isinstance(v, str) else v
+                      for k, v in what["h5"].items()}
+            write_h5(path, recipe)
+        elif "raw_floats" in what:
+            from reliability.csvgen import sweep_table
+            from reliability.h5gen import raw_floats
+
+            raw_floats(path, sweep_table()[what["raw_floats"]])
         elif "csv" in what:
             path.write_text(corrupted_csv(what["csv"]))
         elif "text" in what:
@@ -72,15 +105,22 @@ def build(case: Mapping[str, Any], tmp: Path) -> Built:
         if "mode" in what:
             os.chmod(path, what["mode"])
             needs_non_root = True
-    subst = {"spec": str(spec), "out": str(out), "campaign": str(campaign)}
-    argv = [a.format(**subst) for a in case.get("args", ["run", "{spec}", "--out", "{out}"])]
-    return Built(tmp, campaign, spec, out, argv, needs_non_root)
+    argv = [expand(a, case.get("expand")).format(**subst)
+            for a in case.get("args", ["run", "{spec}", "--out", "{out}"])]
+    cwd = campaign if case.get("cwd") == "campaign" else tmp
+    env = {k: str(v) for k, v in (case.get("env") or {}).items()}
+    return Built(tmp, campaign, spec, out, argv, needs_non_root, cwd, env)
 
 
 def snapshot(root: Path) -> dict[str, bytes | None]:
     """Every path under ``root`` (hidden ones too): file bytes, or None for a directory."""
     out: dict[str, bytes | None] = {}
     for dirpath, dirnames, filenames in os.walk(root):
+        for d in list(dirnames):  # a link to a directory: its target, not its contents
+            if os.path.islink(os.path.join(dirpath, d)):
+                dirnames.remove(d)
+                out[os.path.relpath(os.path.join(dirpath, d), root) + "@"] = os.fsencode(
+                    os.readlink(os.path.join(dirpath, d)))
         for d in dirnames:
             out[os.path.relpath(os.path.join(dirpath, d), root) + "/"] = None
         for f in filenames:
@@ -96,6 +136,8 @@ def judge(case: Mapping[str, Any], built: Built, rc: int, stdout: str, stderr: s
     """Assert everything the corpus promises about one run (disk checked by the caller)."""
     exp = case["expect"]
     assert "Traceback" not in stderr, stderr
+    raw = [c for c in stderr + stdout if c != "\n" and (ord(c) < 0x20 or 0x7f <= ord(c) < 0xa0)]
+    assert not raw, f"raw control characters reached the terminal: {raw!r}"
     assert rc == 2, f"exit {rc}, want 2; stderr: {stderr!r}"
     lines = stderr.splitlines()
     assert len(lines) == 1, f"want one stderr line, got {len(lines)}: {stderr!r}"

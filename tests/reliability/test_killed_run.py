@@ -3,10 +3,8 @@ what a killed run leaves behind is hidden and removed by the next successful run
 
 from __future__ import annotations
 
-import json
 import os
 import random
-import shutil
 import signal
 import subprocess
 import sys
@@ -16,25 +14,7 @@ from pathlib import Path
 import pytest
 
 from fqcheck import cli
-from tests.reliability.model_spec import model_spec
-
-KILLABLE = Path(__file__).with_name("killable_run.py")
-SPEC = model_spec("Killed-run test")
-NAMES = ("report.pdf", "report.html", "results.json")
-
-
-def _files(out: Path) -> dict[str, bytes]:
-    return {p.name: p.read_bytes() for p in sorted(out.iterdir())}
-
-
-def _complete(files: dict[str, bytes]) -> bool:
-    """All three files, a PDF that ends, results.json that parses with a verdict."""
-    if sorted(files) != sorted(NAMES):
-        return False
-    pdf = files["report.pdf"]
-    if not (pdf.startswith(b"%PDF") and pdf.rstrip().endswith(b"%%EOF")):
-        return False
-    return json.loads(files["results.json"])["verdict"] == "pass"
+from tests.reliability.reports import KILLABLE, hidden_leftovers, is_complete, report_files, visible
 
 
 def _start(point: str, spec: Path, out: Path) -> subprocess.Popen[str]:
@@ -55,68 +35,38 @@ def _kill(point: str, proc: subprocess.Popen[str]) -> None:
     assert proc.wait(timeout=30) == -signal.SIGKILL
 
 
-def _hidden_leftovers(parent: Path) -> list[str]:
-    return sorted(p.name for p in parent.iterdir() if p.name.startswith(".out."))
-
-
-def _visible(parent: Path) -> list[str]:
-    return sorted(p.name for p in parent.iterdir() if not p.name.startswith("."))
-
-
-@pytest.fixture(scope="module")
-def first_report(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
-    """The previous report: one real run, copied into each test's directory."""
-    root = tmp_path_factory.mktemp("first")
-    spec = root / "specs" / "k.yaml"
-    spec.parent.mkdir()
-    spec.write_text(SPEC)
-    out = root / "out"
-    assert cli.main(["run", str(spec), "--out", str(out)]) == cli.EXIT_PASS
-    assert _complete(_files(out))
-    return spec, out
-
-
-@pytest.fixture()
-def campaign(first_report: tuple[Path, Path], tmp_path: Path) -> tuple[Path, Path]:
-    spec = tmp_path / "specs" / "k.yaml"
-    spec.parent.mkdir()
-    spec.write_text(SPEC)
-    shutil.copytree(first_report[1], tmp_path / "out")
-    return spec, tmp_path / "out"
-
-
 def test_killed_at_each_stage_of_writing(campaign: tuple[Path, Path],
                                          capsys: pytest.CaptureFixture[str]) -> None:
     """Killed while writing the PDF or just before the swap: the previous report, byte for
     byte.  Killed just after the swap: the new report, complete.  Either way only hidden
     directories are left, and the next successful run removes them."""
     spec, out = campaign
-    previous = _files(out)
+    previous = report_files(out)
     procs = [(point, _start(point, spec, out)) for point in ("mid_write", "before_swap")]
     for point, proc in procs:  # both run at once: neither touches out/ before its pause
         _kill(point, proc)
-        assert _files(out) == previous, point
-        assert _visible(out.parent) == ["out", "specs"], point
-    assert len(_hidden_leftovers(out.parent)) == 2  # one unfinished report per killed run
-    before_swap = set(_hidden_leftovers(out.parent))
+        assert report_files(out) == previous, point
+        assert visible(out.parent) == ["out", "specs"], point
+    assert len(hidden_leftovers(out.parent)) == 2  # one unfinished report per killed run
+    before_swap = set(hidden_leftovers(out.parent))
 
     _kill_at("after_swap", spec, out)
-    assert _complete(_files(out))
-    assert _visible(out.parent) == ["out", "specs"]
-    (old,) = set(_hidden_leftovers(out.parent)) - before_swap
-    assert _files(out.parent / old) == previous  # the swap happened; the old one is hidden
+    assert is_complete(report_files(out))
+    assert visible(out.parent) == ["out", "specs"]
+    (old,) = set(hidden_leftovers(out.parent)) - before_swap
+    assert report_files(out.parent / old) == previous  # the swap happened; the old one is hidden
 
     assert cli.main(["run", str(spec), "--out", str(out)]) == cli.EXIT_PASS
     capsys.readouterr()
-    assert _complete(_files(out))
-    assert _hidden_leftovers(out.parent) == []
+    assert is_complete(report_files(out))
+    assert hidden_leftovers(out.parent) == []
 
 
 def test_killed_after_random_delays(campaign: tuple[Path, Path]) -> None:
     """Wherever the kill lands (import, identification, fit, PDF, swap), the directory holds
     a complete report: the previous one byte for byte, or (killed after the swap) the new."""
     spec, out = campaign
-    previous = _files(out)
+    previous = report_files(out)
     rng = random.Random(int(os.environ.get("FQCHECK_KILL_SEED", "8")))
     for _ in range(2):
         proc = _start("none", spec, out)
@@ -124,6 +74,6 @@ def test_killed_after_random_delays(campaign: tuple[Path, Path]) -> None:
         if proc.poll() is None:
             os.kill(proc.pid, signal.SIGKILL)
         proc.wait(timeout=60)
-        now = _files(out)
-        assert now == previous or _complete(now), sorted(now)
-        assert _visible(out.parent) == ["out", "specs"]
+        now = report_files(out)
+        assert now == previous or is_complete(now), sorted(now)
+        assert visible(out.parent) == ["out", "specs"]

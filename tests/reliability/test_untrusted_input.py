@@ -7,10 +7,11 @@ import json
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from fqcheck import cli, pipeline
-from fqcheck.errors import ReportError, SpecError
+from fqcheck.errors import DataError, ReportError, SpecError
 from fqcheck.report import pdf
 from reliability.csvgen import write_csv
 
@@ -140,3 +141,65 @@ def test_inside_path_with_dotdot_that_stays_inside_is_allowed(tmp_path: Path) ->
 def test_pdf_fetcher_refuses_outside_urls(url: str) -> None:
     with pytest.raises(ReportError):
         pdf.SafeURLFetcher().fetch(url.replace("fqcheck-template:", pdf.TEMPLATE_SCHEME))
+
+
+LINKED = """\
+fqcheck: 1
+title: Links
+{allow}datasets:
+  flt:
+    file: {file}
+    channels:
+      F: {{column: force}}
+      d: {{column: pos}}
+"""
+
+
+def test_symlinks_are_resolved_before_the_outside_rule(tmp_path: Path) -> None:
+    """What counts is where the bytes live: a link inside the campaign to a file inside it
+    is read; a link to a file (or through a directory) outside is refused unless allowed."""
+    campaign = tmp_path / "campaign"
+    (campaign / "specs").mkdir(parents=True)
+    inside = write_csv(campaign / "data" / "flight.csv")
+    outside = write_csv(tmp_path / "elsewhere" / "flight.csv")
+    (campaign / "data" / "inside.csv").symlink_to(inside)
+    (campaign / "data" / "outside.csv").symlink_to(outside)
+    (campaign / "data" / "away").symlink_to(outside.parent, target_is_directory=True)
+    spec = campaign / "specs" / "s.yaml"
+    spec.write_text(LINKED.format(allow="", file="../data/inside.csv"))
+    assert pipeline.load(spec).read_dataset("flt").channels["F"].values.size == 3001
+    for file in ("../data/outside.csv", "../data/away/flight.csv"):
+        spec.write_text(LINKED.format(allow="", file=file))
+        with pytest.raises(SpecError, match="outside the campaign directory") as info:
+            pipeline.load(spec)
+        assert info.value.key == "datasets.flt.file" and info.value.line == 5
+        spec.write_text(LINKED.format(allow="allow_outside_paths: true\n", file=file))
+        assert pipeline.load(spec).read_dataset("flt").channels["F"].values.size == 3001
+
+
+@pytest.mark.parametrize("mat73", [False, True])
+@pytest.mark.parametrize("kind", ["external_link", "external_storage", "virtual"])
+def test_hdf5_reading_other_files_only_when_allowed(tmp_path: Path, kind: str,
+                                                   mat73: bool) -> None:
+    """External links, external storage and virtual datasets (HDF5 and MATLAB v7.3) are
+    refused by default, even pointing inside the campaign; with allow_outside_paths the
+    values are those of the other file (the generator's sweep, an independent truth)."""
+    from reliability.csvgen import sweep_table
+    from reliability.h5gen import raw_floats, write_h5
+
+    campaign = tmp_path / "campaign"
+    (campaign / "specs").mkdir(parents=True)
+    other = (raw_floats(campaign / "data" / "pos.bin", sweep_table()["pos"])
+             if kind == "external_storage" else
+             write_h5(campaign / "data" / "other.h5", {"kind": "good"}))
+    name = "flight.mat" if mat73 else "flight.h5"
+    write_h5(campaign / "data" / name, {"kind": kind, "target": str(other), "mat73": mat73})
+    spec = campaign / "specs" / "s.yaml"
+    spec.write_text(LINKED.format(allow="", file=f"../data/{name}"))
+    with pytest.raises(DataError, match=r"reading other files is refused|external link") as info:
+        pipeline.load(spec).read_dataset("flt")
+    assert info.value.key == "datasets.flt.channels.d.column"
+    assert "allow_outside_paths: true" in (info.value.hint or "")
+    spec.write_text(LINKED.format(allow="allow_outside_paths: true\n", file=f"../data/{name}"))
+    got = pipeline.load(spec).read_dataset("flt").channels["d"].values
+    np.testing.assert_array_equal(got, sweep_table()["pos"])
