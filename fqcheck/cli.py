@@ -85,7 +85,9 @@ class _Interrupts:
         try:
             yield
         finally:
-            signal.signal(signal.SIGINT, previous)
+            # the command is done: a Ctrl-C while the interpreter exits changes nothing
+            signal.signal(signal.SIGINT, signal.SIG_IGN if previous is _interrupted_at_start_up
+                          else previous)
 
 
 class _Messages:

@@ -12,7 +12,9 @@ each figure when it is asked for (``PendingSVGs.get``), so the PDF layout can ru
 this process while the figures are drawn in the others.
 
 Faults: the workers ignore SIGINT (Ctrl-C reaches the whole process group; this process
-alone answers it, and ends the workers). A worker that dies (killed, out of memory)
+alone answers it, and ends the workers) and end when this process does (killed, it cannot
+end them: Linux ``PR_SET_PDEATHSIG``, else a watch on the parent). A worker that dies
+(killed, out of memory)
 breaks the pool (``concurrent.futures`` notices at once, nothing hangs); every figure it
 had not delivered is then drawn here, serially, to the same bytes.
 
@@ -23,9 +25,13 @@ spawn) the figures are drawn serially.
 
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 import multiprocessing
 import os
 import signal
+import threading
+import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -40,6 +46,7 @@ Job = tuple[str, Callable[[], Any]]
 Outcome = str | BaseException
 
 _JOBS: Sequence[Job] = ()  # set in the parent just before the fork, read by the children
+_PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 
 def _run(index: int) -> Outcome:
@@ -62,9 +69,23 @@ def _run_pickled(index: int) -> Outcome:
     return out
 
 
-def _worker_init() -> None:
-    """In each worker: Ctrl-C is the parent's to answer."""
+def _worker_init(parent: int) -> None:
+    """In each worker: Ctrl-C is the parent's to answer, and the worker ends with the
+    parent (killed, it cannot end its workers; they would wait for work for ever)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)  # Linux: the kernel does it
+    except (OSError, AttributeError):
+        threading.Thread(target=_watch_parent, args=(parent,), daemon=True).start()
+    if os.getppid() != parent:  # the parent died before prctl took effect
+        os._exit(1)
+
+
+def _watch_parent(parent: int) -> None:
+    while os.getppid() == parent:
+        time.sleep(1.0)
+    os._exit(1)
 
 
 def processes_wanted(n_jobs: int) -> int:
@@ -115,7 +136,7 @@ class PendingSVGs:
             try:
                 self._pool = ProcessPoolExecutor(
                     workers, mp_context=multiprocessing.get_context("fork"),
-                    initializer=_worker_init)
+                    initializer=_worker_init, initargs=(os.getpid(),))
                 # submitted in document order: the layout asks for them in that order; with
                 # fork every worker starts at the first submit, holding _JOBS
                 self._futures = [self._pool.submit(_run_pickled, i)

@@ -118,7 +118,8 @@ def check(
                     raise where(f"{key}.file", f"cannot use data file {ds.file!r}: "
                                 f"{exc.strerror or exc}", None) from None
                 if not is_file:
-                    what = "is a directory" if is_dir else "does not exist"
+                    what = ("is a directory" if is_dir else "is not a regular file (a pipe or "
+                            "a device?)" if path.exists() else "does not exist")
                     raise where(f"{key}.file", f"data file {ds.file!r} {what} ({path})", None)
             _check_own_times(ds, key, where)
         elif isinstance(ds, SimulateDataset):

@@ -237,7 +237,12 @@ def load_spec(
     p = Path(path)
     fname = str(path)
     try:
-        raw = p.read_bytes()
+        if p.is_dir():
+            raise IsADirectoryError
+        if p.exists() and not p.is_file():  # a FIFO or a device would block or never end
+            raise SpecError("is not a regular file (a pipe or a device?)", file=fname)
+        with open(p, "rb") as f:
+            raw = f.read(MAX_SPEC_BYTES + 1)
     except FileNotFoundError:
         raise SpecError("spec file not found", file=fname) from None
     except IsADirectoryError:
@@ -246,8 +251,8 @@ def load_spec(
         raise SpecError(f"cannot read the spec: {_one_line(exc.strerror or str(exc))}",
                         file=fname) from None
     if len(raw) > MAX_SPEC_BYTES:
-        raise SpecError(f"the spec is {len(raw)} bytes; more than {MAX_SPEC_BYTES} is not a "
-                        "spec", file=fname)
+        raise SpecError(f"the spec is more than {MAX_SPEC_BYTES} bytes, which is not a spec",
+                        file=fname)
     if b"\x00" in raw:
         raise SpecError("the spec contains NUL bytes (a binary file?)", file=fname,
                         line=raw[: raw.index(b"\x00")].count(b"\n") + 1)

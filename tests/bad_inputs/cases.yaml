@@ -2166,3 +2166,15 @@
     phugoid:
       p: {dataset: flt, channel: d, release: 10, end: 100}
   expect: {key: phugoid.p.end, line: 8, message: "end 100 s is beyond the record"}
+
+- id: spec_is_a_named_pipe
+  # reading it would block for ever
+  files: {specs/pipe.yaml: {fifo: true}}
+  args: [run, "{campaign}/specs/pipe.yaml", --out, "{out}"]
+  spec: *valid_model
+  expect: {key: null, file: "pipe.yaml", message: "is not a regular file"}
+
+- id: data_file_is_a_named_pipe
+  files: {data/good.csv: {fifo: true}}
+  spec: *flt_csv
+  expect: {key: datasets.flt.file, line: 5, message: "is not a regular file"}

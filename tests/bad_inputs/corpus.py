@@ -81,6 +81,8 @@ def build(case: Mapping[str, Any], tmp: Path) -> Built:
         path.parent.mkdir(parents=True, exist_ok=True)
         if what.get("dir"):
             path.mkdir()
+        elif what.get("fifo"):
+            os.mkfifo(path)
         elif "symlink" in what:
             os.symlink(what["symlink"].format(**subst), path)
         elif "h5" in what:
@@ -125,6 +127,9 @@ def snapshot(root: Path) -> dict[str, bytes | None]:
             out[os.path.relpath(os.path.join(dirpath, d), root) + "/"] = None
         for f in filenames:
             p = os.path.join(dirpath, f)
+            if not os.path.isfile(p) and not os.path.islink(p):  # a FIFO: never read it
+                out[os.path.relpath(p, root)] = b"<not a regular file>"
+                continue
             try:
                 out[os.path.relpath(p, root)] = Path(p).read_bytes()
             except PermissionError:  # the chmod 000 case, when not root

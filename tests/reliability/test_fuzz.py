@@ -120,7 +120,7 @@ def mutated_specs(draw: st.DrawFn) -> dict[str, Any]:
         parent, last = _parent(doc, path), path[-1]
         if op == "perturb":
             factor = draw(st.sampled_from([-1.0, 0.0, 0.5, 0.9, 1.1, 2.0, 10.0, 1e6, 1e-6,
-                                           math.nan, math.inf]))
+                                           1e14, 1e300, math.nan, math.inf]))
             parent[last] = parent[last] * factor
         elif op == "delete":
             del parent[last]

@@ -132,3 +132,32 @@ def test_ctrl_c_after_random_delays(campaign: tuple[Path, Path]) -> None:
         assert now == previous or is_complete(now), sorted(now)
         previous = now
         assert visible(out.parent) == ["out", "specs"]
+
+
+def test_a_killed_run_leaves_no_figure_worker_behind(campaign: tuple[Path, Path]) -> None:
+    """SIGKILL of the report process while a worker draws: the worker ends too (before, it
+    waited for work for ever, holding the terminal's pipes open)."""
+    spec, out = campaign
+    previous = report_files(out)
+    proc = _start("figure", spec, out)
+    assert proc.stdout is not None
+    assert proc.stdout.readline().strip() == "PAUSED figure"  # said by the worker
+    proc.send_signal(signal.SIGKILL)
+    proc.communicate(timeout=30)  # returns only when every holder of the pipes is gone
+    assert _living_in_group(proc.pid) == []
+    assert report_files(out) == previous
+
+
+def _living_in_group(pgid: int) -> list[int]:
+    """Processes of group ``pgid`` that are not zombies (/proc; a zombie waits for init)."""
+    if not Path("/proc/self/stat").exists():
+        pytest.skip("needs /proc")
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[2]) == pgid and fields[0] != "Z":
+            out.append(int(stat.parent.name))
+    return out
