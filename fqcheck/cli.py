@@ -46,13 +46,17 @@ from fqcheck.errors import FqcheckError, ReportError  # noqa: E402
 EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 
 
+# control, surrogate, private-use, unassigned, line and paragraph separator characters
+_ESCAPED = {"Cc", "Cs", "Co", "Cn", "Zl", "Zp"}
+
+
 def safe(text: object) -> str:
     """``text`` on one line, its control and bidirectional-formatting characters escaped
     (``\\x1b``, ``\\u202e``), so nothing from a spec can drive the terminal."""
     out = []
     for ch in str(text):
         cat = unicodedata.category(ch)
-        if cat == "Cc" or (cat == "Cf" and ch not in "\u200d"):
+        if cat in _ESCAPED or (cat == "Cf" and ch != "\u200d"):  # keep the emoji joiner
             code = ord(ch)
             out.append(f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}")
         else:
@@ -61,7 +65,15 @@ def safe(text: object) -> str:
 
 
 def _say(line: str, stream: Any = None) -> None:
-    print(safe(line), file=stream if stream is not None else sys.stdout, flush=True)
+    """Print one line; characters the stream cannot encode are shown as escapes."""
+    stream = stream if stream is not None else sys.stdout
+    text = safe(line)
+    encoding = getattr(stream, "encoding", None) or "utf-8"
+    try:
+        text.encode(encoding)
+    except (UnicodeEncodeError, LookupError):
+        text = text.encode("ascii", "backslashreplace").decode("ascii")
+    print(text, file=stream, flush=True)
 
 
 class _Interrupts:
@@ -165,7 +177,7 @@ class _RunState:
 
             try:
                 target = self.out.resolve()
-            except OSError:
+            except (OSError, RuntimeError):
                 target = self.out
             if target in atomic.committed:
                 return "interrupted; the new report is complete"

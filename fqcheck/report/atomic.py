@@ -74,6 +74,19 @@ def _error(out_dir: Path, message: str, hint: str | None = _HINT) -> ReportError
     return ReportError(message, file=str(out_dir), key="--out", hint=hint)
 
 
+def resolved(out_dir: Path) -> Path:
+    """``out_dir`` with every link resolved; a ReportError for a link loop or a name the
+    file system refuses."""
+    try:
+        return out_dir.resolve()
+    except RuntimeError:  # Python 3.11: "Symlink loop from ..."
+        raise _error(out_dir, "cannot use the report directory: a loop of symbolic links",
+                     "choose another directory with --out") from None
+    except OSError as exc:
+        raise _error(out_dir, f"cannot use the report directory: {exc.strerror or exc}",
+                     "choose another directory with --out") from None
+
+
 def _listing(names: list[str]) -> str:
     shown = sorted(names)[:4]
     more = len(names) - len(shown)
@@ -103,8 +116,8 @@ def _is_report(out_dir: Path, names: list[str]) -> bool:
 
 def check_replaceable(out_dir: Path) -> None:
     """ReportError unless ``out_dir`` is absent, empty or an fqcheck report (module rule)."""
+    target = resolved(out_dir)
     try:
-        target = out_dir.resolve()
         if not target.exists():
             return
         if not target.is_dir():
@@ -125,8 +138,8 @@ def check_replaceable(out_dir: Path) -> None:
 
 
 def _check_writable(out_dir: Path) -> Path:
+    parent = resolved(out_dir).parent
     try:
-        parent = out_dir.resolve().parent
         probe = parent
         while not probe.exists():
             probe = probe.parent
@@ -188,7 +201,7 @@ def atomic_directory(out_dir: Path) -> Iterator[Path]:
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
-    target = out_dir.resolve()
+    target = resolved(out_dir)
     with _sigint_held():
         if target.exists():
             if not _exchange(tmp, target):
@@ -207,7 +220,7 @@ def atomic_directory(out_dir: Path) -> Iterator[Path]:
 
 
 def _tmp_prefix(out_dir: Path) -> str:
-    return f".{out_dir.resolve().name}.tmp-"
+    return f".{resolved(out_dir).name}.tmp-"
 
 
 def _alive(pid: int) -> bool:

@@ -2178,3 +2178,19 @@
   files: {data/good.csv: {fifo: true}}
   spec: *flt_csv
   expect: {key: datasets.flt.file, line: 5, message: "is not a regular file"}
+
+- id: out_through_a_loop_of_links
+  # was an internal error (RuntimeError: Symlink loop)
+  files: {loop_a: {symlink: loop_b}, loop_b: {symlink: loop_a}}
+  args: [run, "{spec}", --out, "{campaign}/loop_a/out"]
+  spec: *valid_model
+  expect: {key: "--out", file: "loop_a", message: "a loop of symbolic links"}
+
+- id: limit_noncharacter_in_title
+  # XML (the report) refuses U+FFFF; it once ran to a report with a font warning
+  spec: |
+    fqcheck: 1
+    title: "A title with \uFFFF in it"
+    datasets:
+      m: {model: {num: [1], den: [1, 1]}}
+  expect: {key: title, line: 2, message: "non-character U+FFFF at position 13"}

@@ -118,16 +118,17 @@ def snapshot(root: Path) -> dict[str, bytes | None]:
     """Every path under ``root`` (hidden ones too): file bytes, or None for a directory."""
     out: dict[str, bytes | None] = {}
     for dirpath, dirnames, filenames in os.walk(root):
-        for d in list(dirnames):  # a link to a directory: its target, not its contents
-            if os.path.islink(os.path.join(dirpath, d)):
-                dirnames.remove(d)
-                out[os.path.relpath(os.path.join(dirpath, d), root) + "@"] = os.fsencode(
-                    os.readlink(os.path.join(dirpath, d)))
+        for name in [*dirnames, *filenames]:  # a link: where it points, not what is there
+            p = os.path.join(dirpath, name)
+            if os.path.islink(p):
+                out[os.path.relpath(p, root) + "@"] = os.fsencode(os.readlink(p))
+        dirnames[:] = [d for d in dirnames if not os.path.islink(os.path.join(dirpath, d))]
+        filenames = [f for f in filenames if not os.path.islink(os.path.join(dirpath, f))]
         for d in dirnames:
             out[os.path.relpath(os.path.join(dirpath, d), root) + "/"] = None
         for f in filenames:
             p = os.path.join(dirpath, f)
-            if not os.path.isfile(p) and not os.path.islink(p):  # a FIFO: never read it
+            if not os.path.isfile(p):  # a FIFO: never read it
                 out[os.path.relpath(p, root)] = b"<not a regular file>"
                 continue
             try:

@@ -14,6 +14,7 @@ import random
 import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -144,6 +145,9 @@ def test_a_killed_run_leaves_no_figure_worker_behind(campaign: tuple[Path, Path]
     assert proc.stdout.readline().strip() == "PAUSED figure"  # said by the worker
     proc.send_signal(signal.SIGKILL)
     proc.communicate(timeout=30)  # returns only when every holder of the pipes is gone
+    deadline = time.monotonic() + 10.0  # a process may take a moment to finish exiting
+    while _living_in_group(proc.pid) and time.monotonic() < deadline:
+        time.sleep(0.1)
     assert _living_in_group(proc.pid) == []
     assert report_files(out) == previous
 

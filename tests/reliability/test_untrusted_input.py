@@ -203,3 +203,20 @@ def test_hdf5_reading_other_files_only_when_allowed(tmp_path: Path, kind: str,
     spec.write_text(LINKED.format(allow="allow_outside_paths: true\n", file=f"../data/{name}"))
     got = pipeline.load(spec).read_dataset("flt").channels["d"].values
     np.testing.assert_array_equal(got, sweep_table()["pos"])
+
+
+def test_output_survives_a_terminal_that_is_not_utf8(tmp_path: Path) -> None:
+    """A name fqcheck cannot encode for the terminal is shown escaped, not a crash."""
+    import os
+    import subprocess
+    import sys
+
+    spec = tmp_path / "spécs" / "s.yaml"
+    spec.parent.mkdir()
+    spec.write_text("fqcheck: 1\ntitle: Café\ndatasets:\n  m: {model: {num: [1], den: [1, 1]}}\n",
+                    encoding="utf-8")
+    env = {**os.environ, "PYTHONIOENCODING": "ascii"}
+    proc = subprocess.run([sys.executable, "-m", "fqcheck.cli", "validate", str(spec)],
+                          capture_output=True, text=True, env=env, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "sp\\xe9cs" in proc.stdout and "valid" in proc.stdout

@@ -24,11 +24,12 @@ class CsvTable:
     def __init__(self, path: Path, allow_external: bool = False) -> None:
         self.path = path
         size = path.stat().st_size
-        if size > MAX_CSV_BYTES:
-            raise DataError(f"the CSV file is {size:,} bytes; fqcheck reads at most "
-                            f"{MAX_CSV_BYTES:,}", file=path, hint="store a record this "
-                            "large as HDF5 or Parquet")
-        raw = path.read_bytes()
+        with open(path, "rb") as f:  # bounded: /proc and device files report size 0
+            raw = f.read(MAX_CSV_BYTES + 1) if size <= MAX_CSV_BYTES else b""
+        if size > MAX_CSV_BYTES or len(raw) > MAX_CSV_BYTES:
+            raise DataError(f"the CSV file is more than {MAX_CSV_BYTES:,} bytes; fqcheck "
+                            "reads no more", file=path, hint="store a record this large as "
+                            "HDF5 or Parquet")
         if b"\x00" in raw[:65536]:
             raise DataError("not a CSV text file (binary content: NUL bytes)", file=path)
         try:

@@ -57,8 +57,9 @@ MAX_GRID_POINTS = 5000
 MAX_FREE_ITEMS = 1000  # a list or mapping inside options, tolerances, inline boundaries
 MAX_FREE_DEPTH = 10
 
-# C0 and C1 control characters other than tab, newline and carriage return
-_CONTROL_RE = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
+# C0 and C1 control characters other than tab, newline and carriage return; the
+# non-characters XML (the report) refuses
+_CONTROL_RE = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\ufffe\uffff]")
 
 
 def _magnitude(limit: float) -> AfterValidator:
@@ -74,8 +75,9 @@ def _magnitude(limit: float) -> AfterValidator:
 def _no_control(v: str) -> str:
     m = _CONTROL_RE.search(v)
     if m is not None:
-        raise ValueError(f"control character U+{ord(m.group()):04X} at position {m.start()} "
-                         "is not allowed in a spec string")
+        what = "non-character" if ord(m.group()) > 0xFFFD else "control character"
+        raise ValueError(f"{what} U+{ord(m.group()):04X} at position {m.start()} is not "
+                         "allowed in a spec string")
     return v
 
 
