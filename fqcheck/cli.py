@@ -1,15 +1,15 @@
 """Command line: ``fqcheck run | validate | schema | criteria``.
 
-Exit codes (architecture.md): 0 every check and comparison passed; 1 the run
-completed but something failed (the report is written); 2 bad input (one
-message naming file, line and key; nothing written); 3 a bug in fqcheck; 130
+Exit codes (architecture.md): 0 the campaign's claim is shown (every required check
+and comparison passes at the stated confidence); 1 the run completed but the claim
+failed or is inconclusive (the report is written and says which items and why); 2 bad
+input (one message naming file, line and key; nothing written); 3 a bug in fqcheck; 130
 interrupted (Ctrl-C: one line saying what is on disk).
 
 What reaches the terminal is one line per message: control characters from the spec
 or the arguments are shown escaped, a library's warning is one ``fqcheck: warning:``
 line (the pipeline turns its own warnings into findings of the report), and no
-traceback is ever printed unless ``FQCHECK_DEBUG=1``.
-"""
+traceback is ever printed unless ``FQCHECK_DEBUG=1``."""
 
 from __future__ import annotations
 
@@ -38,10 +38,13 @@ from collections.abc import Iterator, Sequence  # noqa: E402
 from contextlib import contextmanager  # noqa: E402
 from pathlib import Path  # noqa: E402
 from types import FrameType  # noqa: E402
-from typing import Any, NoReturn  # noqa: E402
+from typing import TYPE_CHECKING, Any, NoReturn  # noqa: E402
 
 from fqcheck import __version__  # noqa: E402
 from fqcheck.errors import FqcheckError, ReportError  # noqa: E402
+
+if TYPE_CHECKING:
+    from fqcheck.report.results import Results
 
 EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 
@@ -201,13 +204,23 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from fqcheck import pipeline
 
     results = pipeline.run_to(spec_path, out)
-    n_checks = len(results.checks)
-    n_failed = sum(not c.passed for c in results.checks)
-    n_cmp = len(results.comparisons)
-    n_cmp_failed = sum(c.verdict != "pass" for c in results.comparisons)
-    _say(f"{results.verdict.upper()}: {n_checks - n_failed}/{n_checks} checks and "
-         f"{n_cmp - n_cmp_failed}/{n_cmp} comparisons pass; report in {out}/report.pdf")
+    _say(summary_line(results, out))
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
+
+
+def summary_line(results: Results, out: Path) -> str:
+    """'INCONCLUSIVE: of 24 required items 20 pass, 0 fail, 4 inconclusive (3 informational);
+    report in DIR/report.pdf'."""
+    outcomes = [o for _, o in results.claim_outcomes]
+    n_info = len(results.checks) + len(results.comparisons) - len(outcomes)
+    n_advisory = sum(v.advisory for v in results.checks)
+    counts = ", ".join(f"{outcomes.count(k)} {k}" for k in ("pass", "fail", "inconclusive"))
+    info = ""
+    if n_info:
+        info = f" ({n_info} informational" + (f", {n_advisory} of them advisory" if n_advisory
+                                             else "") + ")"
+    return (f"{results.verdict.upper()}: of {len(outcomes)} required items {counts}{info}; "
+            f"report in {out}/report.pdf")
 
 
 def _count(n: int, noun: str) -> str:
@@ -238,12 +251,37 @@ def _cmd_schema(args: argparse.Namespace) -> int:
 
 
 def _cmd_criteria(args: argparse.Namespace) -> int:
-    from fqcheck.criteria.registry import list_criteria
+    """Every criterion, then each boundary it reads under ``--standard``: value, confidence
+    tag, document (edition) paragraph / table / figure and the confirming sources, with
+    the named alternatives of disputed numbers."""
+    from fqcheck.criteria.boundaries import default_boundaries, edition_sets, secondary_sources
+    from fqcheck.criteria.registry import criterion_boundaries, list_criteria
+    from fqcheck.report.summary import boundary_value_full
 
-    for item in list_criteria():
-        print(f"{item.id:24s} {item.title}")
+    bset = default_boundaries(args.standard)
+    print(f"Criteria and boundaries under {args.standard} (sets: "
+          f"{', '.join(edition_sets(args.standard))}; the later set wins a key)")
+    items = [i for i in list_criteria() if args.criterion in (None, i.id)]
+    if not items:
+        known = ", ".join(i.id for i in list_criteria())
+        raise FqcheckError(f"unknown criterion {args.criterion!r} (known: {known})")
+    for item in items:
+        print(f"\n{item.id} - {item.title}")
         for ref in item.references:
-            print(f"{'':24s}   {ref}")
+            print(f"  reference: {ref}")
+        for b in criterion_boundaries(item.id, bset):
+            flag = "  [UNVERIFIED: advisory]" if b.unverified else ""
+            print(f"  {b.name} = {boundary_value_full(b)}  [{b.confidence}]{flag}")
+            print(f"      {b.source}  (set {b.set})")
+            if b.note:
+                print(f"      note: {b.note}")
+            for a in b.alternatives:
+                print(f"      alternative {a.variant!r} = {boundary_value_full(a)} "
+                      f"[{a.confidence}]: {a.source}")
+    if args.sources:
+        print("\nSecondary sources (confirmed by):")
+        for sid, info in secondary_sources().items():
+            print(f"  {sid}: {info['what']}\n      where: {info['where']}")
     return EXIT_PASS
 
 
@@ -270,7 +308,13 @@ def build_parser() -> argparse.ArgumentParser:
     v.set_defaults(func=_cmd_validate)
     s = sub.add_parser("schema", help="print the spec's JSON Schema")
     s.set_defaults(func=_cmd_schema)
-    c = sub.add_parser("criteria", help="list the criteria and their references")
+    c = sub.add_parser("criteria", help="list the criteria and every boundary with its "
+                                        "document, edition and paragraph/table/figure")
+    c.add_argument("--standard", choices=("MIL-STD-1797A", "MIL-F-8785C"),
+                   default="MIL-STD-1797A", help="edition whose boundaries are listed")
+    c.add_argument("--criterion", help="list one criterion only")
+    c.add_argument("--sources", action="store_true",
+                   help="also list the secondary sources the boundaries cite")
     c.set_defaults(func=_cmd_criteria)
     return p
 

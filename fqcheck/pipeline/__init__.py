@@ -5,10 +5,12 @@ the report, written atomically. Bad input found on the way (a missing column, a
 fit range with no coherent point) is a located ``FqcheckError`` raised before
 anything is written; a failed criterion or comparison is a result.
 
-One module per stage, each a verb on the working state (``campaign.Campaign``):
-``datasets.load_datasets`` (and ``identify_phugoids``), ``responses.identify_responses``
-(and ``quality_findings``), ``fits.fit_all``, ``timing.check_timing``, ``checks.check_all``,
-``comparisons.compare_all``; ``campaign.freeze`` makes the Results.
+One module per stage, each a pure function of the spec and the frozen results of the
+stages before it, returning its own frozen result: ``datasets.load`` (-> Data) and
+``datasets.identify_phugoids``, ``responses.identify`` and ``responses.quality_findings``,
+``fits.fit``, ``timing.check_timing``, ``checks.check_all``, ``comparisons.compare_all``;
+``campaign.freeze`` makes the Results. Nothing a stage is given is changed, so a stage's
+result depends only on its inputs (the cache, ``pipeline.cache``, keys it on them).
 """
 
 from __future__ import annotations
@@ -16,24 +18,22 @@ from __future__ import annotations
 import warnings
 from collections.abc import Callable
 from pathlib import Path
-from typing import TypeVar
+from typing import Any, TypeVar
 
 from fqcheck import loes
 from fqcheck.criteria.registry import CRITERION_IDS
 from fqcheck.data import Finding
-from fqcheck.pipeline.campaign import Campaign, freeze
+from fqcheck.pipeline import datasets, fits, responses
+from fqcheck.pipeline.campaign import Data, freeze
 from fqcheck.pipeline.checks import check_all
 from fqcheck.pipeline.comparisons import compare_all
-from fqcheck.pipeline.datasets import identify_phugoids, load_datasets
-from fqcheck.pipeline.fits import fit_all
-from fqcheck.pipeline.responses import identify_responses, quality_findings
 from fqcheck.pipeline.timing import check_timing
 from fqcheck.report import atomic
 from fqcheck.report.results import Results
 from fqcheck.report.writer import write_report
 from fqcheck.spec import Spec, load_spec
 
-__all__ = ["Campaign", "load", "run", "run_to"]
+__all__ = ["Data", "load", "run", "run_to"]
 
 
 def load(spec_path: Path) -> Spec:
@@ -57,28 +57,35 @@ def run(spec: Spec) -> Results:
     A warning a stage raises (numpy's RuntimeWarnings, a library's UserWarning) becomes a
     finding of that stage in the report (``numerical_warning``), never a raw stderr line.
     """
-    c = Campaign(spec, {}, {}, {}, {}, {}, [])
-    inputs = _stage(c, "datasets", "reading the data", load_datasets)
-    _stage(c, "phugoid", "identifying the phugoid", identify_phugoids)
-    _stage(c, "responses", "identifying the responses", identify_responses)
-    _stage(c, "fits", "fitting the LOES", fit_all)
-    _stage(c, "responses", "assessing the data", quality_findings)
-    _stage(c, "timing_checks", "checking the timing", check_timing)
-    checks = _stage(c, "checks", "evaluating the criteria", check_all)
-    comparisons = _stage(c, "comparisons", "comparing", compare_all)
-    return freeze(c, inputs, checks, comparisons)
+    warned: list[Finding] = []
+    data = _stage(warned, "datasets", "reading the data", datasets.load, spec)
+    phugoids = _stage(warned, "phugoid", "identifying the phugoid",
+                      datasets.identify_phugoids, spec, data)
+    frs = _stage(warned, "responses", "identifying the responses", responses.identify, spec,
+                 data)
+    fitted = _stage(warned, "fits", "fitting the LOES", fits.fit, spec, frs, phugoids)
+    findings = _stage(warned, "responses", "assessing the data", responses.quality_findings,
+                      spec, data, frs)
+    timing, timing_findings = _stage(warned, "timing_checks", "checking the timing",
+                                     check_timing, spec, data)
+    checks = _stage(warned, "checks", "evaluating the criteria", check_all, spec, frs, fitted)
+    comparisons = _stage(warned, "comparisons", "comparing", compare_all, spec, frs, fitted,
+                         checks)
+    return freeze(spec, data, frs, fitted, tuple(findings) + tuple(timing_findings)
+                  + tuple(warned), timing, checks, comparisons)
 
 
 T = TypeVar("T")
 
 
-def _stage(c: Campaign, section: str, doing: str, step: Callable[[Campaign], T]) -> T:
-    """``step(c)``, its warnings recorded as findings of ``section`` (one per distinct
-    warning)."""
+def _stage(warned: list[Finding], section: str, doing: str, step: Callable[..., T],
+           *args: Any) -> T:
+    """``step(*args)``, its warnings recorded in ``warned`` as findings of ``section`` (one
+    per distinct warning)."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RuntimeWarning)
         warnings.simplefilter("always", UserWarning)
-        out = step(c)
+        out = step(*args)
     seen: set[tuple[str, str]] = set()
     for w in caught:
         where = f"{_short_path(w.filename)}:{w.lineno}"
@@ -86,9 +93,9 @@ def _stage(c: Campaign, section: str, doing: str, step: Callable[[Campaign], T])
         if (text, where) in seen:
             continue
         seen.add((text, where))
-        c.findings.append(Finding(section, "numerical_warning", "warning",
-                                  f"{w.category.__name__} while {doing}: {text} ({where}); "
-                                  "the results of this stage may not be trustworthy"))
+        warned.append(Finding(section, "numerical_warning", "warning",
+                              f"{w.category.__name__} while {doing}: {text} ({where}); "
+                              "the results of this stage may not be trustworthy"))
     return out
 
 

@@ -1036,7 +1036,41 @@
       f: {response: r, form: second_order, range: [0.3, 30]}
     comparisons:
       - {kind: redesign_transparency, baseline: f, candidate: f, tolerances: {gian_db: 1}}
-  expect: {key: "comparisons[0].tolerances", line: 10, message: "gian_db"}
+  expect: {key: "comparisons[0].tolerances.gian_db", line: 10, message: "unknown key 'gian_db'"}
+- id: comparison_muad_sigma_replaced_by_confidence
+  spec: |
+    fqcheck: 1
+    title: A tolerance that let noise pass a difference
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    comparisons:
+      - {kind: redesign_transparency, baseline: f, candidate: f, tolerances: {muad_sigma: 2}}
+  expect: {key: "comparisons[0].tolerances", line: 10, message: "settings.confidence"}
+- id: settings_confidence_out_of_range
+  spec: |
+    fqcheck: 1
+    title: A confidence of one would never pass anything
+    settings: {confidence: 1.0}
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+  expect: {key: "settings.confidence", line: 3, message: "less than 1"}
+- id: check_required_not_a_boolean
+  spec: |
+    fqcheck: 1
+    title: required must be true or false
+    datasets:
+      m: {model: {num: [1], den: [1, 2, 1]}}
+    responses:
+      r: {dataset: m}
+    fits:
+      f: {response: r, form: second_order, range: [0.3, 30]}
+    checks:
+      - {criterion: muad, fit: f, required: "no"}
+  expect: {key: "checks[0].required", line: 10, message: "boolean"}
 
 - id: comparison_unknown_kind
   spec: |
@@ -1841,7 +1875,8 @@
   expect: {key: "datasets.m.model.den[1]", line: 4, message: "larger in magnitude than 1e+100"}
 
 - id: number_tolerance_nan_is_not_a_pass
-  # muad_sigma .nan turned a fail (464 % of the envelope) into PASS, recorded nowhere
+  # muad_sigma .nan turned a fail (464 % of the envelope) into PASS, recorded nowhere;
+  # muad_sigma is no tolerance now (settings.confidence is), the class is any NaN tolerance
   spec: &two_models |
     fqcheck: 1
     title: Two clearly different models
@@ -1858,8 +1893,8 @@
       - kind: redesign_transparency
         baseline: a
         candidate: b
-        tolerances: {muad_sigma: .nan}
-  expect: {key: "comparisons[0].tolerances.muad_sigma", line: 16, message: "must be a finite number, got nan"}
+        tolerances: {param_rel: .nan}
+  expect: {key: "comparisons[0].tolerances.param_rel", line: 16, message: "must be a finite number, got nan"}
 
 - id: number_tolerance_inf
   spec: |
@@ -1896,7 +1931,7 @@
         baseline: a
         candidate: b
         tolerances: {param_rel: {omega: .nan, zeta: 0.1}}
-  expect: {key: "comparisons[0].tolerances.param_rel", line: 16, message: "omega: must be a finite number"}
+  expect: {key: "comparisons[0].tolerances.param_rel.omega", line: 16, message: "must be a finite number"}
 
 - id: number_tolerance_band_of_strings
   spec: |
@@ -1913,7 +1948,7 @@
       b: {response: b, form: second_order, range: [0.3, 30]}
     comparisons:
       - {kind: redesign_transparency, baseline: a, candidate: b, tolerances: {band: ["0.1", "10"]}}
-  expect: {key: "comparisons[0].tolerances", line: 13, message: "band must be [low, high] in rad/s (two numbers)"}
+  expect: {key: "comparisons[0].tolerances.band[0]", line: 13, message: "must be a valid number, got '0.1'"}
 
 - id: number_criterion_option_inf
   spec: |

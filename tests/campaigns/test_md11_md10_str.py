@@ -41,11 +41,19 @@ def test_fits_match_truth(run, fit, record):
 
 
 def test_almost_identical(run):
+    """Seed: "almost identical flying qualities". In truth the two differ by LASE's small
+    pitch damper only (truth.yaml): never shown false; on these records (turbulence, one
+    pass each) the random error of q (~0.4 dB) cannot show the ratio inside the 1.3 dB
+    envelope at 95 %, so inconclusive, with the record length that would; the CAP Level
+    is the same on both, and shown so."""
     c = comparison(run[0], "str_pitch_rate")
-    assert c["verdict"] == "pass"  # seed: "almost identical flying qualities"
-    assert c["inside_muad"] is True
-    levels = {ch["id"]: ch["level"] for ch in run[0]["checks"]}
-    assert levels["cap:md11"] == levels["cap:md10"]
+    assert c["verdict"] == "inconclusive"
+    assert "record length" in c["resolve"]
+    parts = {p["name"]: p for p in c["components"]}
+    assert parts["parameters"]["outcome"] == "pass"  # within the 10 % tolerance, shown
+    assert parts["criterion cap"]["outcome"] == "pass"
+    levels = {ch["id"]: (ch["level"], ch["level_range"]) for ch in run[0]["checks"]}
+    assert levels["cap:md11"] == levels["cap:md10"] == (2, [2, 2])
 
 
 def test_golden(run):
@@ -69,13 +77,15 @@ def _q_over_f(omega_sp: float) -> TransferFunctionModel:
 
 
 def _record(path: Path, omega_sp: float, seed: int) -> None:
-    """An exponential sweep 0.3-12 rad/s (120 s) with hand remnant; q with sensor noise."""
+    """Four exponential sweeps 0.3-12 rad/s (120 s each) with hand remnant; q with sensor
+    noise. Four, not one: at 95 % simultaneous confidence the few averages of a single
+    sweep leave the envelope claim inconclusive (docs/statistics.md)."""
     rng = np.random.default_rng(seed)
-    t = np.arange(0.0, 130.0, 1.0 / FS_HZ)
+    t = np.arange(0.0, 490.0, 1.0 / FS_HZ)
     w0, w1, T = 0.3, 12.0, 120.0
-    tt = np.clip(t - 5.0, 0.0, T)
+    tt = np.mod(np.clip(t - 5.0, 0.0, 4 * T), T)
     phase = w0 * T / np.log(w1 / w0) * (np.exp(tt / T * np.log(w1 / w0)) - 1.0)
-    active = (t >= 5.0) & (t <= 5.0 + T)
+    active = (t >= 5.0) & (t <= 5.0 + 4 * T)
     force = np.where(active, 10.0 * np.sin(phase), 0.0)
     force += np.convolve(rng.normal(0, 0.5, t.size), np.ones(10) / 10, mode="same")
     q = _q_over_f(omega_sp).simulate(t, force)
@@ -128,7 +138,7 @@ def test_same_aircraft_different_noise_no_perceptible_difference(tmp_path):
     assert res.fits["a"].value("omega_sp") == pytest.approx(1.3, rel=0.02)
     assert c.verdict == "pass"
     assert c.reasons[0].startswith("Claim: no perceptible difference")
-    assert c.details["summary"] == "no perceptible difference"
+    assert c.details["summary"] == "no perceptible difference (shown)"
     assert c.inside_muad
     crit = {d["criterion"]: d for d in c.details["criteria"]}
     assert not crit["cap"]["level_changed"]
@@ -140,7 +150,9 @@ def test_fifteen_percent_short_period_change_is_a_difference(tmp_path):
     assert c.verdict == "fail"
     moved = {d.name: d for d in c.param_differences if d.significant}
     assert "omega_sp" in moved and moved["omega_sp"].difference > 0.15
-    assert any(r.startswith("Parameter omega_sp moved") and "beyond" in r for r in c.reasons)
+    # 0.195 +/- 0.02 against the 0.13 allowed (10 %): shown beyond the tolerance
+    assert moved["omega_sp"].outcome == "fail"
+    assert "Decided by:" in c.reasons[0] and "parameters" in c.reasons[0]
     assert any(r.startswith("Criterion cap moved") for r in c.reasons)
     cap = next(d for d in c.details["criteria"] if d["criterion"] == "cap")
     v = {x["name"]: x for x in cap["values"]}
@@ -153,11 +165,17 @@ def test_fifteen_percent_short_period_change_is_a_difference(tmp_path):
 
 
 def test_report_overlays_both_aircraft_on_the_criteria_charts(run):
-    """Each side's CAP and bandwidth points on one chart per comparison, labelled by role."""
+    """Each side's CAP points on one chart per comparison, labelled by role. The bandwidth
+    checks have no Level (no source gives Category C regions), so no bandwidth chart."""
     from pypdf import PdfReader
 
     text = "".join(p.extract_text() for p in PdfReader(run[1] / "report.pdf").pages)
-    for cid, chart in (("str_pitch_rate", "Control anticipation parameter"),
-                       ("str_attitude_bandwidth", "Bandwidth criterion")):
-        assert f"Comparison {cid}, baseline against candidate. {chart}" in text
+    assert ("Comparison str_pitch_rate, baseline against candidate. Control anticipation "
+            "parameter") in text
+    assert "Comparison str_attitude_bandwidth, baseline against candidate. Bandwidth" not in text
     assert "md11 (baseline)" in text and "md10 (candidate)" in text  # the chart legends
+    checks = {c["id"]: c for c in run[0]["checks"]}
+    for side in ("md11", "md10"):
+        bw = checks[f"bandwidth:theta_{side}"]
+        assert bw["evaluated"] is False and "Category C" in bw["reason"]
+        assert bw["values"]["omega_bw_phase"] > 0 and bw["values"]["tau_p"] > 0

@@ -34,16 +34,16 @@ def _spec(tmp_path: Path, text: str) -> Path:
 
 def test_a_stage_warning_is_a_finding(tmp_path: Path, capsys: pytest.CaptureFixture[str],
                                       monkeypatch: pytest.MonkeyPatch) -> None:
-    real_fit_all = pipeline.fit_all
+    real_fit = pipeline.fits.fit
 
-    def fit_all(c: Any) -> None:
+    def fit(*args: Any) -> Any:
         with np.errstate(over="warn"):
             for _ in range(2):  # a real numpy RuntimeWarning, twice: one finding
                 np.float64(1e308) * np.float64(10.0)
         warnings.warn("the optimizer did something odd", UserWarning, stacklevel=1)
-        real_fit_all(c)
+        return real_fit(*args)
 
-    monkeypatch.setattr(pipeline, "fit_all", fit_all)
+    monkeypatch.setattr(pipeline.fits, "fit", fit)
     out = tmp_path / "out"
     rc = cli.main(["run", str(_spec(tmp_path, model_spec("Warnings"))), "--out", str(out)])
     captured = capsys.readouterr()
@@ -96,7 +96,7 @@ comparisons:
 """
 
 
-@pytest.mark.parametrize("tolerances", ["{}", "{muad_sigma: 2}", "{muad_sigma: 1.0e+15}"])
+@pytest.mark.parametrize("tolerances", ["{}", "{spread_fraction: 0.25}", "{param_rel: 1.0e+15}"])
 def test_clearly_different_models_fail(tmp_path: Path, capsys: pytest.CaptureFixture[str],
                                        tolerances: str) -> None:
     """The independent truth: b has a 5x slower, 12x more delayed response than a; no
@@ -105,7 +105,7 @@ def test_clearly_different_models_fail(tmp_path: Path, capsys: pytest.CaptureFix
     rc = cli.main(["run", str(_spec(tmp_path, TWO_MODELS.format(tolerances=tolerances))),
                    "--out", str(out)])
     capsys.readouterr()
-    if tolerances == "{muad_sigma: 1.0e+15}":  # a huge but finite allowance is the user's
+    if tolerances == "{param_rel: 1.0e+15}":  # a huge but finite allowance is the user's
         assert rc in (cli.EXIT_PASS, cli.EXIT_FAIL)
         return
     assert rc == cli.EXIT_FAIL
@@ -113,10 +113,10 @@ def test_clearly_different_models_fail(tmp_path: Path, capsys: pytest.CaptureFix
     assert cmp["verdict"] == "fail"
 
 
-@pytest.mark.parametrize("tolerances", ["{muad_sigma: .nan}", "{muad_sigma: .inf}",
+@pytest.mark.parametrize("tolerances", ["{param_rel: .nan}", "{param_abs: .inf}",
                                         "{spread_fraction: .nan}", "{criteria_rel: -.inf}",
                                         "{param_rel: {omega: .nan}}", "{band: [.nan, 10]}",
-                                        "{band: ['0.1', '10']}", "{muad_sigma: '2'}"])
+                                        "{band: ['0.1', '10']}", "{criteria_rel: '2'}"])
 def test_non_finite_or_non_numeric_tolerances_are_bad_input(
         tmp_path: Path, capsys: pytest.CaptureFixture[str], tolerances: str) -> None:
     out = tmp_path / "out"

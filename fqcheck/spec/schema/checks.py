@@ -7,6 +7,7 @@ from typing import Annotated, Any, Literal
 from pydantic import (
     Discriminator,
     Field,
+    StrictBool,
     Tag,
     field_validator,
     model_validator,
@@ -15,6 +16,7 @@ from pydantic import (
 from fqcheck.data.models import TransferFunctionModel
 from fqcheck.spec.schema.base import (
     MAX_ITEMS,
+    MAX_PARAMS,
     Fraction,
     FreeMapping,
     FrequencyPair,
@@ -22,12 +24,13 @@ from fqcheck.spec.schema.base import (
     NonEmpty,
     NonNegativeNumber,
     StrictModel,
+    Text,
     Windows,
     increasing_pair,
     positive_pair,
 )
 from fqcheck.spec.schema.datasets import TransferFunctionSpec
-from fqcheck.spec.schema.settings import AircraftClass, Category, Level
+from fqcheck.spec.schema.settings import AircraftClass, Category, FlightPhase, Level, phase_category
 
 
 def _boundaries_kind(v: Any) -> str:
@@ -49,9 +52,12 @@ class Check(StrictModel):
     response: Id | None = None
     boundaries: BoundariesSpec | None = None
     category: Category | None = None
+    flight_phase: FlightPhase | None = None
     aircraft_class: AircraftClass | None = None
     required_level: Level | None = None
     options: FreeMapping = {}
+    required: StrictBool | None = Field(
+        None, description="part of the campaign's claim (default true); false: informational")
     id: NonEmpty  # last, so a missing criterion/subject is reported before the auto id
 
     @model_validator(mode="before")
@@ -67,11 +73,62 @@ class Check(StrictModel):
     def _one_subject(self) -> Check:
         if (self.fit is None) == (self.response is None):
             raise ValueError("give exactly one of 'fit' or 'response'")
+        if self.flight_phase is not None:
+            cat = phase_category(self.flight_phase)
+            if self.category is not None and self.category != cat:
+                raise ValueError(f"flight_phase {self.flight_phase} is Category {cat}, but "
+                                 f"category is {self.category}")
         return self
 
     @property
     def subject(self) -> str:
         return self.fit if self.fit is not None else str(self.response)
+
+
+def _param_tolerance_kind(v: Any) -> str:
+    return "<per parameter>" if isinstance(v, dict) else "<every parameter>"
+
+
+#: One tolerance for every parameter, or a mapping parameter -> tolerance.
+ParamTolerance = Annotated[
+    Annotated[NonNegativeNumber, Tag("<every parameter>")]
+    | Annotated[dict[Text, NonNegativeNumber], Field(max_length=MAX_PARAMS),
+                Tag("<per parameter>")],
+    Discriminator(_param_tolerance_kind)]
+
+
+class ComparisonTolerances(StrictModel):
+    """What a comparison's claim allows (docs/spec.md, comparisons).  Every number is a
+    finite number: a NaN or an infinity can never turn a difference into a pass."""
+
+    band: Annotated[FrequencyPair, Field(description="[lo, hi] rad/s: the compared "
+                                                      "(required) band")] | None = None
+    required_band: Annotated[FrequencyPair, Field(description="model_following: [lo, hi] "
+                                                               "rad/s where following must "
+                                                               "be accurate")] | None = None
+    require_muad: StrictBool = True
+    spread_fraction: NonNegativeNumber = 0.25
+    param_rel: ParamTolerance | None = None
+    param_abs: ParamTolerance | None = None
+    criteria_rel: NonNegativeNumber | None = None
+    allow_level_change: StrictBool = False
+
+    @model_validator(mode="before")
+    @classmethod
+    def _replaced(cls, v: Any) -> Any:
+        if isinstance(v, dict):
+            for old in ("muad_sigma", "muad_min_points"):
+                if old in v:
+                    raise ValueError(
+                        f"'{old}' is no longer a tolerance: the random error is allowed for "
+                        "by settings.confidence (the simultaneous confidence band of the "
+                        "difference, docs/statistics.md), and no point is ignored")
+        return v
+
+    @field_validator("band", "required_band")
+    @classmethod
+    def _band(cls, v: tuple[float, float] | None) -> tuple[float, float] | None:
+        return None if v is None else positive_pair(increasing_pair(v))
 
 
 class Comparison(StrictModel):
@@ -83,7 +140,9 @@ class Comparison(StrictModel):
     baseline: Id
     candidate: Id
     spread: Annotated[list[Id], Field(max_length=MAX_ITEMS)] | None = None
-    tolerances: FreeMapping = {}
+    tolerances: ComparisonTolerances = ComparisonTolerances()
+    required: StrictBool | None = Field(
+        None, description="part of the campaign's claim (default true); false: informational")
     id: NonEmpty  # last, like Check.id
 
     @model_validator(mode="before")

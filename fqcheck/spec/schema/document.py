@@ -81,4 +81,5 @@ UNION_TAGS: dict[str, type[BaseModel] | None] = {
     "<relation name>": None, "<reference transfer function>": TransferFunctionSpec,
     "<number>": None, "<text>": None,
     "<boundary set name>": None, "<inline boundaries>": None,
+    "<every parameter>": None, "<per parameter>": None,
 }
