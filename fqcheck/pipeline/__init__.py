@@ -55,7 +55,7 @@ def run(spec: Spec) -> Results:
     """Every stage of the campaign in order; returns the frozen Results.
 
     A warning a stage raises (numpy's RuntimeWarnings, a library's UserWarning) becomes a
-    finding of that stage in the report (``numerical_warning``), never a raw stderr line.
+    finding of that stage in the report (``numerics``), never a raw stderr line.
     """
     warned: list[Finding] = []
     data = _stage(warned, "datasets", "reading the data", datasets.load, spec)
@@ -93,7 +93,7 @@ def _stage(warned: list[Finding], section: str, doing: str, step: Callable[..., 
         if (text, where) in seen:
             continue
         seen.add((text, where))
-        warned.append(Finding(section, "numerical_warning", "warning",
+        warned.append(Finding(section, "numerics", "warning",
                               f"{w.category.__name__} while {doing}: {text} ({where}); "
                               "the results of this stage may not be trustworthy"))
     return out

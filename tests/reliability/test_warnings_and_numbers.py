@@ -2,7 +2,7 @@
 failed claim into a pass.
 
 - A warning raised inside a stage (numpy's RuntimeWarning, a library's UserWarning) is a
-  ``numerical_warning`` finding of that stage in the report; stderr stays empty.
+  ``numerics`` finding of that stage in the report; stderr stays empty.
 - A warning or log record outside the pipeline (the report stage) is one formatted
   ``fqcheck: warning:`` line, said once however often it is raised.
 - The comparison of two clearly different models fails with the default tolerances, and
@@ -50,12 +50,12 @@ def test_a_stage_warning_is_a_finding(tmp_path: Path, capsys: pytest.CaptureFixt
     assert rc == cli.EXIT_PASS, captured.err
     assert captured.err == ""
     findings = [f for f in json.loads((out / "results.json").read_text())["findings"]
-                if f["code"] == "numerical_warning"]
+                if f["code"] == "numerics"]
     assert [f["subject"] for f in findings] == ["fits", "fits"]
     assert "RuntimeWarning while fitting the LOES: overflow encountered" in findings[0]["message"]
     assert "UserWarning while fitting the LOES: the optimizer did something odd" in (
         findings[1]["message"])
-    assert "numerical_warning" in (out / "report.html").read_text(encoding="utf-8")
+    assert "RuntimeWarning while fitting the LOES" in (out / "report.html").read_text("utf-8")
 
 
 def test_a_warning_outside_the_pipeline_is_one_line(tmp_path: Path,
