@@ -45,8 +45,9 @@ _RENAME_EXCHANGE = 2
 MARKER = ".fqcheck-report"
 MARKER_TEXT = ("This directory holds a report written by fqcheck. `fqcheck run` replaces it "
                "as a whole:\nkeep nothing else here.\n")
-#: The files a report directory holds besides the marker.
-REPORT_FILES = ("report.pdf", "report.html", "results.json")
+#: The files a report directory holds besides the marker (``.fqcheck-run.json``: what a
+#: programme's report depends on, ``fqcheck.programme``).
+REPORT_FILES = ("report.pdf", "report.html", "results.json", ".fqcheck-run.json")
 _LEGACY_JSON = re.compile(rb'^\{\s*"schema_version": \d+,\s*"fqcheck_version": "')
 _HINT = "give --out a new or empty directory, or the directory of an earlier fqcheck report"
 

@@ -80,10 +80,9 @@ def native_versions() -> dict[str, str]:
     except Exception:  # provenance must never fail a run
         blas = []
     if blas:
-        # sorted: the libraries' load order varies between runs, the report must not
+        # sorted: the libraries' load order depends on which module imported them first
         out["blas"] = ", ".join(sorted(
-            f"{i.get('internal_api', '?')} {i.get('version', '?')}" for i in blas
-        ))
+            f"{i.get('internal_api', '?')} {i.get('version', '?')}" for i in blas))
     return out
 
 

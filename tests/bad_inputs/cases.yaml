@@ -100,7 +100,8 @@
   files: {specs/adir.yaml: {dir: true}}
   args: [run, "{campaign}/specs/adir.yaml", --out, "{out}"]
   spec: "fqcheck: 1\n"
-  expect: {key: null, file: "adir.yaml", message: "is a directory"}
+  # a directory is a programme now (fqcheck run specs/); this one holds no spec
+  expect: {key: null, file: "adir.yaml", message: "the directory holds no *.yaml spec"}
 
 # --- types and values ----------------------------------------------------------------------
 
@@ -1507,7 +1508,7 @@
 - id: out_usage_error_is_one_line
   args: [run]
   spec: *valid_model
-  expect: {key: null, file: "fqcheck run", message: "the following arguments are required: spec",
+  expect: {key: null, file: "fqcheck run", message: "the following arguments are required: SPEC",
            hint: "--help"}
 
 # --- YAML that recursed -------------------------------------------------------------------

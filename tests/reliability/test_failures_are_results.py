@@ -52,7 +52,9 @@ def _run(tmp_path: Path, text: str, capsys: pytest.CaptureFixture[str]) -> tuple
     spec.parent.mkdir(parents=True)
     spec.write_text(text)
     out = tmp_path / "out"
-    rc = cli.main(["run", str(spec), "--out", str(out)])
+    # no stage cache: a fit made with a broken optimizer (below) must not be stored, or a
+    # later run of the same campaign in this session reads it (it did: exit 1, not 0)
+    rc = cli.main(["run", str(spec), "--out", str(out), "--no-cache"])
     err = capsys.readouterr().err
     assert "Traceback" not in err and "internal error" not in err, err
     for name in ("report.pdf", "report.html", "results.json"):

@@ -30,7 +30,7 @@ def _start(point: str, spec: Path, out: Path, jobs: str = "2") -> subprocess.Pop
     env = {k: v for k, v in os.environ.items() if k != "FQCHECK_DEBUG"}
     env["FQCHECK_JOBS"] = jobs  # one figure worker beside the PDF layout
     return subprocess.Popen([sys.executable, str(KILLABLE), point, "run", str(spec),
-                             "--out", str(out)], stdout=subprocess.PIPE,
+                             "--out", str(out), "--no-cache"], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, cwd=spec.parent, env=env,
                             start_new_session=True)
 

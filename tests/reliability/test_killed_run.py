@@ -19,7 +19,7 @@ from tests.reliability.reports import KILLABLE, hidden_leftovers, is_complete, r
 
 def _start(point: str, spec: Path, out: Path) -> subprocess.Popen[str]:
     return subprocess.Popen([sys.executable, str(KILLABLE), point, "run", str(spec),
-                             "--out", str(out)], stdout=subprocess.PIPE,
+                             "--out", str(out), "--no-cache"], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, cwd=spec.parent)
 
 

@@ -45,9 +45,10 @@ def test_a_stage_warning_is_a_finding(tmp_path: Path, capsys: pytest.CaptureFixt
 
     monkeypatch.setattr(pipeline.fits, "fit", fit)
     out = tmp_path / "out"
-    rc = cli.main(["run", str(_spec(tmp_path, model_spec("Warnings"))), "--out", str(out)])
+    rc = cli.main(["run", str(_spec(tmp_path, model_spec("Warnings"))), "--out", str(out),
+                   "--no-cache"])
     captured = capsys.readouterr()
-    assert rc == cli.EXIT_PASS, captured.err
+    assert rc == cli.EXIT_PASS, (captured.out, captured.err)
     assert captured.err == ""
     findings = [f for f in json.loads((out / "results.json").read_text())["findings"]
                 if f["code"] == "numerics"]
@@ -71,9 +72,10 @@ def test_a_warning_outside_the_pipeline_is_one_line(tmp_path: Path,
 
     monkeypatch.setattr(pipeline, "write_report", write_report)
     rc = cli.main(["run", str(_spec(tmp_path, model_spec("Library warnings"))),
-                   "--out", str(tmp_path / "out")])
-    err = capsys.readouterr().err.splitlines()
-    assert rc == cli.EXIT_PASS
+                   "--out", str(tmp_path / "out"), "--no-cache"])
+    captured = capsys.readouterr()
+    err = captured.err.splitlines()
+    assert rc == cli.EXIT_PASS, (captured.out, captured.err)
     assert len(err) == 2, err
     assert err[0].startswith("fqcheck: warning: a library warning over three lines (UserWarning")
     assert err[1] == "fqcheck: warning: weasyprint: Ignored `x: y` at 1:2, unknown property"
