@@ -1,4 +1,4 @@
-"""Command line: ``fqcheck run | validate | schema | criteria``.
+"""Command line: ``fqcheck run | validate | init | schema | criteria``.
 
 Exit codes (architecture.md): 0 the campaign's claim is shown (every required check
 and comparison passes at the stated confidence); 1 the run completed but the claim
@@ -206,6 +206,8 @@ def _spec_paths(given: Sequence[str]) -> tuple[list[Path], bool]:
             is_dir = p.is_dir()
         except OSError:  # a name too long ...: the loader says so
             is_dir = False
+        if is_dir and p.suffix.lower() in (".yaml", ".yml"):
+            raise FqcheckError("is a directory, not a spec file", file=p, key="SPEC")
         if is_dir:
             programme = True
             found = sorted([*p.glob("*.yaml"), *p.glob("*.yml")])
@@ -306,18 +308,23 @@ def _count(n: int, noun: str) -> str:
 
 
 def _cmd_validate(args: argparse.Namespace) -> int:
-    """Load the spec and run every stage without writing the report: whatever ``run``
-    would refuse, ``validate`` refuses."""
-    from fqcheck import pipeline
+    from fqcheck import api  # the spec stage and the registries only: no scipy, no report
 
-    spec = pipeline.load(Path(args.spec))
-    pipeline.run(spec)
+    spec = api.load(Path(args.spec))
+    if args.full:
+        from fqcheck import pipeline
+
+        pipeline.run(spec)  # every stage, nothing written: refuses what run refuses
     counts = [_count(len(spec.datasets), "dataset"), _count(len(spec.responses), "response"),
               _count(len(spec.fits), "fit"), _count(len(spec.checks), "check"),
               _count(len(spec.comparisons), "comparison")]
     if spec.timing_checks:
         counts.append(_count(len(spec.timing_checks), "timing check"))
-    _say(f"{args.spec}: valid ({', '.join(counts)})")
+    if args.full:
+        _say(f"{args.spec}: valid ({', '.join(counts)}); every stage ran on the data")
+    else:
+        _say(f"{args.spec}: valid as a spec ({', '.join(counts)}); the data were not read "
+             "(--full runs every stage on them)")
     return EXIT_PASS
 
 
@@ -371,11 +378,101 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(EXIT_BAD_INPUT)
 
 
+EXIT_CODES = """\
+exit codes:
+  0  the campaign's claim passes (every required check and comparison, at the stated
+     confidence)
+  1  the run completed but the claim fails or is inconclusive (the report says which
+     items and why)
+  2  bad input: one line naming the file, line and key; nothing written
+  3  a bug in fqcheck (one line; FQCHECK_DEBUG=1 shows the traceback)"""
+
+HELP = {
+    "run": ("run campaign specs and write their reports",
+            "Identify the frequency responses, fit the LOES, evaluate the criteria and the\n"
+            "comparisons, and write report.pdf, report.html and results.json into the report\n"
+            "directory (replaced atomically; nothing is written when the input is bad).\n"
+            "Several specs, or a directory, run as a programme with an index of verdicts.",
+            "examples:\n"
+            "  fqcheck run specs/717_column.yaml               # -> reports/717_column/\n"
+            "  fqcheck run specs/717_column.yaml --out /tmp/r  # another directory\n"
+            "  fqcheck run specs/ --jobs 2                     # a programme, reports/index.html\n"
+            "  fqcheck run specs/717_column.yaml --no-cache    # recompute every stage\n\n"
+            + EXIT_CODES + "\n  (a programme exits with the worst code of its campaigns)"),
+    "validate": ("check a spec (--full: run it, writing nothing)",
+                 "Parse and validate the spec (keys, types, units, references, data files\n"
+                 "present) without reading the data; prints what it declares. With --full,\n"
+                 "also read the data and run every stage without writing a report: whatever\n"
+                 "run would refuse (a window longer than the record, a fit range with no\n"
+                 "coherent point), validate --full refuses.",
+                 "examples:\n"
+                 "  fqcheck validate specs/717_column.yaml         # the spec, in under a second\n"
+                 "  fqcheck validate --full specs/717_column.yaml  # and the data, every stage\n\n"
+                 "exit codes:\n"
+                 "  0  the spec is valid\n"
+                 "  2  it is not: one line naming the file, line and key\n"
+                 "  3  a bug in fqcheck"),
+    "init": ("write a starter spec from a data file",
+             "Read a record (CSV, MATLAB, HDF5, Parquet) and write a starter spec: its\n"
+             "columns as channels, the time column and sample rate, the sweep segments found\n"
+             "in the record, the units the header states, and comments on what to fill in.",
+             "examples:\n"
+             "  fqcheck init data/flight_001.csv                # -> flight_001.yaml\n"
+             "  fqcheck init data/flight_001.csv --out specs/flight_001.yaml\n"
+             "  fqcheck init data/flight_001.csv --out -        # print it\n\n"
+             "exit codes:\n"
+             "  0  the spec was written (then: fqcheck validate it)\n"
+             "  2  bad input (the record cannot be read, the spec exists: --force)\n"
+             "  3  a bug in fqcheck"),
+    "schema": ("print the spec's JSON Schema",
+               "The JSON Schema of a campaign spec, for editors (yaml-language-server:\n"
+               "  # yaml-language-server: $schema=fqcheck-spec.schema.json).",
+               "examples:\n"
+               "  fqcheck schema > fqcheck-spec.schema.json\n\n"
+               "exit codes:\n  0  printed\n  3  a bug in fqcheck"),
+    "criteria": ("list the criteria and every boundary with its document, edition and "
+                 "paragraph/table/figure",
+                 "Every criterion id a check may name, its title and references, and each\n"
+                 "boundary it reads under --standard with its value, confidence and source.",
+                 "examples:\n  fqcheck criteria\n  fqcheck criteria --standard MIL-F-8785C "
+                 "--criterion cap --sources\n\nexit codes:\n  0  printed\n"
+                 "  2  an unknown criterion\n  3  a bug in fqcheck"),
+}
+
+
+def _cmd_init(args: argparse.Namespace) -> int:
+    from fqcheck.spec.starter import write_starter
+
+    target = write_starter(Path(args.record), None if args.out is None else args.out,
+                           force=args.force)
+    if target is not None:
+        print(f"{target}: starter spec written; fill in the items marked TODO, then "
+              f"`fqcheck validate {target}`")
+    return EXIT_PASS
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="fqcheck", description=__doc__.splitlines()[0])
+    fmt = argparse.RawDescriptionHelpFormatter
+    p = _Parser(
+        prog="fqcheck", formatter_class=fmt,
+        description="Flying-qualities checks from piloted frequency sweeps: a YAML spec of a\n"
+                    "test campaign in, a certification-support report out.",
+        epilog="examples:\n"
+               "  fqcheck init data/flight_001.csv      # a starter spec from a record\n"
+               "  fqcheck validate specs/717_column.yaml\n"
+               "  fqcheck run specs/717_column.yaml     # report in reports/717_column/\n\n"
+               "'fqcheck COMMAND --help' gives each command's examples and exit codes.\n\n"
+               + EXIT_CODES)
     p.add_argument("--version", action="version", version=f"fqcheck {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    r = sub.add_parser("run", help="run campaign specs and write their reports")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                           parser_class=_Parser)
+
+    def command(name: str) -> argparse.ArgumentParser:
+        short, desc, epilog = HELP[name]
+        return sub.add_parser(name, help=short, description=desc, epilog=epilog,
+                              formatter_class=fmt)
+
+    r = command("run")
     r.add_argument("spec", nargs="+", metavar="SPEC",
                    help="a campaign's YAML spec; several, or a directory of them, run as a "
                         "programme (one report directory each and an index)")
@@ -396,14 +493,21 @@ def build_parser() -> argparse.ArgumentParser:
                    help="run the campaigns on the Dask cluster at ADDRESS (tcp://host:port; "
                         "pip install 'fqcheck[dask]')")
     r.set_defaults(func=_cmd_run)
-    v = sub.add_parser("validate", help="check a spec by running it, without writing a "
-                       "report")
-    v.add_argument("spec")
+    v = command("validate")
+    v.add_argument("spec", help="the campaign's YAML spec")
+    v.add_argument("--full", action="store_true",
+                   help="also read the data and run every stage, writing nothing: "
+                        "refuses whatever run would refuse (takes as long as a run)")
     v.set_defaults(func=_cmd_validate)
-    s = sub.add_parser("schema", help="print the spec's JSON Schema")
+    i = command("init")
+    i.add_argument("record", help="a data file: .csv, .mat, .h5/.hdf5, .parquet")
+    i.add_argument("--out", help="the spec to write (default <record stem>.yaml in the "
+                   "current directory; '-' prints it)")
+    i.add_argument("--force", action="store_true", help="replace an existing spec")
+    i.set_defaults(func=_cmd_init)
+    s = command("schema")
     s.set_defaults(func=_cmd_schema)
-    c = sub.add_parser("criteria", help="list the criteria and every boundary with its "
-                                        "document, edition and paragraph/table/figure")
+    c = command("criteria")
     c.add_argument("--standard", choices=("MIL-STD-1797A", "MIL-F-8785C"),
                    default="MIL-STD-1797A", help="edition whose boundaries are listed")
     c.add_argument("--criterion", help="list one criterion only")

@@ -127,6 +127,11 @@ class FitResult:
     def value(self, name: str) -> float:
         return self.params[name].value
 
+    def _repr_html_(self) -> str:
+        from fqcheck.loes.display import fit_html
+
+        return fit_html(self)
+
 
 def _rebuild_fit_result(state: dict[str, object]) -> FitResult:
     return FitResult(**state)  # type: ignore[arg-type]

@@ -21,6 +21,8 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any, TypeVar
 
+from threadpoolctl import threadpool_limits
+
 from fqcheck import loes
 from fqcheck.criteria.registry import CRITERION_IDS
 from fqcheck.data import Finding
@@ -65,7 +67,17 @@ def run(spec: Spec, cache: StageCache = NO_CACHE) -> Results:
     A warning a stage raises (numpy's RuntimeWarnings, a library's UserWarning) becomes a
     finding of that stage in the report (``numerics``), never a raw stderr line (a result
     whose computation warned is never cached, so its finding comes back on every run).
+
+    BLAS runs on one thread throughout: a threaded LAPACK call sums in another order, and
+    the last-bit difference can move an optimizer across a termination test (a pool worker
+    with two BLAS threads and a Dask worker with one gave different fits). The results so
+    do not depend on the machine's cores; the matrices here are small enough to lose nothing.
     """
+    with threadpool_limits(limits=1, user_api="blas"):
+        return _run(spec, cache)
+
+
+def _run(spec: Spec, cache: StageCache) -> Results:
     warned: list[Finding] = []
     data = _stage(warned, "datasets", "reading the data", datasets.load, spec)
     phugoids = _stage(warned, "phugoid", "identifying the phugoid",

@@ -148,8 +148,10 @@ class StageCache:
             return
 
     def get_or_compute(self, stage: str, parts: Mapping[str, Any],
-                       compute: Callable[[], T]) -> T:
-        """The cached result of ``stage`` for ``parts``, or ``compute()`` (then stored)."""
+                       compute: Callable[[], T],
+                       keep: Callable[[T], bool] | None = None) -> T:
+        """The cached result of ``stage`` for ``parts``, or ``compute()``, then stored
+        unless ``keep`` says no (a failed fit is computed again next time)."""
         if self.directory is None:
             return compute()
         k = key(stage, parts)
@@ -164,7 +166,8 @@ class StageCache:
             value = compute()
         for w in caught:  # passed on, for the stage to report (pipeline.run)
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-        if not caught:  # a result that warned is computed again each time, with its warning
+        # a result that warned is computed again each time, with its warning; a failed fit too
+        if not caught and (keep is None or keep(value)):
             self.put(k, value)
         return value
 

@@ -100,8 +100,8 @@
   files: {specs/adir.yaml: {dir: true}}
   args: [run, "{campaign}/specs/adir.yaml", --out, "{out}"]
   spec: "fqcheck: 1\n"
-  # a directory is a programme now (fqcheck run specs/); this one holds no spec
-  expect: {key: null, file: "adir.yaml", message: "the directory holds no *.yaml spec"}
+  # a directory named like a spec file is a mistake, not a programme (fqcheck run specs/)
+  expect: {key: null, file: "adir.yaml", message: "is a directory, not a spec file"}
 
 # --- types and values ----------------------------------------------------------------------
 

@@ -1,7 +1,7 @@
 """Every case of the bad-input corpus through the real CLI: exit 2, one located line on
 stderr, no traceback, nothing written (the previous report byte-identical, nothing new in
-the file system root); and ``fqcheck validate`` refuses every spec ``run`` refuses, with
-the same line."""
+the file system root); and ``fqcheck validate --full`` refuses every spec ``run`` refuses,
+with the same line."""
 
 from __future__ import annotations
 
@@ -66,7 +66,7 @@ def test_validate_refuses_what_run_refuses(case: dict, tmp_path: Path,
                                            capsys: pytest.CaptureFixture[str],
                                            monkeypatch: pytest.MonkeyPatch) -> None:
     built = build(case, tmp_path)
-    _run(case, built, capsys, monkeypatch, ["validate", str(built.spec)])
+    _run(case, built, capsys, monkeypatch, ["validate", "--full", str(built.spec)])
 
 
 @pytest.mark.parametrize("case_id", SUBPROCESS_CASES)

@@ -52,6 +52,7 @@ from fqcheck.spec.schema.datasets import (
     Matrix,
     ModelDataset,
     ModelSpec,
+    ModelUnits,
     Segment,
     SimulateDataset,
     Simulation,
@@ -63,6 +64,7 @@ from fqcheck.spec.schema.document import (
     UNION_TAGS,
     SpecDocument,
 )
+from fqcheck.spec.schema.scaling import ChannelOverride, ChannelSets, DatasetDefaults, TestMatrix
 from fqcheck.spec.schema.settings import (
     AircraftClass,
     Category,
@@ -74,6 +76,7 @@ from fqcheck.spec.schema.settings import (
     OmegaOverride,
     Settings,
 )
+from fqcheck.spec.schema.units import CanonicalUnits, UnitsText
 
 __all__ = [
     "COMPARISON_KINDS",
@@ -85,7 +88,10 @@ __all__ = [
     "SCHEMA_VERSION",
     "UNION_TAGS",
     "AircraftClass",
+    "CanonicalUnits",
     "Category",
+    "ChannelOverride",
+    "ChannelSets",
     "ChannelSpec",
     "Check",
     "Coefficient",
@@ -95,6 +101,7 @@ __all__ = [
     "CostSettings",
     "CustomForm",
     "Dataset",
+    "DatasetDefaults",
     "FileDataset",
     "FilterRemoved",
     "Fit",
@@ -109,6 +116,7 @@ __all__ = [
     "Matrix",
     "ModelDataset",
     "ModelSpec",
+    "ModelUnits",
     "NonEmpty",
     "NonNegativeNumber",
     "Number",
@@ -129,7 +137,9 @@ __all__ = [
     "SpecDocument",
     "StateSpaceSpec",
     "StrictModel",
+    "TestMatrix",
     "Text",
     "TimingCheck",
     "TransferFunctionSpec",
+    "UnitsText",
 ]

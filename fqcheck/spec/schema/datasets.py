@@ -35,6 +35,7 @@ from fqcheck.spec.schema.base import (
     StrictModel,
     Text,
 )
+from fqcheck.spec.schema.units import UnitsText
 
 Condition = Annotated[dict[Text, NumberOrText], Field(max_length=MAX_PARAMS)]
 
@@ -48,7 +49,7 @@ class ChannelSpec(StrictModel):
     """
 
     column: PathText
-    units: Text = ""
+    units: UnitsText = ""
     scale: Number = 1.0
     delay: Number = 0.0
     time: PathText | None = None
@@ -71,6 +72,7 @@ class FileDataset(StrictModel):
     format: Literal["csv", "mat", "hdf5", "parquet"] | None = None
     time: PathText | None = "time"
     sample_rate_hz: PositiveNumber | None = None
+    channel_set: Id | None = None  # where the channels came from (channel_sets; expanded)
     channels: Annotated[dict[Id, ChannelSpec], Field(min_length=1, max_length=MAX_CHANNELS)]
     segments: Annotated[list[Segment], Field(max_length=MAX_SEGMENTS)] | None = None
     condition: Condition = {}
@@ -202,10 +204,18 @@ ModelSpec = Annotated[
 ]
 
 
+class ModelUnits(StrictModel):
+    """The units a model's input and output are written in (``units: {input, output}``)."""
+
+    input: UnitsText = ""
+    output: UnitsText = ""
+
+
 class ModelDataset(StrictModel):
     """An analytic model evaluated as a frequency response."""
 
     model: ModelSpec
+    units: ModelUnits = ModelUnits()
     condition: Condition = {}
     description: LongText = ""
 
@@ -221,6 +231,7 @@ class Simulation(StrictModel):
     model: ModelSpec
     input: SimulationInput
     output: Id
+    output_units: UnitsText = ""
     noise_std: NonNegativeNumber = 0.0
     seed: Annotated[StrictInt, Field(ge=0, le=int(MAX_MAGNITUDE))] = 0
 

@@ -22,8 +22,10 @@ from fqcheck.spec.schema.base import (
     NonEmpty,
     NonNegativeNumber,
     Number,
+    PositiveNumber,
     StrictModel,
 )
+from fqcheck.spec.schema.units import CanonicalUnits
 
 CostPoints = Annotated[StrictInt, Field(ge=2, le=MAX_COST_POINTS)]
 PointsPerDecade = Annotated[StrictInt, Field(ge=1, le=MAX_POINTS_PER_DECADE)]
@@ -120,6 +122,7 @@ class Settings(StrictModel):
     aircraft_class: AircraftClass = "III"
     required_level: Level = 1
     omega: OmegaGrid = OmegaGrid()
+    units: CanonicalUnits = {}  # {kind: units} replacing entries of the canonical set
 
     @field_validator("required_level", mode="before")
     @classmethod
