@@ -16,6 +16,7 @@ import numpy as np
 from fqcheck.data.models import TransferFunctionModel
 from fqcheck.data.timehistory import TimeHistory
 from fqcheck.errors import DataError
+from fqcheck.freqresp.blas import one_blas_thread
 from fqcheck.freqresp.composite import composite, default_windows
 from fqcheck.freqresp.estimate import estimate, phase_error_deg, random_error
 from fqcheck.freqresp.grid import merge_points
@@ -147,30 +148,31 @@ def identify(
         omega = log_grid(*default_band(fs, history.duration_s, longest))
     omega = merge_points(np.asarray(omega, dtype=float),
                          None if include is None else np.asarray(include, dtype=float))
-    if method == "lpm":
-        fr = lpm(
-            history[input],
-            history[output],
-            fs,
-            np.asarray(omega, dtype=float),
-            segments=segs,
-            name=name or f"{output}/{input}",
-            input=input,
-            output=output,
-        )
-    else:
-        fr = composite(
-            history[input],
-            history[output],
-            fs,
-            np.asarray(omega, dtype=float),
-            windows_s,
-            overlap,
-            segments=segs,
-            name=name or f"{output}/{input}",
-            input=input,
-            output=output,
-        )
+    with one_blas_thread():  # the same estimate on any machine (freqresp.blas)
+        if method == "lpm":
+            fr = lpm(
+                history[input],
+                history[output],
+                fs,
+                np.asarray(omega, dtype=float),
+                segments=segs,
+                name=name or f"{output}/{input}",
+                input=input,
+                output=output,
+            )
+        else:
+            fr = composite(
+                history[input],
+                history[output],
+                fs,
+                np.asarray(omega, dtype=float),
+                windows_s,
+                overlap,
+                segments=segs,
+                name=name or f"{output}/{input}",
+                input=input,
+                output=output,
+            )
     record = dict(fr.method)
     record["dataset"] = history.name
     return FrequencyResponse(

@@ -32,14 +32,13 @@ and the actual overlap is at least the nominal one.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from contextlib import AbstractContextManager
 from dataclasses import dataclass
 
 import numpy as np
 from scipy import signal
-from threadpoolctl import ThreadpoolController
 
 from fqcheck.errors import DataError
+from fqcheck.freqresp.blas import one_blas_thread
 
 Segments = Sequence[tuple[int, int]]
 
@@ -154,19 +153,6 @@ def _is_uniform(omega: np.ndarray) -> bool:
     return bool(np.allclose(d, d[0], rtol=1e-9, atol=0.0))
 
 
-_controller: ThreadpoolController | None = None
-
-
-def _one_blas_thread() -> AbstractContextManager[object]:
-    """Context limiting BLAS to one thread: the products here are small, and a threaded
-    gemm of these shapes stalls for tens of ms on a loaded 2-core machine."""
-    global _controller
-    if _controller is None:
-        _controller = ThreadpoolController()
-    limiter: AbstractContextManager[object] = _controller.limit(limits=1, user_api="blas")
-    return limiter
-
-
 # Working memory of one block of the factorised product (rows x A x 2F doubles), and the
 # inner length B: 128 keeps the product's inner dimension long enough for BLAS to run at
 # speed (B ~ sqrt(N) makes it skinny and 2-4x slower at the campaigns' window lengths).
@@ -202,7 +188,7 @@ def _direct(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
     hi = np.exp(-1j * np.outer(np.arange(a) * (b * dt), omega))  # (A, F)
     rows_per_block = max(1, _BLOCK_BYTES // (8 * a * 2 * f))
     out = np.empty((r, f), dtype=complex)
-    with _one_blas_thread():
+    with one_blas_thread():
         for r0 in range(0, r, rows_per_block):
             blk = np.asarray(x[r0 : r0 + rows_per_block], dtype=float)
             if pad:

@@ -40,6 +40,7 @@ from scipy.optimize import least_squares
 from scipy.stats import qmc
 
 from fqcheck.errors import FitError
+from fqcheck.freqresp.blas import one_blas_thread
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.loes.assemble import assemble
 from fqcheck.loes.forms import Form
@@ -186,7 +187,28 @@ def fit(
     seed: int = 0,
 ) -> FitResult:
     """Fit ``form`` (one, or one per response sharing a denominator) to ``responses``
-    over ``fit_range`` (rad/s).  See the module docstring for the method."""
+    over ``fit_range`` (rad/s).  See the module docstring for the method.  BLAS runs on
+    one thread (``freqresp.blas``): the same fit on any machine, pool or notebook."""
+    with one_blas_thread():
+        return _fit(responses, form, fit_range, fixed, bounds, initial, convention,
+                    coherence_threshold, name, labels, n_samples, n_polish, seed)
+
+
+def _fit(
+    responses: Sequence[FrequencyResponse] | FrequencyResponse,
+    form: str | Form | Sequence[str | Form],
+    fit_range: tuple[float, float],
+    fixed: Mapping[str, float] | None,
+    bounds: Mapping[str, tuple[float, float]] | None,
+    initial: Mapping[str, float] | None,
+    convention: CostConvention | None,
+    coherence_threshold: float,
+    name: str,
+    labels: Sequence[str] | None,
+    n_samples: int | None,
+    n_polish: int | None,
+    seed: int,
+) -> FitResult:
     if isinstance(responses, FrequencyResponse):
         responses = [responses]
     responses = list(responses)

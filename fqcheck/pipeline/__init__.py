@@ -19,10 +19,9 @@ import json
 from collections.abc import Mapping
 from pathlib import Path
 
-from threadpoolctl import threadpool_limits
-
 from fqcheck import loes
 from fqcheck.criteria.registry import CRITERION_IDS
+from fqcheck.freqresp.blas import one_blas_thread
 from fqcheck.pipeline import datasets, fits, responses
 from fqcheck.pipeline.cache import NO_CACHE, StageCache
 from fqcheck.pipeline.campaign import Data, freeze
@@ -61,12 +60,10 @@ def run(spec: Spec, cache: StageCache = NO_CACHE) -> Results:
     """Every stage of the campaign in order; returns the frozen Results. With a ``cache``
     the responses and fits whose inputs did not change are read, not computed.
 
-    BLAS runs on one thread throughout: a threaded LAPACK call sums in another order, and
-    the last-bit difference can move an optimizer across a termination test (a pool worker
-    with two BLAS threads and a Dask worker with one gave different fits). The results so
-    do not depend on the machine's cores; the matrices here are small enough to lose nothing.
+    BLAS runs on one thread throughout (``freqresp.blas``): the results do not depend on the
+    machine's cores.
     """
-    with threadpool_limits(limits=1, user_api="blas"):
+    with one_blas_thread():
         return _run(spec, cache)
 
 
