@@ -22,9 +22,7 @@ MODELINE = "# yaml-language-server: $schema=../docs/fqcheck-spec.schema.json"
                                      ["criteria"]])
 def test_help_gives_examples_and_exit_codes(command: list[str],
                                             capsys: pytest.CaptureFixture[str]) -> None:
-    with pytest.raises(SystemExit) as info:
-        cli.main([*command, "--help"])
-    assert info.value.code == 0
+    assert cli.main([*command, "--help"]) == 0  # main returns argparse's exit code
     out = capsys.readouterr().out
     assert "examples:" in out and "exit codes:" in out
     assert "  0  " in out and "  3  a bug in fqcheck" in out

@@ -127,6 +127,10 @@ def test_ctrl_c_after_random_delays(campaign: tuple[Path, Path]) -> None:
         assert "Traceback" not in err, err
         if proc.returncode == 130:
             assert err.splitlines() in ([INTACT], [COMPLETE]), err
+        elif proc.returncode == -signal.SIGINT:
+            # the interpreter was still starting (no Python handler yet): the default
+            # action ended it silently, before any fqcheck code ran
+            assert err == "", err
         else:
             assert proc.returncode == 0 and err == "", (proc.returncode, err)
         now = report_files(out)

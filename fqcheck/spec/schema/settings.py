@@ -22,7 +22,6 @@ from fqcheck.spec.schema.base import (
     NonEmpty,
     NonNegativeNumber,
     Number,
-    PositiveNumber,
     StrictModel,
 )
 from fqcheck.spec.schema.units import CanonicalUnits
