@@ -16,11 +16,15 @@ result depends only on its inputs (the cache, ``pipeline.cache``, keys it on the
 from __future__ import annotations
 
 import json
-from collections.abc import Mapping
+import warnings
+from collections.abc import Callable, Mapping
 from pathlib import Path
+from typing import Any, TypeVar
 
 from fqcheck import loes
 from fqcheck.criteria.registry import CRITERION_IDS
+from fqcheck.data import Finding
+from fqcheck.freqresp.blas import one_blas_thread
 from fqcheck.pipeline import datasets, fits, responses
 from fqcheck.pipeline.cache import NO_CACHE, StageCache
 from fqcheck.pipeline.campaign import Data, freeze
@@ -57,14 +61,68 @@ def run_to(spec_path: Path, out_dir: Path, cache: StageCache = NO_CACHE,
 
 def run(spec: Spec, cache: StageCache = NO_CACHE) -> Results:
     """Every stage of the campaign in order; returns the frozen Results. With a ``cache``
-    the responses and fits whose inputs did not change are read, not computed."""
-    data = datasets.load(spec)
-    phugoids = datasets.identify_phugoids(spec, data)
-    frs = responses.identify(spec, data, cache)
-    fitted = fits.fit(spec, frs, phugoids, cache)
-    findings = responses.quality_findings(spec, data, frs)
-    timing, timing_findings = check_timing(spec, data)
-    checks = check_all(spec, frs, fitted)
-    comparisons = compare_all(spec, frs, fitted, checks)
-    return freeze(spec, data, frs, fitted, findings + timing_findings, timing, checks,
-                  comparisons)
+    the responses and fits whose inputs did not change are read, not computed.
+
+    A warning a stage raises (numpy's RuntimeWarnings, a library's UserWarning) becomes a
+    finding of that stage in the report (``numerics``), never a raw stderr line (a result
+    whose computation warned is never cached, so its finding comes back on every run).
+
+    BLAS runs on one thread throughout (``freqresp.blas``): the results do not depend on the
+    machine's cores.
+    """
+    with one_blas_thread():
+        return _run(spec, cache)
+
+
+def _run(spec: Spec, cache: StageCache) -> Results:
+    warned: list[Finding] = []
+    data = _stage(warned, "datasets", "reading the data", datasets.load, spec)
+    phugoids = _stage(warned, "phugoid", "identifying the phugoid",
+                      datasets.identify_phugoids, spec, data)
+    frs = _stage(warned, "responses", "identifying the responses", responses.identify, spec,
+                 data, cache)
+    fitted = _stage(warned, "fits", "fitting the LOES", fits.fit, spec, frs, phugoids, cache)
+    findings = _stage(warned, "responses", "assessing the data", responses.quality_findings,
+                      spec, data, frs)
+    timing, timing_findings = _stage(warned, "timing_checks", "checking the timing",
+                                     check_timing, spec, data)
+    checks = _stage(warned, "checks", "evaluating the criteria", check_all, spec, frs, fitted)
+    comparisons = _stage(warned, "comparisons", "comparing", compare_all, spec, frs, fitted,
+                         checks)
+    return freeze(spec, data, frs, fitted, tuple(findings) + tuple(timing_findings)
+                  + tuple(warned), timing, checks, comparisons)
+
+
+T = TypeVar("T")
+
+
+def _stage(warned: list[Finding], section: str, doing: str, step: Callable[..., T],
+           *args: Any) -> T:
+    """``step(*args)``, its warnings recorded in ``warned`` as findings of ``section`` (one
+    per distinct warning)."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", RuntimeWarning)
+        warnings.simplefilter("always", UserWarning)
+        out = step(*args)
+    seen: set[tuple[str, str]] = set()
+    for w in caught:
+        where = f"{_short_path(w.filename)}:{w.lineno}"
+        text = " ".join(str(w.message).split())
+        if (text, where) in seen:
+            continue
+        seen.add((text, where))
+        warned.append(Finding(section, "numerics", "warning",
+                              f"{w.category.__name__} while {doing}: {text} ({where}); "
+                              "the results of this stage may not be trustworthy"))
+    return out
+
+
+def _short_path(filename: str) -> str:
+    """A warning's source file from its package on (``scipy/optimize/_lsq/common.py``)."""
+    parts = Path(filename).parts
+    for anchor in ("site-packages", "dist-packages"):
+        if anchor in parts:
+            return "/".join(parts[parts.index(anchor) + 1:])
+    if "fqcheck" in parts:
+        return "/".join(parts[len(parts) - 1 - parts[::-1].index("fqcheck"):])
+    return Path(filename).name

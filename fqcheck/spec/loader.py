@@ -126,6 +126,7 @@ class Spec(SpecDocument):
                 channels={n: c for n, c in ds.channels.items() if c.time is None},
                 segments=ds.segments, sample_rate_hz=ds.sample_rate_hz,
                 format=self.data_format(dataset), condition=ds.condition,
+                allow_external=self.allow_outside_paths,
                 canonical_units=self.settings.units)
         except FqcheckError as err:
             raise self.locate(err, dataset) from err
@@ -149,7 +150,8 @@ class Spec(SpecDocument):
         assert c.time is not None
         key = f"channels.{channel}"
         try:
-            with open_table(self.data_path(dataset), self.data_format(dataset)) as table:
+            with open_table(self.data_path(dataset), self.data_format(dataset),
+                            allow_external=self.allow_outside_paths) as table:
                 got: dict[str, np.ndarray] = {}
                 for k, col in (("time", c.time), ("column", c.column)):
                     try:
@@ -255,7 +257,12 @@ def load_spec(
     p = Path(path)
     fname = str(path)
     try:
-        raw = p.read_bytes()
+        if p.is_dir():
+            raise IsADirectoryError
+        if p.exists() and not p.is_file():  # a FIFO or a device would block or never end
+            raise SpecError("is not a regular file (a pipe or a device?)", file=fname)
+        with open(p, "rb") as f:
+            raw = f.read(MAX_SPEC_BYTES + 1)
     except FileNotFoundError:
         raise SpecError("spec file not found", file=fname) from None
     except IsADirectoryError:
@@ -264,8 +271,8 @@ def load_spec(
         raise SpecError(f"cannot read the spec: {_one_line(exc.strerror or str(exc))}",
                         file=fname) from None
     if len(raw) > MAX_SPEC_BYTES:
-        raise SpecError(f"the spec is {len(raw)} bytes; more than {MAX_SPEC_BYTES} is not a "
-                        "spec", file=fname)
+        raise SpecError(f"the spec is more than {MAX_SPEC_BYTES} bytes, which is not a spec",
+                        file=fname)
     if b"\x00" in raw:
         raise SpecError("the spec contains NUL bytes (a binary file?)", file=fname,
                         line=raw[: raw.index(b"\x00")].count(b"\n") + 1)
@@ -476,6 +483,15 @@ def _describe(err: Mapping[str, Any], path: KeyPath, data: Any,
     if typ == "model_kind":
         return ("a model is either a transfer function {num, den, delay} or a state space "
                 "{A, B, C, D, delay, input, output}, not both or neither"), None
+    ctx = err.get("ctx") or {}
+    if typ == "too_long":
+        return (f"{ctx.get('actual_length', '?')} items; at most {ctx.get('max_length')} "
+                "(fqcheck's limit, docs/reliability.md)"), None
+    if typ == "string_too_long":
+        got = err.get("input")
+        n = len(got) if isinstance(got, str) else "?"
+        return (f"a string of {n} characters; at most {ctx.get('max_length')} "
+                "(fqcheck's limit, docs/reliability.md)"), None
     msg = _clean(err["msg"])
     hint = None
     if typ == "literal_error":
