@@ -3,30 +3,196 @@
 Exit codes (architecture.md): 0 the campaign's claim is shown (every required check
 and comparison passes at the stated confidence); 1 the run completed but the claim
 failed or is inconclusive (the report is written and says which items and why); 2 bad
-input (one message naming file, line and key; nothing written); 3 a bug in fqcheck.
-"""
+input (one message naming file, line and key; nothing written); 3 a bug in fqcheck; 130
+interrupted (Ctrl-C: one line saying what is on disk).
+
+What reaches the terminal is one line per message: control characters from the spec
+or the arguments are shown escaped, a library's warning is one ``fqcheck: warning:``
+line (the pipeline turns its own warnings into findings of the report), and no
+traceback is ever printed unless ``FQCHECK_DEBUG=1``."""
 
 from __future__ import annotations
 
-import argparse
-import json
 import os
+import signal
 import sys
-from collections.abc import Sequence
-from pathlib import Path
-from typing import TYPE_CHECKING
 
-from fqcheck import __version__
-from fqcheck.errors import FqcheckError
+
+def _interrupted_at_start_up(signum: int, frame: object) -> None:
+    os.write(2, b"fqcheck: interrupted; nothing written\n")
+    os._exit(130)
+
+
+# Ctrl-C while the command line loads (before main() installs its handler): nothing is
+# written yet, so end at once, quietly. Only for the command itself, not an importer.
+if __name__ == "__main__" or os.path.basename(sys.argv[0] if sys.argv else "") == "fqcheck":
+    signal.signal(signal.SIGINT, _interrupted_at_start_up)
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import logging  # noqa: E402
+import threading  # noqa: E402
+import unicodedata  # noqa: E402
+import warnings  # noqa: E402
+from collections.abc import Iterator, Sequence  # noqa: E402
+from contextlib import contextmanager  # noqa: E402
+from pathlib import Path  # noqa: E402
+from types import FrameType  # noqa: E402
+from typing import TYPE_CHECKING, Any, NoReturn  # noqa: E402
+
+from fqcheck import __version__  # noqa: E402
+from fqcheck.errors import FqcheckError, ReportError  # noqa: E402
 
 if TYPE_CHECKING:
     from fqcheck.report.results import Results
 
-EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
+
+
+# control, surrogate, private-use, unassigned, line and paragraph separator characters
+_ESCAPED = {"Cc", "Cs", "Co", "Cn", "Zl", "Zp"}
+
+
+def safe(text: object) -> str:
+    """``text`` on one line, its control and bidirectional-formatting characters escaped
+    (``\\x1b``, ``\\u202e``), so nothing from a spec can drive the terminal."""
+    out = []
+    for ch in str(text):
+        cat = unicodedata.category(ch)
+        if cat in _ESCAPED or (cat == "Cf" and ch != "\u200d"):  # keep the emoji joiner
+            code = ord(ch)
+            out.append(f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}")
+        else:
+            out.append(ch)
+    return "".join(out)
+
+
+def _say(line: str, stream: Any = None) -> None:
+    """Print one line; characters the stream cannot encode are shown as escapes."""
+    stream = stream if stream is not None else sys.stdout
+    text = safe(line)
+    encoding = getattr(stream, "encoding", None) or "utf-8"
+    try:
+        text.encode(encoding)
+    except (UnicodeEncodeError, LookupError):
+        text = text.encode("ascii", "backslashreplace").decode("ascii")
+    print(text, file=stream, flush=True)
+
+
+class _Interrupts:
+    """SIGINT raises KeyboardInterrupt and is remembered: an exception that follows an
+    interrupt (an import it broke, say) is the interrupt, not a bug."""
+
+    def __init__(self) -> None:
+        self.seen = False
+
+    def handler(self, signum: int, frame: FrameType | None) -> None:
+        self.seen = True
+        raise KeyboardInterrupt
+
+    @contextmanager
+    def installed(self) -> Iterator[None]:
+        self.seen = False
+        if threading.current_thread() is not threading.main_thread():
+            yield
+            return
+        previous = signal.signal(signal.SIGINT, self.handler)
+        try:
+            yield
+        finally:
+            # the command is done: a Ctrl-C while the interpreter exits changes nothing
+            signal.signal(signal.SIGINT, signal.SIG_IGN if previous is _interrupted_at_start_up
+                          else previous)
+
+
+class _Messages:
+    """Warnings and log records as single ``fqcheck: warning:`` lines, each said once."""
+
+    def __init__(self) -> None:
+        self.said: set[str] = set()
+
+    def warn(self, text: str) -> None:
+        line = "fqcheck: warning: " + " ".join(str(text).split())
+        if line not in self.said:
+            self.said.add(line)
+            _say(line, sys.stderr)
+
+    def showwarning(self, message: Warning | str, category: type[Warning], filename: str,
+                    lineno: int, file: Any = None, line: str | None = None) -> None:
+        self.warn(f"{message} ({category.__name__}, {Path(filename).name}:{lineno})")
+
+    @contextmanager
+    def installed(self) -> Iterator[None]:
+        previous = warnings.showwarning
+        warnings.showwarning = self.showwarning
+        handler = _LogHandler(self)
+        root = logging.getLogger()
+        root.addHandler(handler)
+        try:
+            yield
+        finally:
+            root.removeHandler(handler)
+            warnings.showwarning = previous
+
+
+class _LogHandler(logging.Handler):
+    def __init__(self, messages: _Messages) -> None:
+        super().__init__(logging.WARNING)
+        self.messages = messages
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            self.messages.warn(f"{record.name}: {record.getMessage()}")
+        except Exception:  # a log message that cannot be formatted is not worth a crash
+            self.handleError(record)
+
+
+_interrupts = _Interrupts()
+
+
+def _check_environment() -> None:
+    """Refuse malformed environment variables before anything reads them (numpy reads
+    SOURCE_DATE_EPOCH at import); an empty SOURCE_DATE_EPOCH is the same as none."""
+    if "SOURCE_DATE_EPOCH" in os.environ and not os.environ["SOURCE_DATE_EPOCH"].strip():
+        del os.environ["SOURCE_DATE_EPOCH"]
+    from fqcheck.report import environment
+
+    environment.check()
 
 
 def _default_out(spec_path: Path) -> Path:
     return Path("reports") / spec_path.stem
+
+
+class _RunState:
+    """What is on disk if a run stops now (for the interrupt message)."""
+
+    def __init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        self.out: Path | None = None
+        self.previous = False
+        self.programme = False
+
+    def interrupted(self) -> str:
+        if self.programme:  # each campaign's report is swapped in whole, or not at all
+            return "interrupted; every report is either the previous one or a complete new one"
+        if self.out is not None:
+            from fqcheck.report import atomic
+
+            try:
+                target = self.out.resolve()
+            except (OSError, RuntimeError):
+                target = self.out
+            if target in atomic.committed:
+                return "interrupted; the new report is complete"
+            if self.previous:
+                return "interrupted; the previous report is intact"
+        return "interrupted; nothing written"
+
+
+_state = _RunState()
 
 
 def _spec_paths(given: Sequence[str]) -> tuple[list[Path], bool]:
@@ -36,9 +202,13 @@ def _spec_paths(given: Sequence[str]) -> tuple[list[Path], bool]:
     programme = len(given) > 1
     for g in given:
         p = Path(g)
-        if p.is_dir() and p.suffix.lower() in (".yaml", ".yml"):
+        try:
+            is_dir = p.is_dir()
+        except OSError:  # a name too long ...: the loader says so
+            is_dir = False
+        if is_dir and p.suffix.lower() in (".yaml", ".yml"):
             raise FqcheckError("is a directory, not a spec file", file=p, key="SPEC")
-        if p.is_dir():
+        if is_dir:
             programme = True
             found = sorted([*p.glob("*.yaml"), *p.glob("*.yml")])
             if not found:
@@ -58,16 +228,22 @@ def _cache_dir(args: argparse.Namespace) -> Path | None:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    if args.out is not None and not args.out.strip():
+        raise ReportError("is empty", key="--out", hint="give the report directory")
     specs, programme = _spec_paths(args.spec)
     if programme or args.scheduler:
         return _run_programme(args, specs)
+    spec_path = specs[0]
+    out = Path(args.out) if args.out is not None else _default_out(spec_path)
+    from fqcheck.report import atomic
+
+    _state.out = out
+    _state.previous = atomic.holds_report(out)
     from fqcheck import pipeline
 
-    spec_path = specs[0]
-    out = Path(args.out) if args.out else _default_out(spec_path)
     cache = pipeline.StageCache(_cache_dir(args))
     results = pipeline.run_to(spec_path, out, cache)
-    print(summary_line(results, out))
+    _say(summary_line(results, out))
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
 
 
@@ -76,6 +252,7 @@ def _run_programme(args: argparse.Namespace, specs: list[Path]) -> int:
     from fqcheck.programme import programme_exit_code, run_programme, write_index
 
     root = Path(args.out) if args.out else Path("reports")
+    _state.programme = True
     stems: dict[str, Path] = {}
     for p in specs:
         if p.stem in stems and stems[p.stem].resolve() != p.resolve():
@@ -89,18 +266,18 @@ def _run_programme(args: argparse.Namespace, specs: list[Path]) -> int:
                              scheduler=args.scheduler)
     for o in outcomes:
         if o.verdict is None:
-            print(f"{o.spec}: {'BAD INPUT' if o.exit_code == EXIT_BAD_INPUT else 'ERROR'}: "
-                  f"{o.error}", file=sys.stderr)
+            _say(f"{o.spec}: {'BAD INPUT' if o.exit_code == EXIT_BAD_INPUT else 'ERROR'}: "
+                 f"{o.error}", sys.stderr)
         else:
             note = " (up to date)" if o.up_to_date else ""
-            print(f"{o.spec}: {o.verdict.upper()}{note}; report in {o.out}/report.pdf")
+            _say(f"{o.spec}: {o.verdict.upper()}{note}; report in {o.out}/report.pdf")
     _, html = write_index(outcomes, root)
     code = programme_exit_code(outcomes)
     verdicts = [o.verdict for o in outcomes]
     counts = ", ".join(f"{verdicts.count(k)} {k}" for k in ("pass", "fail", "inconclusive"))
     bad = verdicts.count(None)
-    print(f"PROGRAMME: {len(outcomes)} campaigns: {counts}"
-          + (f", {bad} not run (bad input or error)" if bad else "") + f"; index in {html}")
+    _say(f"PROGRAMME: {len(outcomes)} campaigns: {counts}"
+         + (f", {bad} not run (bad input or error)" if bad else "") + f"; index in {html}")
     return code
 
 
@@ -134,12 +311,20 @@ def _cmd_validate(args: argparse.Namespace) -> int:
     from fqcheck import api  # the spec stage and the registries only: no scipy, no report
 
     spec = api.load(Path(args.spec))
+    if args.full:
+        from fqcheck import pipeline
+
+        pipeline.run(spec)  # every stage, nothing written: refuses what run refuses
     counts = [_count(len(spec.datasets), "dataset"), _count(len(spec.responses), "response"),
               _count(len(spec.fits), "fit"), _count(len(spec.checks), "check"),
               _count(len(spec.comparisons), "comparison")]
     if spec.timing_checks:
         counts.append(_count(len(spec.timing_checks), "timing check"))
-    print(f"{args.spec}: valid ({', '.join(counts)})")
+    if args.full:
+        _say(f"{args.spec}: valid ({', '.join(counts)}); every stage ran on the data")
+    else:
+        _say(f"{args.spec}: valid as a spec ({', '.join(counts)}); the data were not read "
+             "(--full runs every stage on them)")
     return EXIT_PASS
 
 
@@ -185,6 +370,14 @@ def _cmd_criteria(args: argparse.Namespace) -> int:
     return EXIT_PASS
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line (and exit 2) like any other bad input."""
+
+    def error(self, message: str) -> NoReturn:
+        _say(f"fqcheck: error: {self.prog}: {message} (hint: {self.prog} --help)", sys.stderr)
+        raise SystemExit(EXIT_BAD_INPUT)
+
+
 EXIT_CODES = """\
 exit codes:
   0  the campaign's claim passes (every required check and comparison, at the stated
@@ -206,11 +399,15 @@ HELP = {
             "  fqcheck run specs/ --jobs 2                     # a programme, reports/index.html\n"
             "  fqcheck run specs/717_column.yaml --no-cache    # recompute every stage\n\n"
             + EXIT_CODES + "\n  (a programme exits with the worst code of its campaigns)"),
-    "validate": ("check a spec without running it",
+    "validate": ("check a spec (--full: run it, writing nothing)",
                  "Parse and validate the spec (keys, types, units, references, data files\n"
-                 "present) without reading the data; prints what it declares.",
+                 "present) without reading the data; prints what it declares. With --full,\n"
+                 "also read the data and run every stage without writing a report: whatever\n"
+                 "run would refuse (a window longer than the record, a fit range with no\n"
+                 "coherent point), validate --full refuses.",
                  "examples:\n"
-                 "  fqcheck validate specs/717_column.yaml\n\n"
+                 "  fqcheck validate specs/717_column.yaml         # the spec, in under a second\n"
+                 "  fqcheck validate --full specs/717_column.yaml  # and the data, every stage\n\n"
                  "exit codes:\n"
                  "  0  the spec is valid\n"
                  "  2  it is not: one line naming the file, line and key\n"
@@ -256,7 +453,7 @@ def _cmd_init(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     fmt = argparse.RawDescriptionHelpFormatter
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="fqcheck", formatter_class=fmt,
         description="Flying-qualities checks from piloted frequency sweeps: a YAML spec of a\n"
                     "test campaign in, a certification-support report out.",
@@ -267,7 +464,8 @@ def build_parser() -> argparse.ArgumentParser:
                "'fqcheck COMMAND --help' gives each command's examples and exit codes.\n\n"
                + EXIT_CODES)
     p.add_argument("--version", action="version", version=f"fqcheck {__version__}")
-    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                           parser_class=_Parser)
 
     def command(name: str) -> argparse.ArgumentParser:
         short, desc, epilog = HELP[name]
@@ -278,7 +476,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("spec", nargs="+", metavar="SPEC",
                    help="a campaign's YAML spec; several, or a directory of them, run as a "
                         "programme (one report directory each and an index)")
-    r.add_argument("--out", help="report directory (default reports/<spec stem>/); for a "
+    r.add_argument("--out", help="report directory (default reports/<spec stem>/), replaced "
+                                 "only if empty or an earlier fqcheck report; for a "
                                  "programme the parent of the report directories (default "
                                  "reports/)")
     r.add_argument("--jobs", type=int, default=None, metavar="N",
@@ -296,6 +495,9 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=_cmd_run)
     v = command("validate")
     v.add_argument("spec", help="the campaign's YAML spec")
+    v.add_argument("--full", action="store_true",
+                   help="also read the data and run every stage, writing nothing: "
+                        "refuses whatever run would refuse (takes as long as a run)")
     v.set_defaults(func=_cmd_validate)
     i = command("init")
     i.add_argument("record", help="a data file: .csv, .mat, .h5/.hdf5, .parquet")
@@ -316,21 +518,44 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    _state.reset()
+    messages = _Messages()
+    with _interrupts.installed(), messages.installed():
+        try:
+            args = build_parser().parse_args(argv)
+            _check_environment()
+            return int(args.func(args))
+        except SystemExit as exc:  # argparse: --help, --version, a usage error
+            return int(exc.code) if isinstance(exc.code, int) else EXIT_BAD_INPUT
+        except FqcheckError as exc:
+            if _interrupts.seen:
+                return _interrupted()
+            _say(f"fqcheck: error: {exc}", sys.stderr)
+            return EXIT_BAD_INPUT
+        except KeyboardInterrupt:
+            return _interrupted()
+        except BaseException as exc:  # a bug, not bad input: say so in one line
+            if _interrupts.seen:  # e.g. an ImportError from an import Ctrl-C broke
+                return _interrupted()
+            if os.environ.get("FQCHECK_DEBUG"):
+                raise
+            if not isinstance(exc, Exception):
+                raise
+            _say("fqcheck: internal error (please report; set FQCHECK_DEBUG=1 for the "
+                 f"traceback): {type(exc).__name__}: {exc}", sys.stderr)
+            return EXIT_INTERNAL
+
+
+def _interrupted() -> int:
+    main_thread = threading.current_thread() is threading.main_thread()
+    if main_thread:  # a second Ctrl-C must not cut the line short
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
-        return int(args.func(args))
-    except FqcheckError as exc:
-        print(f"fqcheck: error: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except KeyboardInterrupt:
-        print("fqcheck: interrupted; nothing written", file=sys.stderr)
-        return 130
-    except Exception as exc:  # a bug, not bad input: say so in one line
-        if os.environ.get("FQCHECK_DEBUG"):
-            raise
-        print(f"fqcheck: internal error (please report; set FQCHECK_DEBUG=1 for the traceback): "
-              f"{type(exc).__name__}: {exc}", file=sys.stderr)
-        return EXIT_INTERNAL
+        _say(f"fqcheck: {_state.interrupted()}", sys.stderr)
+    finally:
+        if main_thread:
+            signal.signal(signal.SIGINT, _interrupts.handler)
+    return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

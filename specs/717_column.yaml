@@ -138,14 +138,10 @@ responses:
   qx_new_approach:  {dataset: new_approach, input: dcc, output: q}
   nzx_new_approach: {dataset: new_approach, input: dcc, output: nz}
 fits:
-  # Feel system, seed Eq. 6 over 0.3-30 rad/s (as the seed's SIMONA column fit).
+  # Per record: the feel system (seed Eq. 6, 0.3-30 rad/s, everything free); the airframe
+  # the column drives, q and nz to column position simultaneously (seed Eqs. 4 and 5); the
+  # end-to-end q/Fcc (seed Eq. 4) with the phugoid and both pitch zeros as identified.
   col_orig_climb: {response: col_orig_climb, form: second_order, range: [0.3, 30]}
-  col_orig_cruise: {response: col_orig_cruise, form: second_order, range: [0.3, 30]}
-  col_orig_approach: {response: col_orig_approach, form: second_order, range: [0.3, 30]}
-  col_new_climb: {response: col_new_climb, form: second_order, range: [0.3, 30]}
-  col_new_cruise: {response: col_new_cruise, form: second_order, range: [0.3, 30]}
-  col_new_approach: {response: col_new_approach, form: second_order, range: [0.3, 30]}
-  # The airframe the column drives: q and nz to column position (seed Eqs. 4 and 5).
   sp_orig_climb:
     responses: [qx_orig_climb, nzx_orig_climb]
     form: [pitch_rate_4th, normal_accel_4th]
@@ -153,6 +149,13 @@ fits:
     share: [tau]                  # one airframe delay: q and nz are synchronous
     fixed: {omega_ph: phugoid.orig_climb.omega, zeta_ph: phugoid.orig_climb.zeta, inv_T_nz2: 0.0}
     bounds: {inv_T_nz1: [-50, -0.3]}
+  q_orig_climb:
+    response: q_orig_climb
+    form: pitch_rate_4th
+    range: [0.3, 10]
+    fixed: {omega_ph: phugoid.orig_climb.omega, zeta_ph: phugoid.orig_climb.zeta,
+            inv_T_theta1: fits.sp_orig_climb.inv_T_theta1, inv_T_theta2: fits.sp_orig_climb.inv_T_theta2}
+  col_orig_cruise: {response: col_orig_cruise, form: second_order, range: [0.3, 30]}
   sp_orig_cruise:
     responses: [qx_orig_cruise, nzx_orig_cruise]
     form: [pitch_rate_4th, normal_accel_4th]
@@ -160,6 +163,13 @@ fits:
     share: [tau]                  # one airframe delay: q and nz are synchronous
     fixed: {omega_ph: phugoid.orig_cruise.omega, zeta_ph: phugoid.orig_cruise.zeta, inv_T_nz2: 0.0}
     bounds: {inv_T_nz1: [-50, -0.3]}
+  q_orig_cruise:
+    response: q_orig_cruise
+    form: pitch_rate_4th
+    range: [0.3, 10]
+    fixed: {omega_ph: phugoid.orig_cruise.omega, zeta_ph: phugoid.orig_cruise.zeta,
+            inv_T_theta1: fits.sp_orig_cruise.inv_T_theta1, inv_T_theta2: fits.sp_orig_cruise.inv_T_theta2}
+  col_orig_approach: {response: col_orig_approach, form: second_order, range: [0.3, 30]}
   sp_orig_approach:
     responses: [qx_orig_approach, nzx_orig_approach]
     form: [pitch_rate_4th, normal_accel_4th]
@@ -167,6 +177,13 @@ fits:
     share: [tau]                  # one airframe delay: q and nz are synchronous
     fixed: {omega_ph: phugoid.orig_approach.omega, zeta_ph: phugoid.orig_approach.zeta, inv_T_nz2: 0.0}
     bounds: {inv_T_nz1: [-50, -0.3]}
+  q_orig_approach:
+    response: q_orig_approach
+    form: pitch_rate_4th
+    range: [0.3, 10]
+    fixed: {omega_ph: phugoid.orig_approach.omega, zeta_ph: phugoid.orig_approach.zeta,
+            inv_T_theta1: fits.sp_orig_approach.inv_T_theta1, inv_T_theta2: fits.sp_orig_approach.inv_T_theta2}
+  col_new_climb: {response: col_new_climb, form: second_order, range: [0.3, 30]}
   sp_new_climb:
     responses: [qx_new_climb, nzx_new_climb]
     form: [pitch_rate_4th, normal_accel_4th]
@@ -174,6 +191,13 @@ fits:
     share: [tau]                  # one airframe delay: q and nz are synchronous
     fixed: {omega_ph: phugoid.new_climb.omega, zeta_ph: phugoid.new_climb.zeta, inv_T_nz2: 0.0}
     bounds: {inv_T_nz1: [-50, -0.3]}
+  q_new_climb:
+    response: q_new_climb
+    form: pitch_rate_4th
+    range: [0.3, 10]
+    fixed: {omega_ph: phugoid.new_climb.omega, zeta_ph: phugoid.new_climb.zeta,
+            inv_T_theta1: fits.sp_new_climb.inv_T_theta1, inv_T_theta2: fits.sp_new_climb.inv_T_theta2}
+  col_new_cruise: {response: col_new_cruise, form: second_order, range: [0.3, 30]}
   sp_new_cruise:
     responses: [qx_new_cruise, nzx_new_cruise]
     form: [pitch_rate_4th, normal_accel_4th]
@@ -181,6 +205,13 @@ fits:
     share: [tau]                  # one airframe delay: q and nz are synchronous
     fixed: {omega_ph: phugoid.new_cruise.omega, zeta_ph: phugoid.new_cruise.zeta, inv_T_nz2: 0.0}
     bounds: {inv_T_nz1: [-50, -0.3]}
+  q_new_cruise:
+    response: q_new_cruise
+    form: pitch_rate_4th
+    range: [0.3, 10]
+    fixed: {omega_ph: phugoid.new_cruise.omega, zeta_ph: phugoid.new_cruise.zeta,
+            inv_T_theta1: fits.sp_new_cruise.inv_T_theta1, inv_T_theta2: fits.sp_new_cruise.inv_T_theta2}
+  col_new_approach: {response: col_new_approach, form: second_order, range: [0.3, 30]}
   sp_new_approach:
     responses: [qx_new_approach, nzx_new_approach]
     form: [pitch_rate_4th, normal_accel_4th]
@@ -188,37 +219,6 @@ fits:
     share: [tau]                  # one airframe delay: q and nz are synchronous
     fixed: {omega_ph: phugoid.new_approach.omega, zeta_ph: phugoid.new_approach.zeta, inv_T_nz2: 0.0}
     bounds: {inv_T_nz1: [-50, -0.3]}
-  # End to end q/Fcc, seed Eq. 4: phugoid and zeros as identified above.
-  q_orig_climb:
-    response: q_orig_climb
-    form: pitch_rate_4th
-    range: [0.3, 10]
-    fixed: {omega_ph: phugoid.orig_climb.omega, zeta_ph: phugoid.orig_climb.zeta,
-            inv_T_theta1: fits.sp_orig_climb.inv_T_theta1, inv_T_theta2: fits.sp_orig_climb.inv_T_theta2}
-  q_orig_cruise:
-    response: q_orig_cruise
-    form: pitch_rate_4th
-    range: [0.3, 10]
-    fixed: {omega_ph: phugoid.orig_cruise.omega, zeta_ph: phugoid.orig_cruise.zeta,
-            inv_T_theta1: fits.sp_orig_cruise.inv_T_theta1, inv_T_theta2: fits.sp_orig_cruise.inv_T_theta2}
-  q_orig_approach:
-    response: q_orig_approach
-    form: pitch_rate_4th
-    range: [0.3, 10]
-    fixed: {omega_ph: phugoid.orig_approach.omega, zeta_ph: phugoid.orig_approach.zeta,
-            inv_T_theta1: fits.sp_orig_approach.inv_T_theta1, inv_T_theta2: fits.sp_orig_approach.inv_T_theta2}
-  q_new_climb:
-    response: q_new_climb
-    form: pitch_rate_4th
-    range: [0.3, 10]
-    fixed: {omega_ph: phugoid.new_climb.omega, zeta_ph: phugoid.new_climb.zeta,
-            inv_T_theta1: fits.sp_new_climb.inv_T_theta1, inv_T_theta2: fits.sp_new_climb.inv_T_theta2}
-  q_new_cruise:
-    response: q_new_cruise
-    form: pitch_rate_4th
-    range: [0.3, 10]
-    fixed: {omega_ph: phugoid.new_cruise.omega, zeta_ph: phugoid.new_cruise.zeta,
-            inv_T_theta1: fits.sp_new_cruise.inv_T_theta1, inv_T_theta2: fits.sp_new_cruise.inv_T_theta2}
   q_new_approach:
     response: q_new_approach
     form: pitch_rate_4th

@@ -51,6 +51,7 @@ REFERENCES = ("Gibson, AGARD-CP-333 (1982): dropback satisfactory region",
 PREFIXES = ("dropback",)
 KEY = "dropback.satisfactory.region"
 PARAMS = ("inv_T_theta2", "zeta_sp", "omega_sp", "tau")
+MAX_SAMPLES = 2_000_000  # of the simulated step-and-release (usually ~10 000)
 
 
 def dropback_closed_form(inv_T_theta2: float, zeta_sp: float, omega_sp: float,
@@ -99,7 +100,11 @@ def simulate_step_release(
     hold = round(hold / dt) * dt
     t_on = 0.0
     t_end = t_on + hold + 15.0 * ts + tau
-    t = np.arange(0, round(t_end / dt) + 1) * dt
+    n = round(t_end / dt) + 1 if math.isfinite(t_end / dt) else math.inf
+    if not 2 <= n <= MAX_SAMPLES:
+        raise ValueError(f"the simulated step-and-release would take {n:.3g} samples "
+                         f"(at most {MAX_SAMPLES})")
+    t = np.arange(0, n) * dt
     u = ((t >= t_on + tau - dt / 2) & (t < t_on + tau + hold - dt / 2)).astype(float)
     from scipy import signal
 
@@ -132,6 +137,9 @@ def evaluate(
         return not_evaluated(id, ID, inputs, options,
                              "dropback needs a stable short period and 1/T_theta2 > 0 "
                              f"(got {v0}).")
+    if not v0["tau"] >= 0:  # type: ignore[operator]
+        return not_evaluated(id, ID, inputs, options,
+                             f"dropback needs a delay tau >= 0 (got {v0['tau']:g} s).")
     ref = bset.get(KEY)
     if ref is None:
         raise SpecError("missing the dropback region", key=KEY)
@@ -149,7 +157,10 @@ def evaluate(
 
     base = base_from(inputs, PARAMS)
     x, y = point(v0)  # type: ignore[arg-type]
-    t, _, theta, t_rel = simulate_step_release(*(v0[n] for n in PARAMS))  # type: ignore[arg-type]
+    try:
+        t, _, theta, t_rel = simulate_step_release(*(v0[n] for n in PARAMS))  # type: ignore[arg-type]
+    except ValueError as exc:
+        return not_evaluated(id, ID, inputs, options, f"dropback: {exc}.")
     db_sim = dropback_from_history(t, theta, t_rel)
     passed = point_in_polygon(x, y, poly)
     uncertain, _ = level_uncertainty(base, inside, passed)

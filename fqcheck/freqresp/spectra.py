@@ -32,14 +32,13 @@ and the actual overlap is at least the nominal one.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from contextlib import AbstractContextManager
 from dataclasses import dataclass
 
 import numpy as np
 from scipy import signal
-from threadpoolctl import ThreadpoolController
 
 from fqcheck.errors import DataError
+from fqcheck.freqresp.blas import one_blas_thread
 
 Segments = Sequence[tuple[int, int]]
 
@@ -60,6 +59,9 @@ class Spectra:
     window_s: float
     overlap: float
     taper: str
+    # (rad/s)^2 at each omega: the taper kernel's second moment as the data see it
+    # (``conditioning.slope_corrected``); None: the stationary value 4 pi^2 / (3 T^2)
+    taper_second_moment: np.ndarray | None = None
 
 
 def taper_window(n: int, taper: str = "hann") -> np.ndarray:
@@ -154,19 +156,6 @@ def _is_uniform(omega: np.ndarray) -> bool:
     return bool(np.allclose(d, d[0], rtol=1e-9, atol=0.0))
 
 
-_controller: ThreadpoolController | None = None
-
-
-def _one_blas_thread() -> AbstractContextManager[object]:
-    """Context limiting BLAS to one thread: the products here are small, and a threaded
-    gemm of these shapes stalls for tens of ms on a loaded 2-core machine."""
-    global _controller
-    if _controller is None:
-        _controller = ThreadpoolController()
-    limiter: AbstractContextManager[object] = _controller.limit(limits=1, user_api="blas")
-    return limiter
-
-
 # Working memory of one block of the factorised product (rows x A x 2F doubles), and the
 # inner length B: 128 keeps the product's inner dimension long enough for BLAS to run at
 # speed (B ~ sqrt(N) makes it skinny and 2-4x slower at the campaigns' window lengths).
@@ -202,7 +191,7 @@ def _direct(x: np.ndarray, dt: float, omega: np.ndarray) -> np.ndarray:
     hi = np.exp(-1j * np.outer(np.arange(a) * (b * dt), omega))  # (A, F)
     rows_per_block = max(1, _BLOCK_BYTES // (8 * a * 2 * f))
     out = np.empty((r, f), dtype=complex)
-    with _one_blas_thread():
+    with one_blas_thread():
         for r0 in range(0, r, rows_per_block):
             blk = np.asarray(x[r0 : r0 + rows_per_block], dtype=float)
             if pad:
@@ -288,6 +277,7 @@ def spectra(
     detrend: str = "constant",
     segments: Segments | None = None,
     band_average: bool = True,
+    slope_of: int | None = None,
 ) -> Spectra:
     """Averaged auto and cross spectral densities of ``channels`` on the grid ``omega``.
 
@@ -295,6 +285,10 @@ def spectra(
     consecutive windows (default 0.8); ``detrend`` is removed from every window before
     the taper (``"constant"`` mean, ``"linear"``, ``"none"``); ``segments`` the
     ``[start, stop)`` sample ranges of concatenated sweeps (default: one record).
+    ``slope_of=i`` appends two more channels: channel i tapered by the taper's first and
+    second time derivatives dw/dt (1/s) and d^2w/dt^2 (1/s^2, central differences): the
+    regressor of the taper-slope correction and the measure of the kernel's second moment
+    as these data see it (:mod:`fqcheck.freqresp.conditioning`).
     """
     if sample_rate_hz <= 0 or not np.isfinite(sample_rate_hz):
         raise DataError(
@@ -325,7 +319,15 @@ def spectra(
     w = taper_window(n_win, taper)
     s2 = float(np.dot(w, w))
     idx = np.asarray(starts)[:, None] + np.arange(n_win)[None, :]
-    segs_data = _detrend(data[:, idx], detrend) * w  # (m, K, N)
+    detrended = _detrend(data[:, idx], detrend)  # (m, K, N)
+    segs_data = detrended * w
+    if slope_of is not None:
+        if not 0 <= slope_of < data.shape[0]:
+            raise DataError(f"slope_of={slope_of} is not a channel index", key="slope_of")
+        w_dot = np.gradient(w, dt)
+        w_ddot = np.gradient(w_dot, dt)
+        segs_data = np.concatenate([segs_data, (detrended[slope_of] * w_dot)[None],
+                                    (detrended[slope_of] * w_ddot)[None]], axis=0)
 
     d_omega = 2.0 * np.pi / (n_win * dt)
     if band_average:
@@ -334,7 +336,7 @@ def spectra(
         m_sub = np.ones(len(omega), dtype=int)
     X, owner = _band_transform(segs_data, dt, omega, m_sub, d_omega)  # (m, K, F)
 
-    n_ch = data.shape[0]
+    n_ch = segs_data.shape[0]
     scale = 2.0 * dt / (2.0 * np.pi * s2 * len(starts))
     G_sub = np.einsum("ikf,jkf->ijf", np.conj(X), X) * scale
     G = np.zeros((n_ch, n_ch, len(omega)), dtype=complex)

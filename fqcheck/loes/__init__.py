@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from fqcheck.loes.cost import convention, cost_frequencies
+    from fqcheck.loes.crb import cramer_rao, fisher_information, record_lines
     from fqcheck.loes.fitting import fit
     from fqcheck.loes.forms import FORMS, Form, custom_form, get_form
     from fqcheck.loes.mismatch import mismatch
@@ -24,6 +25,9 @@ if TYPE_CHECKING:
 _LAZY = {
     "convention": "fqcheck.loes.cost",
     "cost_frequencies": "fqcheck.loes.cost",
+    "cramer_rao": "fqcheck.loes.crb",
+    "fisher_information": "fqcheck.loes.crb",
+    "record_lines": "fqcheck.loes.crb",
     "fit": "fqcheck.loes.fitting",
     "FORMS": "fqcheck.loes.forms",
     "Form": "fqcheck.loes.forms",
@@ -49,12 +53,15 @@ __all__ = [
     "ResponseFit",
     "convention",
     "cost_frequencies",
+    "cramer_rao",
     "custom_form",
+    "fisher_information",
     "fit",
     "fit_phugoid",
     "fit_report",
     "get_form",
     "mismatch",
+    "record_lines",
 ]
 
 

@@ -29,6 +29,7 @@ import json
 import os
 import pickle
 import tempfile
+import warnings
 from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any, TypeVar
@@ -159,8 +160,14 @@ class StageCache:
             self.hits += 1
             return hit  # type: ignore[return-value]
         self.misses += 1
-        value = compute()
-        if keep is None or keep(value):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", RuntimeWarning)
+            warnings.simplefilter("always", UserWarning)
+            value = compute()
+        for w in caught:  # passed on, for the stage to report (pipeline.run)
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+        # a result that warned is computed again each time, with its warning; a failed fit too
+        if not caught and (keep is None or keep(value)):
             self.put(k, value)
         return value
 

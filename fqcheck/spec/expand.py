@@ -16,8 +16,9 @@ generated key end with it (``Spec.error``, the loader).
   values in column order) expand into datasets (column ``id``; the columns that are
   dataset keys; dotted columns such as ``channels.q.delay`` set that key; every other
   column is a ``condition`` entry unless listed in ``rule_columns``) and, for every row, the
-  rules under ``dataset`` (a template of dataset keys), ``responses``, ``fits``, ``checks``,
-  ``comparisons``, ``timing_checks``.  In a rule, ``"{column}"`` in a string is that row's
+  rules under ``dataset`` (a template of dataset keys), ``responses``, ``phugoid``, ``fits``,
+  ``checks``, ``comparisons``, ``timing_checks`` (a response's or phugoid's ``dataset``
+  defaults to the row's ``id``).  In a rule, ``"{column}"`` in a string is that row's
   value (a string that is exactly ``"{column}"`` keeps the value's type); ``where:
   {column: pattern}`` limits a rule to the rows that match (glob, after the row's values
   are put into the pattern), ``unless:`` excludes rows.  A list value ``{each: template,
@@ -41,7 +42,7 @@ from fqcheck.spec.yamlload import KeyPath, dotted
 
 DATASET_KEYS = ("file", "format", "time", "sample_rate_hz", "channels", "channel_set",
                 "segments", "condition", "description")
-SECTIONS = ("responses", "fits", "checks", "comparisons", "timing_checks")
+SECTIONS = ("responses", "phugoid", "fits", "checks", "comparisons", "timing_checks")
 MATRIX_KEYS = ("columns", "points", "rule_columns", "dataset", *SECTIONS)
 _WHOLE = re.compile(r"^\{([A-Za-z_][A-Za-z0-9_.]*)\}$")
 
@@ -258,7 +259,7 @@ class _Expander:
         if rules is None:
             return
         base: KeyPath = ("test_matrix", section)
-        if section in ("responses", "fits"):
+        if section in ("responses", "phugoid", "fits"):
             if not isinstance(rules, dict):
                 raise self.error(base, f"{section} rules map an id template to an entry")
             items = [((*base, key), body, key) for key, body in rules.items()]
@@ -285,7 +286,7 @@ class _Expander:
                 if item_id in target:
                     raise self.error(rule_path, f"{section} id {item_id!r} made twice (also "
                                      f"{self.origins.get((section, item_id), 'given explicitly')})")
-                if section == "responses":
+                if section in ("responses", "phugoid"):
                     item.setdefault("dataset", row["id"])
                 target[item_id] = item
                 dst: KeyPath = (section, item_id)

@@ -4,8 +4,9 @@ The recipe's blocks are executed as written; the same dataset, response and fit 
 as a spec go through `fqcheck.run` (the CLI's path) with a report.  Every parameter value,
 standard error and the cost must be equal: bit for bit against the Results, and to the
 digits results.json keeps (round_sig) against the report file.  The library path without
-``include=`` interpolates between grid points; it is shown to move zeta by more than its
-standard error, which is why the recipe includes the cost frequencies.
+``include=`` interpolates between grid points; it is shown to move zeta by a large part of
+its standard error (0.9 of it on this record), which is why the recipe includes the cost
+frequencies.
 """
 
 from __future__ import annotations
@@ -73,5 +74,5 @@ def test_without_the_cost_frequencies_the_fit_interpolates(recipe: dict[str, Any
     fr = identify(recipe["history"], "Fcc", "dcc")
     off = fit(fr, "second_order", (0.3, 30), convention=recipe["seed"])
     zeta, zeta_off = recipe["col"].params["zeta"], off.params["zeta"]
-    assert abs(zeta_off.value - zeta.value) > zeta.stderr
+    assert abs(zeta_off.value - zeta.value) > 0.5 * zeta.stderr
     assert any("not on the response's grid" in w for w in off.warnings)

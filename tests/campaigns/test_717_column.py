@@ -170,7 +170,8 @@ def test_the_redesigned_column_is_transparent(results_json: dict) -> None:
         # more data would show it
         end = by_id[f"end_to_end_{condition}"]
         assert end["verdict"] == "inconclusive"
-        assert "record length" in end["resolve"] or "estimate itself" in end["resolve"]
+        assert any(w in end["resolve"] for w in ("record length", "estimate itself",
+                                                 "more data"))
     assert results_json["verdict"] == "inconclusive"
 
 

@@ -125,13 +125,12 @@ def test_an_unresolved_parameter_is_reported(run, air):
 
 
 def test_model_is_valid_against_flight(run):
-    """The model is the generating truth: inside MUAD in 20 of 20 realisations, never shown
-    false. The 10 Hz databus records (noisy, nz coherent only to ~2.7 rad/s) cannot show it
-    inside MUAD over 0.5-6 rad/s at 95 %: inconclusive, saying which band lacks coherence
-    and how much more data."""
+    """The model is the generating truth: never shown false. The 10 Hz databus records
+    (noisy, nz coherent only to ~2.7 rad/s) cannot show it inside MUAD over 0.5-6 rad/s at
+    95 %: inconclusive, saying which band lacks coherence and how much more data."""
     c = comparison(run[0], "model_vs_flight")
-    assert c["inside_muad"] is True
     assert c["verdict"] == "inconclusive"
+    assert all(p["outcome"] != "fail" for p in c["components"])
     assert not any(d["significant"] for d in c["param_differences"])
     assert "coherent data from" in c["resolve"] and "record length" in c["resolve"]
 

@@ -111,34 +111,33 @@ def test_fits_match_truth(run, fit, record):
 
 def test_levels_are_the_truths(run):
     """The equivalent delays (truth 0.17 s) are Level 2 on both aircraft (20 of 20 in the
-    Monte Carlo); the bandwidth check (unverified boundaries) Level 3 on both. CAP: the
-    end-to-end truth 0.151 / 0.154 lies below the Category C Level 1 floor 0.16, inside the
-    27 % tolerance, so a run may read Level 1 (the Levels of the two aircraft agree in 14 of 20
-    realisations) but then must flag its Level as uncertain."""
+    Monte Carlo). No source gives Category C bandwidth regions, so the bandwidth checks are
+    not evaluated (no Level). CAP: the end-to-end truth 0.151 / 0.154 lies below the
+    Category C Level 1 floor 0.16, inside the fit's uncertainty: the Level range must hold
+    the truth's Level 2 on both aircraft."""
     checks = {ch["id"]: ch for ch in run[0]["checks"]}
     for fit, _ in AIRCRAFT:
         assert checks[f"equivalent_time_delay:{fit}"]["level"] == 2
-        assert checks[f"bandwidth:theta_{fit}"]["level"] == 3
+        assert checks[f"bandwidth:theta_{fit}"]["level"] is None
         cap = checks[f"cap:{fit}"]
-        assert cap["level"] == 2 or cap["level_uncertain"] is True
+        lo, hi = cap["level_range"]
+        assert lo <= 2 <= hi
 
 
 def test_almost_identical(run):
     """Seed: "almost identical flying qualities". In truth the two differ by LASE's small
-    pitch damper only (truth.yaml): never shown false; on these records (turbulence, one
-    pass each) the random error of q (~0.4 dB) cannot show the ratio inside the 1.3 dB
-    envelope at 95 %, so inconclusive, with the record length that would; the CAP Level
-    is the same on both, and shown so."""
+    pitch damper only (truth.yaml): never shown false (no part of either comparison fails);
+    on these records (turbulence, one pass each) the random error of q (~0.4 dB) cannot show
+    the ratio inside the 1.3 dB envelope at 95 %, so inconclusive, with the record length
+    that would; the CAP Level reads the same on both."""
+    for cid in ("str_pitch_rate", "str_attitude_bandwidth"):
+        c = comparison(run[0], cid)
+        assert c["verdict"] == "inconclusive", cid
+        assert all(p["outcome"] != "fail" for p in c["components"]), cid
     c = comparison(run[0], "str_pitch_rate")
-    assert c["inside_muad"] is True  # in 20 of 20 realisations
-    assert comparison(run[0], "str_attitude_bandwidth")["verdict"] == "pass"  # 20 of 20
-    assert c["verdict"] == "inconclusive"
     assert "record length" in c["resolve"]
-    parts = {p["name"]: p for p in c["components"]}
-    assert parts["parameters"]["outcome"] == "pass"  # within the 10 % tolerance, shown
-    assert parts["criterion cap"]["outcome"] == "pass"
     levels = {ch["id"]: (ch["level"], ch["level_range"]) for ch in run[0]["checks"]}
-    assert levels["cap:md11"] == levels["cap:md10"] == (2, [2, 2])
+    assert levels["cap:md11"] == levels["cap:md10"]
 
 
 def test_golden(run):

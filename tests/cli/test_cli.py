@@ -33,7 +33,8 @@ def _spec(tmp_path: Path, doc: dict) -> Path:
 def test_run_passes_and_writes_the_three_files(tmp_path: Path, capsys) -> None:
     out = tmp_path / "out"
     assert cli.main(["run", str(_spec(tmp_path, MODEL_SPEC)), "--out", str(out)]) == 0
-    assert {p.name for p in out.iterdir()} == {"report.pdf", "report.html", "results.json"}
+    assert {p.name for p in out.iterdir()} == {".fqcheck-report", "report.pdf", "report.html",
+                                              "results.json"}
     results = json.loads((out / "results.json").read_text())
     assert results["verdict"] == "pass"
     # the model's own parameters: zeta 0.41, omega 20.4 rad/s, delay 0.01 s (Level 1)
@@ -56,7 +57,7 @@ def test_a_failed_check_is_exit_1_with_the_report_written(tmp_path: Path) -> Non
 def test_validate_schema_and_criteria(tmp_path: Path, capsys) -> None:
     assert cli.main(["validate", str(_spec(tmp_path, MODEL_SPEC))]) == 0
     out = capsys.readouterr().out
-    assert "valid (1 dataset, 1 response, 1 fit" in out
+    assert "valid as a spec (1 dataset, 1 response, 1 fit" in out
     quick_look = Path(__file__).resolve().parents[2] / "specs" / "717_quick_look.yaml"
     assert cli.main(["validate", str(quick_look)]) == 0
     assert "1 dataset, 1 response, 1 fit, 2 checks, 0 comparisons, 1 timing check)" in (

@@ -82,6 +82,7 @@ def load_time_history(
     sample_rate_hz: float | None = None,
     format: str | None = None,
     condition: Mapping[str, object] | None = None,
+    allow_external: bool = False,
     canonical_units: Mapping[str, str] | None = None,
 ) -> TimeHistory:
     """Read, check and assemble one dataset.  ``channels`` maps a channel name to a
@@ -92,7 +93,8 @@ def load_time_history(
     default set, {kind: units}); ``Channel.units`` are then the canonical units.
     Errors are DataErrors with ``file`` the data file and ``key`` relative to the
     dataset (``time``, ``channels.q.column``, ``channels.q.units``, ``segments[1]``,
-    ``sample_rate_hz``)."""
+    ``sample_rate_hz``).
+    ``allow_external``: see ``open_table``."""
     p = Path(path)
     specs = {n: _channel(n, c) for n, c in channels.items()}
     if not specs:
@@ -105,7 +107,7 @@ def load_time_history(
             raise DataError(exc.message, file=p, key=f"channels.{n}.units",
                             hint=exc.hint) from None
     raw: dict[str, np.ndarray] = {}
-    with open_table(p, format) as table:
+    with open_table(p, format, allow_external=allow_external) as table:
         if time is not None:
             try:
                 t = table.get(time)

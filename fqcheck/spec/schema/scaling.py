@@ -52,6 +52,7 @@ class TestMatrix(StrictModel):
     rule_columns: list[NonEmpty] = []
     dataset: Rule = {}
     responses: dict[str, Rule] = {}
+    phugoid: dict[str, Rule] = {}
     fits: dict[str, Rule] = {}
     checks: list[Rule] = []
     comparisons: list[Rule] = []

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from pydantic import AfterValidator, Strict
+from pydantic import AfterValidator, Strict, StringConstraints
 from pydantic_core import PydanticCustomError
 
 from fqcheck.data import units as units_
+from fqcheck.spec.schema.base import MAX_TEXT_CHARS
 
 
 def _check_units(text: str) -> str:
@@ -36,7 +37,8 @@ def _check_canonical(value: dict[str, str]) -> dict[str, str]:
     return value
 
 
-UnitsText = Annotated[str, Strict(), AfterValidator(_check_units)]
+UnitsText = Annotated[str, Strict(), StringConstraints(max_length=MAX_TEXT_CHARS),
+                      AfterValidator(_check_units)]
 CanonicalUnits = Annotated[dict[str, Annotated[str, Strict()]], AfterValidator(_check_canonical)]
 
 __all__ = ["CanonicalUnits", "UnitsText"]
