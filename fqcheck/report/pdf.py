@@ -16,6 +16,10 @@ WeasyPrint's image cache by URL (its ``cache`` option), so a figure can still be
 being drawn while the page is laid out (``DeferredSVG``: the first use waits for its
 SVG and then acts as the image WeasyPrint makes of the same SVG as a ``data:`` URI;
 the bytes are those of the plain render, tested).
+Interrupts: WeasyPrint's SVG drawing catches BaseException, so a Ctrl-C landing there
+would be logged as "Failed to render SVG image" and the report written without that
+figure. ``_interrupts_kept`` notes a SIGINT during rendering and raises KeyboardInterrupt
+once WeasyPrint returns (its log line about the lost figure dropped).
 fontTools stamps every font subset's ``head.modified`` with the current time
 unless SOURCE_DATE_EPOCH is set, so it is set to the document date while
 the PDF is written (and restored afterwards).
@@ -28,8 +32,11 @@ import hashlib
 import logging
 import os
 import re
+import signal
+import threading
 from collections.abc import Callable, Iterator, Mapping
 from datetime import UTC, datetime
+from types import FrameType
 from typing import Any
 from xml.etree import ElementTree
 
@@ -146,6 +153,47 @@ class DeferredSVG:
         self._loaded().draw(stream, concrete_width, concrete_height, style)
 
 
+class _DropLostFigure(logging.Filter):
+    """Drops WeasyPrint's record of a figure it lost to an interrupt it swallowed."""
+
+    def __init__(self, hit: list[bool]) -> None:
+        super().__init__()
+        self.hit = hit
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return not (self.hit and record.getMessage().startswith("Failed to render SVG"))
+
+
+@contextlib.contextmanager
+def _interrupts_kept() -> Iterator[None]:
+    """Run the block with SIGINT noted (then handled as before); if the block completes
+    although a SIGINT arrived (a library swallowed the KeyboardInterrupt), raise it."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    hit: list[bool] = []
+    previous = signal.getsignal(signal.SIGINT)
+
+    def noted(signum: int, frame: FrameType | None) -> None:
+        hit.append(True)
+        if callable(previous):
+            previous(signum, frame)
+        elif previous != signal.SIG_IGN:
+            raise KeyboardInterrupt
+
+    logger = logging.getLogger("weasyprint")
+    drop = _DropLostFigure(hit)
+    signal.signal(signal.SIGINT, noted)
+    logger.addFilter(drop)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        logger.removeFilter(drop)
+    if hit:
+        raise KeyboardInterrupt
+
+
 def render_pdf(
     html: str,
     images: Mapping[str, Callable[[], str | None]] | None = None,
@@ -165,11 +213,11 @@ def render_pdf(
                              for url, get in (images or {}).items()}
     try:
         doc = HTML(string=html, base_url=None, url_fetcher=fetcher)
-        with _source_date_epoch(document_epoch(html)):
+        with _source_date_epoch(document_epoch(html)), _interrupts_kept():
             document = doc.render(font_config=fonts, uncompressed_pdf=False, cache=cache)
         final = identify() if identify is not None else html
         identifier = hashlib.sha256(final.encode("utf-8")).hexdigest()[:32].encode("ascii")
-        with _source_date_epoch(document_epoch(final)):
+        with _source_date_epoch(document_epoch(final)), _interrupts_kept():
             out = document.write_pdf(pdf_identifier=identifier, uncompressed_pdf=False)
     except (ReportError, FigureUnavailableError):
         raise
