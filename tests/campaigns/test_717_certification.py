@@ -215,7 +215,8 @@ def test_run_level_equals_truth_level(run: tuple[Results, dict, Path], condition
         assert truth.level_uncertain is True
         corners = truth.details["corner_levels"]
         assert isinstance(corners, list) and check["level"] in corners
-        assert check["level_uncertain"] is True, "the run must flag its Level as uncertain"
+        lo, hi = check["level_range"]  # the run's Levels over its parameters' uncertainty
+        assert lo <= level <= hi, "the run's Level range must hold the truth's Level"
 
 
 @pytest.mark.parametrize("condition", CONDITIONS)
