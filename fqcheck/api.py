@@ -24,7 +24,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from fqcheck.errors import SpecError
+from fqcheck.errors import FqcheckError, SpecError
 
 if TYPE_CHECKING:
     from fqcheck.report.results import Results
@@ -61,17 +61,33 @@ def load(spec: SpecSource, *, base_dir: str | Path | None = None, name: str = "s
     from fqcheck.spec import load_spec, load_spec_text
 
     if isinstance(spec, str | Path):
-        return load_spec(spec, known_forms=known_forms(), known_criteria=known_criteria(),
-                         known_denominators=known_denominators(),
-                         check_files=check_files)
+        return _with_checks_set_up(load_spec(
+            spec, known_forms=known_forms(), known_criteria=known_criteria(),
+            known_denominators=known_denominators(), check_files=check_files))
     if not isinstance(spec, Mapping):
         raise SpecError(f"a spec is a path or a mapping, not {type(spec).__name__}",
                         file=f"<{name}>")
     text = spec_text(spec)
     path = Path(base_dir if base_dir is not None else ".").absolute() / f"{name}.yaml"
-    return load_spec_text(text, path, name=f"<{name}>", known_forms=known_forms(),
-                          known_criteria=known_criteria(), check_files=check_files,
-                          known_denominators=known_denominators())
+    return _with_checks_set_up(load_spec_text(
+        text, path, name=f"<{name}>", known_forms=known_forms(),
+        known_criteria=known_criteria(), check_files=check_files,
+        known_denominators=known_denominators()))
+
+
+def _with_checks_set_up(spec: Spec) -> Spec:
+    """``spec``, once every check's criterion options and boundary set are known good
+    (data-free, as ``run`` sets them up: ``fqcheck.criteria.setup``)."""
+    from fqcheck.criteria.setup import check_boundaries, check_options
+
+    for i, chk in enumerate(spec.checks):
+        try:
+            check_options(chk, spec.settings)
+            check_boundaries(chk.boundaries, spec.settings)
+        except FqcheckError as err:
+            where = f"checks[{i}].{err.key}" if err.key else f"checks[{i}]"
+            raise spec.error(err.message, where, err.hint, type(err)) from err
+    return spec
 
 
 def run(spec: SpecSource | Spec, *, out: str | Path | None = None,

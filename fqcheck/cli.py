@@ -401,7 +401,8 @@ HELP = {
             + EXIT_CODES + "\n  (a programme exits with the worst code of its campaigns)"),
     "validate": ("check a spec (--full: run it, writing nothing)",
                  "Parse and validate the spec (keys, types, units, references, data files\n"
-                 "present) without reading the data; prints what it declares. With --full,\n"
+                 "present, every check's criterion options and boundaries) without reading\n"
+                 "the data; prints what it declares. With --full,\n"
                  "also read the data and run every stage without writing a report: whatever\n"
                  "run would refuse (a window longer than the record, a fit range with no\n"
                  "coherent point), validate --full refuses.",

@@ -9,15 +9,15 @@ import numpy as np
 
 from fqcheck import criteria, freqresp, loes
 from fqcheck.criteria.assess import assess, mismatch_with_errors
-from fqcheck.criteria.boundaries import BoundarySet, edition_sets, load_boundaries
+from fqcheck.criteria.boundaries import BoundarySet
 from fqcheck.criteria.confidence import INCONCLUSIVE
 from fqcheck.criteria.inputs import (
-    FLIGHT_PHASES,
     CriterionInputs,
     FrequencyData,
     Mismatch,
     Options,
 )
+from fqcheck.criteria.setup import check_boundaries, check_options
 from fqcheck.errors import FqcheckError
 from fqcheck.spec import Spec
 
@@ -28,30 +28,21 @@ def check_all(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
     return tuple(check(spec, responses, fits, i) for i in range(len(spec.checks)))
 
 
-def _boundaries(spec: Spec, chosen: str | Mapping[str, object] | None, key: str) -> BoundarySet:
-    chosen = spec.settings.boundaries if chosen is None else chosen
-    sets = edition_sets(spec.settings.standard)
-    try:
-        if isinstance(chosen, str):
-            names = list(sets) + ([chosen] if chosen not in sets else [])
-            return load_boundaries(names)
-        return load_boundaries(sets, overrides=chosen)
-    except FqcheckError as err:
-        where = f"{key}.{err.key}" if err.key and not isinstance(chosen, str) else key
-        raise spec.error(err.message, where, err.hint, type(err)) from err
-
-
 def _condition_number(cond: Mapping[str, object], name: str) -> float | None:
     v = cond.get(name)
     return float(v) if isinstance(v, int | float) and not isinstance(v, bool) else None
 
 
-def _option_ok(name: str, value: object) -> bool:
+def setup(spec: Spec, index: int) -> tuple[Options, BoundarySet]:
+    """Check ``index``'s criterion options and boundary set (data-free: ``fqcheck validate``
+    runs it too), errors located at ``checks[index]``."""
+    chk, key = spec.checks[index], f"checks[{index}]"
     try:
-        Options.from_mapping({name: value})
-    except (FqcheckError, TypeError, ValueError):
-        return False
-    return True
+        return (check_options(chk, spec.settings),
+                check_boundaries(chk.boundaries, spec.settings))
+    except FqcheckError as err:
+        where = f"{key}.{err.key}" if err.key else key
+        raise spec.error(err.message, where, err.hint, type(err)) from err
 
 
 def _first_response_names(fit: loes.FitResult) -> dict[str, str]:
@@ -99,30 +90,7 @@ def check(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
     ``settings.confidence`` (:func:`fqcheck.criteria.assess.assess`)."""
     chk = spec.checks[index]
     key = f"checks[{index}]"
-    # the check's flight phase, else the settings' when the check keeps the settings' category
-    phase = chk.flight_phase or (spec.settings.flight_phase if chk.category in (
-        None, spec.settings.category) else None)
-    try:
-        opts = Options.from_mapping({
-            "category": chk.category or (FLIGHT_PHASES[phase] if phase else None)
-            or spec.settings.category,
-            "flight_phase": phase,
-            "aircraft_class": chk.aircraft_class or spec.settings.aircraft_class,
-            "required_level": chk.required_level or spec.settings.required_level,
-            "coherence_threshold": spec.settings.coherence_threshold,
-            "standard": spec.settings.standard,
-            **chk.options,
-        })
-    except FqcheckError as err:
-        raise spec.error(err.message, f"{key}.options.{err.key}" if err.key else key,
-                         err.hint) from err
-    except (TypeError, ValueError) as exc:  # e.g. a word where an option wants a number
-        bad = next((k for k, v in chk.options.items() if not _option_ok(k, v)), None)
-        raise spec.error(f"bad value for criterion option {bad!r} ({exc})" if bad else
-                         f"bad criterion options ({exc})",
-                         f"{key}.options.{bad}" if bad else f"{key}.options",
-                         "docs/criteria.md lists the options and their types") from None
-    bset = _boundaries(spec, chk.boundaries, f"{key}.boundaries")
+    opts, bset = setup(spec, index)
     fit = fits.get(chk.fit) if chk.fit else None
     rid = fit.responses[0] if fit is not None else str(chk.response)
     fr = responses[rid]

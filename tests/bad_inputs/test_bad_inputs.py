@@ -83,3 +83,23 @@ def test_bad_input_subprocess(case_id: str, tmp_path: Path) -> None:
     judge(case, built, proc.returncode, proc.stdout, proc.stderr)
     assert snapshot(tmp_path) == before
     assert not (tmp_path / "PWNED").exists() and not (built.campaign / "PWNED").exists()
+
+
+# Spec-level problems a check's criterion would meet: plain `validate` (no data read)
+# refuses them as `run` does, with the same line.
+STATIC_CASES = [c for c in VALIDATE_CASES if c["id"] in (
+    "unknown_boundary_set", "inline_boundary_not_a_number", "inline_boundary_bad_confidence",
+    "inline_boundary_malformed_polygon", "unknown_criterion_option",
+    "criterion_option_wrong_type")]
+
+
+@pytest.mark.parametrize("case", STATIC_CASES, ids=[c["id"] for c in STATIC_CASES])
+def test_plain_validate_refuses_bad_criterion_setups(case: dict, tmp_path: Path,
+                                                     capsys: pytest.CaptureFixture[str],
+                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    built = build(case, tmp_path)
+    _run(case, built, capsys, monkeypatch, ["validate", str(built.spec)])
+
+
+def test_the_static_cases_exist() -> None:
+    assert len(STATIC_CASES) == 6
