@@ -124,8 +124,12 @@ class EnvelopeClaim:
             return (f"the difference's {conf} confidence band lies wholly outside "
                     + "; ".join(parts) + f" ({largest})")
         if self.outcome == PASS:
+            a, b = float(self.omega.min()), float(self.omega.max())
+            over = (f"{lo:g}-{hi:g} rad/s" if a <= lo * (1 + 1e-9) and b >= hi * (1 - 1e-9)
+                    else f"{a:.3g}-{b:.3g} rad/s, the part of the required {lo:g}-{hi:g} "
+                    "rad/s the data's frequency grid covers")
             return (f"the difference's {conf} confidence band lies inside the MUAD envelopes "
-                    f"throughout {lo:g}-{hi:g} rad/s ({largest})")
+                    f"throughout {over} ({largest})")
         why = []
         if self.uncovered:
             why.append(f"no coherent data {bands_text(self.uncovered)}")
