@@ -525,7 +525,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         try:
             args = build_parser().parse_args(argv)
             _check_environment()
-            return int(args.func(args))
+            rc = int(args.func(args))
+            if _interrupts.seen:  # a library swallowed the KeyboardInterrupt (a fork hook ...)
+                return _interrupted()
+            return rc
         except SystemExit as exc:  # argparse: --help, --version, a usage error
             return int(exc.code) if isinstance(exc.code, int) else EXIT_BAD_INPUT
         except FqcheckError as exc:
