@@ -8,6 +8,8 @@ from types import MappingProxyType
 
 import numpy as np
 
+from fqcheck.criteria.bands import DifferenceBand
+
 
 @dataclass(frozen=True)
 class ParamDifference:
@@ -71,6 +73,10 @@ class Comparison:
     resolve: str = ""
     ratio_gain_sigma_db: np.ndarray | None = None  # 1-sigma random error of the ratio
     ratio_phase_sigma_deg: np.ndarray | None = None
+    # the simultaneous confidence band the claim tested, at its points (the required band's
+    # coherent points of the first channel): for the report's ratio plot
+    claim_omega: np.ndarray | None = None
+    claim_band: DifferenceBand | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "details", MappingProxyType(dict(self.details)))

@@ -301,4 +301,5 @@ def compare(
     return Comparison(id, kind, baseline.id, candidate.id, verdict, tuple(reasons),
                       ratio.omega, ratio.gain_db, ratio.phase_deg,
                       main.claim.outcome == PASS, tuple(diffs), details, tuple(parts),
-                      confidence, True, resolve, ratio.gain_sigma_db, ratio.phase_sigma_deg)
+                      confidence, True, resolve, ratio.gain_sigma_db, ratio.phase_sigma_deg,
+                      claim_omega=main.claim.omega, claim_band=main.claim.band)

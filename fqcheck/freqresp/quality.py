@@ -61,20 +61,29 @@ def _band_text(bands: Sequence[tuple[float, float]]) -> str:
     )
 
 
-def _flat_extreme_s(values: np.ndarray, fs: float) -> float:
+#: The clipping finding's threshold: runs flat at an extreme value adding up to this, s.
+CLIPPING_MIN_S = 0.2
+
+
+def flat_extreme_runs(values: np.ndarray, fs: float) -> list[tuple[int, int]]:
+    """Half-open index ranges [a, b) where ``values`` sit within 1e-6 of the range at
+    their maximum or minimum for at least max(3 samples, 0.1 s) (the clipping rule)."""
     x = np.asarray(values, dtype=float)
-    rng = float(np.ptp(x))
+    rng = float(np.ptp(x)) if x.size else 0.0
     if rng == 0.0:
-        return len(x) / fs
+        return [(0, len(x))] if len(x) else []
     min_run = max(3, int(np.ceil(0.1 * fs)))
-    total = 0
+    out: list[tuple[int, int]] = []
     for ext in (x.max(), x.min()):
         at = np.abs(x - ext) <= 1e-6 * rng
         edges = np.diff(np.concatenate([[0], at.astype(int), [0]]))
         starts, stops = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)
-        runs = stops - starts
-        total += int(runs[runs >= min_run].sum())
-    return total / fs
+        out += [(int(a), int(b)) for a, b in zip(starts, stops, strict=True) if b - a >= min_run]
+    return sorted(out)
+
+
+def _flat_extreme_s(values: np.ndarray, fs: float) -> float:
+    return sum(b - a for a, b in flat_extreme_runs(values, fs)) / fs
 
 
 def findings(
@@ -175,7 +184,7 @@ def findings(
         if ch not in history.channels:
             continue
         flat = _flat_extreme_s(history[ch], fs)
-        if flat >= 0.2:
+        if flat >= CLIPPING_MIN_S:
             out.append(
                 Finding(
                     subject,

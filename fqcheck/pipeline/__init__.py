@@ -13,6 +13,7 @@ One module per stage, each a verb on the working state (``campaign.Campaign``):
 
 from __future__ import annotations
 
+from collections.abc import Callable, Collection
 from pathlib import Path
 
 from fqcheck import loes
@@ -25,9 +26,13 @@ from fqcheck.pipeline.fits import fit_all
 from fqcheck.pipeline.responses import identify_responses, quality_findings
 from fqcheck.pipeline.timing import check_timing
 from fqcheck.report import atomic
+from fqcheck.report.provenance import run_provenance
 from fqcheck.report.results import Results
-from fqcheck.report.writer import write_report
 from fqcheck.spec import Spec, load_spec
+
+#: stage, item, done, total (``Campaign.progress``)
+Progress = Callable[[str, str, int, int], None]
+FORMATS = ("pdf", "html", "json")
 
 __all__ = ["Campaign", "load", "run", "run_to"]
 
@@ -38,18 +43,24 @@ def load(spec_path: Path) -> Spec:
     return load_spec(spec_path, known_forms=known_forms, known_criteria=CRITERION_IDS)
 
 
-def run_to(spec_path: Path, out_dir: Path) -> Results:
-    """Run the campaign and replace ``out_dir`` with its report, atomically."""
+def run_to(spec_path: Path, out_dir: Path, formats: Collection[str] = FORMATS,
+           progress: Progress | None = None) -> Results:
+    """Run the campaign and replace ``out_dir`` with its report, atomically: ``formats``
+    of report.pdf, report.html, results.json (the renderers load only when needed)."""
+    from fqcheck.report.writer import write_report
+
     atomic.check_output_dir(out_dir)
-    results = run(load(spec_path))
+    results = run(load(spec_path), progress)
     with atomic.atomic_directory(out_dir) as tmp:
-        write_report(results, tmp)
+        write_report(results, tmp, formats=formats, progress=progress)
     return results
 
 
-def run(spec: Spec) -> Results:
+def run(spec: Spec, progress: Progress | None = None) -> Results:
     """Every stage of the campaign in order; returns the frozen Results."""
-    c = Campaign(spec, {}, {}, {}, {}, {}, [])
+    c = Campaign(spec, {}, {}, {}, {}, {}, [], provenance=run_provenance(spec.path))
+    if progress is not None:
+        c.progress = progress
     inputs = load_datasets(c)
     identify_phugoids(c)
     identify_responses(c)

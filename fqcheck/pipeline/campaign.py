@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -13,6 +14,7 @@ from fqcheck.criteria.registry import evaluate as evaluate_criterion
 from fqcheck.data import Finding, TimeHistory, TransferFunctionModel
 from fqcheck.data.readers import reader_libraries
 from fqcheck.loes.phugoid import PhugoidResult
+from fqcheck.report.records import RecordTrace, trace
 from fqcheck.report.results import DatasetSummary, InputFile, Results, TimingCheckResult
 from fqcheck.report.versions import distribution_version
 from fqcheck.spec import Spec
@@ -50,6 +52,9 @@ class Campaign:
     fits: dict[str, loes.FitResult]
     findings: list[Finding]
     timing: list[TimingCheckResult] = field(default_factory=list)
+    # stage, item, done, total: told before each item of a stage (the CLI's progress display)
+    progress: Callable[[str, str, int, int], None] = field(default=lambda *_: None)
+    provenance: dict[str, str] = field(default_factory=dict)  # report.provenance
 
 
 def freeze(c: Campaign, inputs: tuple[InputFile, ...], checks: tuple[criteria.Verdict, ...],
@@ -73,7 +78,25 @@ def freeze(c: Campaign, inputs: tuple[InputFile, ...], checks: tuple[criteria.Ve
         fit_datasets=fit_datasets,
         muad_by_fit={fid: _muad_inside(c, fid) for fid in c.fits},
         timing=tuple(c.timing),
+        response_datasets={rid: r.dataset for rid, r in spec.responses.items()},
+        records=_records(c),
+        provenance=c.provenance,
     )
+
+
+def _records(c: Campaign) -> dict[str, RecordTrace]:
+    """Every recorded or simulated dataset a response uses, thinned for the report's time
+    history figures: the responses' inputs, then their outputs."""
+    out: dict[str, RecordTrace] = {}
+    for ds_id, h in c.histories.items():
+        used = [r for r in c.spec.responses.values() if r.dataset == ds_id]
+        if not used:
+            continue
+        ds = c.spec.datasets[ds_id]
+        segments = ds.segments or () if isinstance(ds, FileDataset) else ()
+        out[ds_id] = trace(h, [r.input for r in used if r.input],
+                           [r.output for r in used if r.output], segments)
+    return out
 
 
 def _versions(spec: Spec) -> dict[str, str]:

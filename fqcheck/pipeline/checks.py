@@ -24,7 +24,11 @@ from fqcheck.spec import Spec
 
 
 def check_all(c: Campaign) -> tuple[criteria.Verdict, ...]:
-    return tuple(check(c, i) for i in range(len(c.spec.checks)))
+    out = []
+    for i, chk in enumerate(c.spec.checks):
+        c.progress("check", chk.id, i, len(c.spec.checks))
+        out.append(check(c, i))
+    return tuple(out)
 
 
 def _boundaries(spec: Spec, chosen: str | Mapping[str, object] | None, key: str) -> BoundarySet:

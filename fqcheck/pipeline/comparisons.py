@@ -11,7 +11,11 @@ from fqcheck.pipeline.checks import check
 
 
 def compare_all(c: Campaign) -> tuple[compare.Comparison, ...]:
-    return tuple(_compare(c, i) for i in range(len(c.spec.comparisons)))
+    out = []
+    for i, cmp in enumerate(c.spec.comparisons):
+        c.progress("compare", cmp.id, i, len(c.spec.comparisons))
+        out.append(_compare(c, i))
+    return tuple(out)
 
 
 def _side(c: Campaign, ref: str, with_checks: bool = True) -> Side:

@@ -19,7 +19,9 @@ from fqcheck.spec.schema import (
 def load_datasets(c: Campaign) -> tuple[InputFile, ...]:
     spec = c.spec
     inputs: list[InputFile] = []
-    for ds_id, ds in spec.datasets.items():
+    n = len(spec.datasets)
+    for i, (ds_id, ds) in enumerate(spec.datasets.items()):
+        c.progress("read", ds_id, i, n)
         if isinstance(ds, FileDataset):
             c.histories[ds_id] = _with_own_time_channels(c, ds_id, spec.read_dataset(ds_id))
             inputs.append(InputFile(ds.file, sha256(spec.data_path(ds_id))))

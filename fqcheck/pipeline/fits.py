@@ -48,7 +48,8 @@ def _form_of(form: str | list[str] | CustomForm, fid: str) -> str | loes.Form | 
 
 def fit_all(c: Campaign) -> None:
     spec = c.spec
-    for fid in spec.fit_order:
+    for i, fid in enumerate(spec.fit_order):
+        c.progress("fit", fid, i, len(spec.fit_order))
         f = spec.fits[fid]
         key = f"fits.{fid}"
         try:

@@ -42,7 +42,8 @@ def _grid(c: Campaign, rid: str, band: tuple[float, float] | None) -> np.ndarray
 
 def identify_responses(c: Campaign) -> None:
     spec = c.spec
-    for rid, r in spec.responses.items():
+    for i, (rid, r) in enumerate(spec.responses.items()):
+        c.progress("identify", rid, i, len(spec.responses))
         key = f"responses.{rid}"
         if r.dataset in c.models:
             c.responses[rid] = freqresp.model_response(

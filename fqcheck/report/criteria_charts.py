@@ -1,22 +1,28 @@
 """Criteria charts: every flight condition of one criterion on one chart.
 
 Each function takes a list of Verdicts of one criterion and returns a matplotlib Figure
-(Agg canvas, vector-friendly: save as SVG/PDF). The Level regions are drawn from the
-boundaries each verdict carries (``Verdict.boundaries``), so the chart shows exactly the
-numbers the verdict rests on; unverified boundaries say so in the legend. Black-and-white
-readable: regions differ by hatching and edge line style, conditions by marker. Patches carry
-``gid`` = the boundary name, so the drawing can be checked against the data.
+(half the text width: two charts share a row of the page). The Level regions are drawn
+from the boundaries each verdict carries (``Verdict.boundaries``), so the chart shows
+exactly the numbers the verdict rests on; unverified boundaries say so in the legend.
+Black-and-white readable: regions differ by hatching and edge line style, conditions by
+marker and a number beside it (the legend, below the axes, names each point's subject);
+points that would overlap are drawn where they are and their numbers pushed apart with a
+leader line. Whiskers are each value's uncertainty: its range over the simultaneous
+confidence band of the response (``details["value_ranges"]``) or, for LOES-based values,
++/- z sigma at the verdict's confidence (``details["value_stderrs"]``, marginal).
+Patches carry ``gid`` = the boundary name, so the drawing can be checked against the data.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from statistics import NormalDist
 from typing import cast
 
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon, Rectangle
 from matplotlib.ticker import NullFormatter
@@ -31,11 +37,17 @@ LEVEL_STYLE = {
 }
 
 
+WIDTH_IN, HEIGHT_IN = 3.3, 3.55
+AXES = (0.17, 0.40, 0.79, 0.52)  # left, bottom, width, height: the legend goes below
+
+
 def _figure(title: str) -> tuple[Figure, Axes]:
-    fig = Figure(figsize=(6.4, 4.8))
-    FigureCanvasAgg(fig)
-    ax = fig.add_subplot(1, 1, 1)
-    ax.set_title(title, fontsize=10)
+    fig = Figure(figsize=(WIDTH_IN, HEIGHT_IN))
+    FigureCanvasSVG(fig)
+    fig.patch.set_visible(False)
+    ax = fig.add_axes(AXES)
+    ax.set_title(title, fontsize=7.5, pad=3)
+    ax.tick_params(labelsize=6.5)
     return fig, ax
 
 
@@ -66,15 +78,49 @@ def _refs(verdicts: Sequence[Verdict], contains: str) -> dict[str, BoundaryRef]:
     return out
 
 
-def _points(ax: Axes, verdicts: Sequence[Verdict], xy: list[tuple[float, float, float, float]],
+Whisker = tuple[float, float] | None  # (low, high) of a value, None: unknown
+
+
+def _whisker(v: Verdict, name: str) -> Whisker:
+    """The value's range over the response's confidence band, else +/- z sigma."""
+    ranges = v.details.get("value_ranges")
+    if isinstance(ranges, dict) and name in ranges:
+        lo, hi = (float(x) for x in ranges[name])
+        if math.isfinite(lo) and math.isfinite(hi) and hi > lo:
+            return lo, hi
+        return None
+    se = _stderr(v, name)
+    x = v.values.get(name)
+    if x is None or not math.isfinite(se) or se <= 0:
+        return None
+    z = NormalDist().inv_cdf(0.5 + (v.confidence or 0.95) / 2.0)
+    return float(x) - z * se, float(x) + z * se
+
+
+def _points(ax: Axes, verdicts: Sequence[Verdict], xy: list[tuple[float, float, Whisker,
+                                                                    Whisker]],
             labels: list[str]) -> None:
-    for i, ((x, y, xe, ye), lab) in enumerate(zip(xy, labels, strict=True)):
-        ax.errorbar(
-            [x], [y],
-            xerr=None if not math.isfinite(xe) else [xe],
-            yerr=None if not math.isfinite(ye) else [ye],
-            marker=MARKERS[i % len(MARKERS)], color="black", markerfacecolor="white",
-            linestyle="none", capsize=3, label=lab, zorder=5)
+    """Markers with whiskers, a number beside each (pushed apart where they would overlap,
+    with a leader line) and the legend entry "n: label"."""
+    placed: list[tuple[float, float]] = []
+    to_px = ax.transData
+    for i, ((x, y, xw, yw), lab) in enumerate(zip(xy, labels, strict=True)):
+        xerr = None if xw is None else [[max(x - xw[0], 0.0)], [max(xw[1] - x, 0.0)]]
+        yerr = None if yw is None else [[max(y - yw[0], 0.0)], [max(yw[1] - y, 0.0)]]
+        ax.errorbar([x], [y], xerr=xerr, yerr=yerr, marker=MARKERS[i % len(MARKERS)],
+                    color="black", markerfacecolor="white", markersize=4.5, linestyle="none",
+                    capsize=2, elinewidth=0.7, label=f"{i + 1}: {lab}", zorder=5)
+        px, py = to_px.transform((x, y))
+        dx, dy = 5.0, 4.0
+        for _ in range(12):  # push the number away from numbers already placed
+            if all(abs(px + dx - qx) > 9 or abs(py + dy - qy) > 8 for qx, qy in placed):
+                break
+            dy += 8.0
+        placed.append((px + dx, py + dy))
+        leader = {"arrowstyle": "-", "color": "#555555", "linewidth": 0.5} if dy > 4.0 else None
+        ax.annotate(str(i + 1), (x, y), xytext=(dx, dy), textcoords="offset points",
+                    fontsize=6.5, fontweight="bold", ha="left", va="bottom", zorder=6,
+                    arrowprops=leader)
 
 
 def _plain_log_ticks(ax: Axes, xticks: Sequence[float], yticks: Sequence[float]) -> None:
@@ -85,10 +131,13 @@ def _plain_log_ticks(ax: Axes, xticks: Sequence[float], yticks: Sequence[float])
 
 
 def _finish(ax: Axes, fig: Figure) -> Figure:
+    """Grid, and the legend below the axes (never over the regions)."""
     if ax.get_legend_handles_labels()[0]:
-        ax.legend(fontsize=7, loc="best", framealpha=0.9)
-    ax.grid(True, which="both", color="0.8", linewidth=0.4)
-    fig.tight_layout()
+        ax.legend(fontsize=5.8, loc="upper left", bbox_to_anchor=(-0.2, -0.13), ncol=2,
+                  frameon=False, handlelength=1.6, columnspacing=0.8, borderaxespad=0.0)
+    ax.grid(True, which="both", color="0.85", linewidth=0.35)
+    ax.xaxis.label.set_fontsize(7)
+    ax.yaxis.label.set_fontsize(7)
     return fig
 
 
@@ -116,7 +165,7 @@ def cap_chart(verdicts: Sequence[Verdict]) -> Figure:
     """CAP vs zeta_sp, log-log, nested Level boxes of the category (MIL-STD-1797A)."""
     vs = _evaluated(verdicts, "cap")
     cats = sorted({str(v.details.get("category", "")) for v in vs})
-    fig, ax = _figure(f"CAP vs zeta_sp, Category {', '.join(cats) or '-'}")
+    fig, ax = _figure(f"CAP against ζ_sp, Category {', '.join(cats) or '–'}")
     ax.set_xscale("log")
     ax.set_yscale("log")
     xlim, ylim = (0.1, 3.0), (0.01, 20.0)
@@ -142,16 +191,16 @@ def cap_chart(verdicts: Sequence[Verdict]) -> Figure:
         z3lo = None if z3 is None else _rng(z3)[0]
         if z3 is not None and z3lo is not None:
             ax.axvline(z3lo, color="black", linestyle=":", gid=f"cap.{cat}.level_3",
-                       label=f"Level 3 zeta_sp min Cat {cat}{_tag([z3])}")
-    xy = [(v.values["zeta_sp"], v.values["cap"], _stderr(v, "zeta_sp"), _stderr(v, "cap"))
+                       label=f"Level 3 ζ_sp min Cat {cat}{_tag([z3])}")
+    xy = [(v.values["zeta_sp"], v.values["cap"], _whisker(v, "zeta_sp"), _whisker(v, "cap"))
           for v in vs]
-    _points(ax, vs, xy, [_label(v) for v in vs])
     _plain_log_ticks(ax, (0.1, 0.15, 0.25, 0.35, 0.5, 1.0, 1.3, 2.0, 3.0),
                      (0.01, 0.038, 0.085, 0.16, 0.28, 1.0, 3.6, 10.0))
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
-    ax.set_xlabel("short-period damping ratio zeta_sp (-)")
-    ax.set_ylabel("CAP = omega_sp^2 / (n/alpha)  (1/(g s^2))")
+    _points(ax, vs, xy, [_label(v) for v in vs])
+    ax.set_xlabel("short-period damping ratio ζ_sp")
+    ax.set_ylabel("CAP = ω_sp²/(n/α), 1/(g s²)")
     return _finish(ax, fig)
 
 
@@ -159,7 +208,7 @@ def omega_sp_n_alpha_chart(verdicts: Sequence[Verdict]) -> Figure:
     """omega_sp vs n/alpha, log-log, with the constant-CAP lines omega = sqrt(CAP n/alpha)."""
     vs = _evaluated(verdicts, "cap")
     cats = sorted({str(v.details.get("category", "")) for v in vs})
-    fig, ax = _figure(f"omega_sp vs n/alpha, Category {', '.join(cats) or '-'}")
+    fig, ax = _figure(f"ω_sp against n/α, Category {', '.join(cats) or '–'}")
     ax.set_xscale("log")
     ax.set_yscale("log")
     na = np.logspace(0, 2.5, 50)
@@ -176,12 +225,16 @@ def omega_sp_n_alpha_chart(verdicts: Sequence[Verdict]) -> Figure:
                         linestyle=LEVEL_STYLE[n]["linestyle"], linewidth=1.0,
                         gid=f"cap.{cat}.level_{n}.cap.{j}",
                         label=f"Level {n} CAP {cap:g} Cat {cat}{_tag([cr])}")
-    xy = [(v.values["n_alpha"], v.values["omega_sp"], _stderr(v, "n_alpha"),
-           _stderr(v, "omega_sp")) for v in vs]
-    _points(ax, vs, xy, [_label(v) for v in vs])
+    xy = [(v.values["n_alpha"], v.values["omega_sp"], _whisker(v, "n_alpha"),
+           _whisker(v, "omega_sp")) for v in vs]
     _plain_log_ticks(ax, (1, 2, 5, 10, 20, 50, 100, 300), (0.5, 1, 2, 5, 10, 20))
-    ax.set_xlabel("n/alpha (g/rad)")
-    ax.set_ylabel("omega_sp (rad/s)")
+    xs = [x for x, *_ in xy] + [1.0, 300.0]
+    ys = [y for _, y, *_ in xy] + [0.4, 25.0]
+    ax.set_xlim(min(xs) / 1.2, max(xs) * 1.2)
+    ax.set_ylim(min(ys) / 1.2, max(ys) * 1.2)
+    _points(ax, vs, xy, [_label(v) for v in vs])
+    ax.set_xlabel("n/α, g/rad")
+    ax.set_ylabel("ω_sp, rad/s")
     return _finish(ax, fig)
 
 
@@ -191,7 +244,7 @@ def omega_sp_n_alpha_chart(verdicts: Sequence[Verdict]) -> Figure:
 def _polygon_chart(
     verdicts: Sequence[Verdict], criterion: str, title: str, xlabel: str, ylabel: str,
     xlim: tuple[float, float], ylim: tuple[float, float], key_part: str,
-    region_label: str = "Level {n}",
+    region_label: str = "Level {n}", names: tuple[str, str] = ("", ""),
 ) -> Figure:
     vs = _evaluated(verdicts, criterion)
     fig, ax = _figure(title)
@@ -204,10 +257,11 @@ def _polygon_chart(
             np.asarray(r.value, float), closed=True, facecolor=st["face"], edgecolor="black",
             hatch=st["hatch"], linestyle=st["linestyle"], linewidth=1.0, gid=name,
             zorder=1 + (3 - n), label=region_label.format(n=n) + _tag([r])))
-    xy = [(_num(v.details["x"]), _num(v.details["y"]), math.nan, math.nan) for v in vs]
-    _points(ax, vs, xy, [_label(v) for v in vs])
+    xy = [(_num(v.details["x"]), _num(v.details["y"]), _whisker(v, names[0]),
+           _whisker(v, names[1])) for v in vs]
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
+    _points(ax, vs, xy, [_label(v) for v in vs])
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     return _finish(ax, fig)
@@ -218,9 +272,9 @@ def bandwidth_chart(verdicts: Sequence[Verdict]) -> Figure:
     vs = _evaluated(verdicts, "bandwidth")
     xmax = max([12.0] + [1.2 * _num(v.details["x"]) for v in vs])
     ymax = max([0.3] + [1.2 * _num(v.details["y"]) for v in vs])
-    return _polygon_chart(verdicts, "bandwidth", "Bandwidth criterion: tau_p vs omega_BW",
-                          "bandwidth omega_BW (rad/s)", "phase delay tau_p (s)",
-                          (0.0, xmax), (0.0, ymax), "bandwidth.")
+    return _polygon_chart(verdicts, "bandwidth", "Bandwidth: τ_p against ω_BW",
+                          "bandwidth ω_BW, rad/s", "phase delay τ_p, s",
+                          (0.0, xmax), (0.0, ymax), "bandwidth.", names=("omega_bw", "tau_p"))
 
 
 def dropback_chart(verdicts: Sequence[Verdict]) -> Figure:
@@ -228,9 +282,10 @@ def dropback_chart(verdicts: Sequence[Verdict]) -> Figure:
     vs = _evaluated(verdicts, "dropback")
     xs = [_num(v.details["x"]) for v in vs] + [-0.2, 0.5]
     ys = [_num(v.details["y"]) for v in vs] + [3.5]
-    return _polygon_chart(verdicts, "dropback", "Gibson dropback", "DB/q_ss (s)",
-                          "q_m/q_ss (-)", (min(xs) - 0.05, max(xs) + 0.05),
-                          (0.8, max(ys) + 0.2), "dropback.", region_label="satisfactory")
+    return _polygon_chart(verdicts, "dropback", "Gibson dropback", "DB/q_ss, s",
+                          "q_m/q_ss", (min(xs) - 0.05, max(xs) + 0.05),
+                          (0.8, max(ys) + 0.2), "dropback.", region_label="satisfactory",
+                          names=("db_over_qss", "qm_over_qss"))
 
 
 def neal_smith_chart(verdicts: Sequence[Verdict]) -> Figure:
@@ -238,14 +293,15 @@ def neal_smith_chart(verdicts: Sequence[Verdict]) -> Figure:
     vs = _evaluated(verdicts, "neal_smith")
     ys = [_num(v.details["y"]) for v in vs] + [12.0]
     return _polygon_chart(verdicts, "neal_smith", "Neal-Smith",
-                          "pilot compensation (deg)", "resonance |theta/theta_c|max (dB)",
-                          (-60.0, 90.0), (-2.0, max(ys) + 2.0), "neal_smith.level_")
+                          "pilot compensation, deg", "closed-loop resonance |θ/θ_c|max, dB",
+                          (-60.0, 90.0), (-2.0, max(ys) + 2.0), "neal_smith.level_",
+                          names=("compensation_deg", "resonance_db"))
 
 
 def phase_rate_chart(verdicts: Sequence[Verdict]) -> Figure:
     """Gibson phase rate vs crossover frequency f_180 with the PIO line."""
     vs = _evaluated(verdicts, "phase_rate")
-    fig, ax = _figure("Gibson phase rate at the -180 deg crossover")
+    fig, ax = _figure("Gibson phase rate at the −180° crossover")
     refs = _refs(vs, "phase_rate.")
     xmax = max([2.0] + [1.3 * _num(v.details["x"]) for v in vs])
     ymax = max([150.0] + [1.2 * _num(v.details["y"]) for v in vs])
@@ -255,10 +311,11 @@ def phase_rate_chart(verdicts: Sequence[Verdict]) -> Figure:
             ax.add_patch(Rectangle((0.0, 0.0), xmax, hi, facecolor="0.88", hatch="////",
                                    edgecolor="black", linewidth=1.0, gid=name,
                                    label=f"below {hi:g} deg/Hz PIO line{_tag([r])}"))
-    xy = [(_num(v.details["x"]), _num(v.details["y"]), math.nan, math.nan) for v in vs]
-    _points(ax, vs, xy, [_label(v) for v in vs])
+    xy = [(_num(v.details["x"]), _num(v.details["y"]), _whisker(v, "f_180_hz"),
+           _whisker(v, "phase_rate_deg_per_hz")) for v in vs]
     ax.set_xlim(0.0, xmax)
     ax.set_ylim(0.0, ymax)
-    ax.set_xlabel("crossover frequency f_180 (Hz)")
-    ax.set_ylabel("phase rate (deg/Hz)")
+    _points(ax, vs, xy, [_label(v) for v in vs])
+    ax.set_xlabel("crossover frequency f_180, Hz")
+    ax.set_ylabel("phase rate, deg/Hz")
     return _finish(ax, fig)

@@ -27,7 +27,6 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import LogLocator, MaxNLocator, NullLocator
 from matplotlib.transforms import ScaledTranslation
 
-from fqcheck.compare.comparison import Comparison
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.loes.result import FitResult
 from fqcheck.report import svg
@@ -36,18 +35,18 @@ from fqcheck.report import svg
 MUAD_RANGE = (0.1, 10.0)
 
 TEXT_WIDTH_IN = 6.7  # A4 with 20 mm margins
-MEASURED = {"color": "black", "linestyle": "-", "linewidth": 1.0}
-LOES = {"color": "#c0392b", "linestyle": "--", "linewidth": 1.6}
-ENVELOPE = {"color": "#1f4e9c", "linestyle": "-.", "linewidth": 1.2}
-CANDIDATE = {"color": "#1f4e9c", "linestyle": "--", "linewidth": 1.2}
-LOW_COHERENCE = {
+MEASURED: dict[str, Any] = {"color": "black", "linestyle": "-", "linewidth": 1.0}
+LOES: dict[str, Any] = {"color": "#c0392b", "linestyle": "--", "linewidth": 1.6}
+ENVELOPE: dict[str, Any] = {"color": "#1f4e9c", "linestyle": "-.", "linewidth": 1.2}
+CANDIDATE: dict[str, Any] = {"color": "#1f4e9c", "linestyle": "--", "linewidth": 1.2}
+LOW_COHERENCE: dict[str, Any] = {
     "marker": "x",
     "linestyle": "none",
     "color": "#888888",
     "markersize": 4,
     "markeredgewidth": 0.8,
 }
-BAND = {"color": "#e6e6e6", "zorder": 0}
+BAND: dict[str, Any] = {"color": "#e6e6e6", "zorder": 0}
 
 #: omega (rad/s) -> envelope arrays; see ``envelope_arrays`` for accepted shapes.
 Envelopes = Callable[[np.ndarray], Any]
@@ -240,10 +239,108 @@ def _loes_on(fit: FitResult, i: int, omega: np.ndarray) -> tuple[np.ndarray, np.
     return np.asarray(gain), np.asarray(phase)
 
 
+def ratio_units(output_units: str, input_units: str) -> str:
+    """"(deg/s)/lb": the units of a response gain, parenthesised where needed."""
+    if not (output_units and input_units):
+        return ""
+    out = f"({output_units})" if "/" in output_units else output_units
+    inp = f"({input_units})" if "/" in input_units or " " in input_units else input_units
+    return f"{out}/{inp}"
+
+
 def _units_label(fr: FrequencyResponse) -> str:
-    if fr.output_units and fr.input_units:
-        return f" [{fr.output_units}/{fr.input_units}]"
-    return ""
+    units = ratio_units(fr.output_units, fr.input_units)
+    return f" re 1 {units}" if units else ""
+
+
+def _draw_bode(ax_g: Axes, ax_p: Axes, ax_c: Axes, fit: FitResult, i: int,
+               fr: FrequencyResponse | None, rid: str, thr: float, legend: bool) -> None:
+    """Gain, phase and coherence of response ``i`` of ``fit`` with its LOES, the fit range
+    shaded and low-coherence points marked ×."""
+    lo, hi = fit.range
+    for ax in (ax_g, ax_p, ax_c):
+        ax.axvspan(lo, hi, **BAND, label="fit range" if ax is ax_g else None)
+    if fr is None:
+        ax_g.set_title(f"{rid}: frequency response not available")
+        return
+    w, g, p, c = fr.omega, fr.gain_db, fr.phase_deg, fr.coherence
+    low = ~fr.coherent(thr)
+    ax_g.plot(w, g, **MEASURED, label="measured (HOS)")
+    ax_p.plot(w, p, **MEASURED)
+    if np.any(low):
+        ax_g.plot(w[low], g[low], **LOW_COHERENCE, label=f"γ² < {thr:g}")
+        ax_p.plot(w[low], p[low], **LOW_COHERENCE)
+        ax_c.plot(w[low], c[low], **LOW_COHERENCE)
+    ax_c.plot(w, c, **MEASURED)
+    ax_c.axhline(thr, color="#555555", linestyle=":", linewidth=0.9)
+    dense = _dense_grid(max(min(w[0], lo), 1e-3), max(w[-1], hi))
+    lg, lp = _loes_on(fit, i, dense)
+    in_range = (w >= lo) & (w <= hi)
+    ref = np.interp(dense, w, p)
+    sel = (dense >= lo) & (dense <= hi)
+    lp = _align_branch(lp, np.where(sel, ref, np.nan)) if np.any(in_range) else lp
+    ax_g.plot(dense, lg, **LOES, label="LOES")
+    ax_p.plot(dense, lp, **LOES)
+    units = _units_label(fr)
+    ax_g.text(0.99, 0.96, f"{fr.output}/{fr.input} ({rid})" + (f", dB{units}" if units else ""),
+              transform=ax_g.transAxes, ha="right", va="top", fontsize=6.5,
+              bbox={"facecolor": "white", "edgecolor": "none", "pad": 1.0, "alpha": 0.85})
+    ax_g.set_ylabel("gain, dB")
+    ax_p.set_ylabel("phase, deg")
+    ax_c.set_ylabel("γ²")
+    ax_c.set_ylim(0.0, 1.05)
+    ax_c.set_xlabel("frequency ω, rad/s")
+    if legend:
+        ax_g.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=4, frameon=False,
+                    fontsize=6.0, handlelength=1.8, columnspacing=0.9, borderaxespad=0.1)
+
+
+def _draw_mismatch(ax_g: Axes, ax_p: Axes, fit: FitResult, i: int,
+                   fr: FrequencyResponse | None, thr: float,
+                   env: Mapping[str, np.ndarray] | None, w_env: np.ndarray,
+                   legend: bool) -> None:
+    """HOS/LOES mismatch at the cost points (○) and on the coherent grid (line), with
+    the MUAD envelopes."""
+    rf = fit.per_response[i]
+    lo, hi = fit.range
+    for ax in (ax_g, ax_p):
+        ax.axvspan(lo, hi, **BAND)
+        ax.axhline(0.0, color="#555555", linewidth=0.6)
+    if fr is not None:
+        keep = fr.coherent(thr) & (fr.omega >= min(lo, MUAD_RANGE[0]))
+        if np.any(keep):
+            w = fr.omega[keep]
+            lg, lp = _loes_on(fit, i, w)
+            dg = fr.gain_db[keep] - lg
+            dp = fr.phase_deg[keep] - lp
+            ref = np.interp(rf.omega, w, dp)
+            dp = dp + 360.0 * np.round(np.median(rf.mismatch_phase_deg - ref) / 360.0)
+            ax_g.plot(w, dg, color="black", linewidth=0.7, label="coherent grid")
+            ax_p.plot(w, dp, color="black", linewidth=0.7)
+    ax_g.plot(rf.omega, rf.mismatch_gain_db, "o", color="black", markersize=3.0,
+              markerfacecolor="white", label="cost points")
+    ax_p.plot(rf.omega, rf.mismatch_phase_deg, "o", color="black", markersize=3.0,
+              markerfacecolor="white")
+    if env is not None:
+        ax_g.plot(w_env, env["upper_gain_db"], **ENVELOPE, label="MUAD envelope")
+        ax_g.plot(w_env, env["lower_gain_db"], **ENVELOPE)
+        ax_p.plot(w_env, env["upper_phase_deg"], **ENVELOPE)
+        ax_p.plot(w_env, env["lower_phase_deg"], **ENVELOPE)
+    ax_g.text(0.99, 0.96, "HOS − LOES mismatch", transform=ax_g.transAxes, ha="right", va="top",
+              fontsize=6.5, bbox={"facecolor": "white", "edgecolor": "none", "pad": 1.0,
+                                  "alpha": 0.85})
+    ax_g.set_ylabel("gain, dB")
+    ax_p.set_ylabel("phase, deg")
+    ax_p.set_xlabel("frequency ω, rad/s")
+    if legend:
+        ax_g.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, frameon=False,
+                    fontsize=6.0, handlelength=1.8, columnspacing=0.9, borderaxespad=0.1)
+
+
+def _muad_env(envelopes: Envelopes | None) -> tuple[Mapping[str, np.ndarray] | None, np.ndarray]:
+    env_fn = envelopes if envelopes is not None else default_envelopes()
+    w_env = _dense_grid(*MUAD_RANGE, 101)  # 50 per decade, decades on the grid
+    return (envelope_arrays(env_fn, w_env) if env_fn is not None else None), w_env
 
 
 @_styled
@@ -258,42 +355,10 @@ def bode_figure(
     n = max(1, len(fit.responses))
     fig = _new_figure(4.6, TEXT_WIDTH_IN)
     axes = _subplots(fig, 3, n, (3.0, 3.0, 1.4))
-    lo, hi = fit.range
+    thr = fit.coherence_threshold if coherence_min is None else coherence_min
     for i, rid in enumerate(fit.responses):
         ax_g, ax_p, ax_c = axes[:, i]
-        fr = responses.get(rid)
-        for ax in (ax_g, ax_p, ax_c):
-            ax.axvspan(lo, hi, **BAND, label="fit range" if ax is ax_g else None)
-        if fr is None:
-            ax_g.set_title(f"{rid}: frequency response not available")
-            continue
-        thr = fit.coherence_threshold if coherence_min is None else coherence_min
-        w, g, p, c = fr.omega, fr.gain_db, fr.phase_deg, fr.coherence
-        low = ~fr.coherent(thr)
-        ax_g.plot(w, g, **MEASURED, label="measured (HOS)")
-        ax_p.plot(w, p, **MEASURED)
-        if np.any(low):
-            ax_g.plot(w[low], g[low], **LOW_COHERENCE, label=f"coherence < {thr:g}")
-            ax_p.plot(w[low], p[low], **LOW_COHERENCE)
-            ax_c.plot(w[low], c[low], **LOW_COHERENCE)
-        ax_c.plot(w, c, **MEASURED)
-        ax_c.axhline(thr, color="#555555", linestyle=":", linewidth=0.9)
-        dense = _dense_grid(max(min(w[0], lo), 1e-3), max(w[-1], hi))
-        lg, lp = _loes_on(fit, i, dense)
-        in_range = (w >= lo) & (w <= hi)
-        ref = np.interp(dense, w, p)
-        sel = (dense >= lo) & (dense <= hi)
-        lp = _align_branch(lp, np.where(sel, ref, np.nan)) if np.any(in_range) else lp
-        ax_g.plot(dense, lg, **LOES, label="LOES")
-        ax_p.plot(dense, lp, **LOES)
-        ax_g.set_title(f"{fr.output}/{fr.input}  ({rid})")
-        ax_g.set_ylabel("gain, dB" + _units_label(fr))
-        ax_p.set_ylabel("phase, deg")
-        ax_c.set_ylabel("coherence γ²")
-        ax_c.set_ylim(0.0, 1.05)
-        ax_c.set_xlabel("frequency ω, rad/s")
-        if i == 0:
-            ax_g.legend(loc="best", framealpha=0.9)
+        _draw_bode(ax_g, ax_p, ax_c, fit, i, responses.get(rid), rid, thr, i == 0)
     _layout(fig, axes)
     return fig
 
@@ -307,132 +372,72 @@ def mismatch_figure(
 ) -> Figure:
     """HOS/LOES gain (dB) and phase (deg) mismatch at the cost points (markers) and on
     the coherent measured grid (thin line) inside the MUAD envelopes (0.1-10 rad/s)."""
-    env_fn = envelopes if envelopes is not None else default_envelopes()
     n = max(1, len(fit.per_response))
     fig = _new_figure(3.9, TEXT_WIDTH_IN)
     axes = _subplots(fig, 2, n, (1.0, 1.0))
-    lo, hi = fit.range
-    w_env = _dense_grid(*MUAD_RANGE, 101)  # 50 per decade, decades on the grid
-    env = envelope_arrays(env_fn, w_env) if env_fn is not None else None
+    env, w_env = _muad_env(envelopes)
+    thr = fit.coherence_threshold if coherence_min is None else coherence_min
     for i, rf in enumerate(fit.per_response):
         ax_g, ax_p = axes[:, i]
-        for ax in (ax_g, ax_p):
-            ax.axvspan(lo, hi, **BAND)
-            ax.axhline(0.0, color="#555555", linewidth=0.6)
-        fr = responses.get(rf.response)
-        if fr is not None:
-            thr = fit.coherence_threshold if coherence_min is None else coherence_min
-            keep = fr.coherent(thr) & (fr.omega >= min(lo, MUAD_RANGE[0]))
-            if np.any(keep):
-                w = fr.omega[keep]
-                lg, lp = _loes_on(fit, i, w)
-                dg = fr.gain_db[keep] - lg
-                dp = fr.phase_deg[keep] - lp
-                ref = np.interp(rf.omega, w, dp)
-                dp = dp + 360.0 * np.round(np.median(rf.mismatch_phase_deg - ref) / 360.0)
-                ax_g.plot(w, dg, color="black", linewidth=0.7, label="coherent grid")
-                ax_p.plot(w, dp, color="black", linewidth=0.7)
-        ax_g.plot(
-            rf.omega, rf.mismatch_gain_db, "o", color="black", markersize=3.2,
-            markerfacecolor="white", label="cost points",
-        )
-        ax_p.plot(
-            rf.omega, rf.mismatch_phase_deg, "o", color="black", markersize=3.2,
-            markerfacecolor="white",
-        )
-        if env is not None:
-            ax_g.plot(w_env, env["upper_gain_db"], **ENVELOPE, label="MUAD envelope")
-            ax_g.plot(w_env, env["lower_gain_db"], **ENVELOPE)
-            ax_p.plot(w_env, env["upper_phase_deg"], **ENVELOPE)
-            ax_p.plot(w_env, env["lower_phase_deg"], **ENVELOPE)
-        title = rf.response if fr is None else f"{fr.output}/{fr.input}  ({rf.response})"
-        ax_g.set_title(f"mismatch HOS/LOES: {title}")
-        ax_g.set_ylabel("gain mismatch, dB")
-        ax_p.set_ylabel("phase mismatch, deg")
-        ax_p.set_xlabel("frequency ω, rad/s")
-        if i == 0:
-            ax_g.legend(loc="best", framealpha=0.9)
+        _draw_mismatch(ax_g, ax_p, fit, i, responses.get(rf.response), thr, env, w_env, i == 0)
     _layout(fig, axes)
     return fig
 
 
+def _block_axes(fig: Figure, left: float, right: float, top: float, bottom: float,
+                ratios: Sequence[float], gap: float = 0.012) -> list[Axes]:
+    """Axes stacked in figure fractions, heights in ``ratios``, sharing x, log scale."""
+    total = top - bottom - gap * (len(ratios) - 1)
+    heights = [total * r / sum(ratios) for r in ratios]
+    axes: list[Axes] = []
+    y = top
+    for h in heights:
+        y -= h
+        ax = fig.add_axes((left, y, right - left, h), sharex=axes[0] if axes else None)
+        _style_axes(ax)
+        axes.append(ax)
+        y -= gap
+    return axes
+
+
+def _finish_block(fig: Figure, axes: Sequence[Axes], x_label_pt: float = 12.0) -> None:
+    h = fig.get_figheight()
+    for k, ax in enumerate(axes):
+        _decorate(ax, fig, x_labels=k == len(axes) - 1)
+        width_in = ax.get_position().width * fig.get_figwidth()
+        ax.yaxis.set_label_coords(-(26.0 / 72) / width_in, 0.5)
+        height_in = ax.get_position().height * h
+        ax.xaxis.set_label_coords(0.5, -(x_label_pt / 72) / height_in)
+        if ax.title.get_text():
+            ax.set_title(ax.title.get_text(), y=1.0, pad=2.0, fontsize=7.5)
+
+
 @_styled
-def comparison_bode_figure(
-    comparison: Comparison,
-    baseline: FrequencyResponse | None,
-    candidate: FrequencyResponse | None,
-    baseline_fit: FitResult | None = None,
-    candidate_fit: FitResult | None = None,
+def fit_figure(
+    fit: FitResult,
+    responses: Mapping[str, FrequencyResponse],
+    envelopes: Envelopes | None = None,
 ) -> Figure:
-    """Baseline (solid, black) and candidate (dashed) gain, phase and coherence; the
-    LOES of each side, when it is a fit, as thin dotted lines."""
-    fig = _new_figure(5.0)
-    axes = _subplots(fig, 3, 1, (3.0, 3.0, 1.3))
-    ax_g, ax_p, ax_c = axes[:, 0]
-    sides = (
-        (comparison.baseline, baseline, baseline_fit, MEASURED, "o"),
-        (comparison.candidate, candidate, candidate_fit, CANDIDATE, "s"),
-    )
-    phase_ref: np.ndarray | None = None
-    w_ref: np.ndarray | None = None
-    for label, fr, fit, style, marker in sides:
-        if fr is None:
-            continue
-        every = max(1, len(fr.omega) // 15)
-        kw = {**style, "marker": marker, "markersize": 3, "markevery": every,
-              "markerfacecolor": "white"}
-        p = fr.phase_deg
-        if phase_ref is not None and w_ref is not None:
-            p = _align_branch(p, np.interp(fr.omega, w_ref, phase_ref))
-        else:
-            phase_ref, w_ref = p, fr.omega
-        ax_g.plot(fr.omega, fr.gain_db, **kw, label=label)
-        ax_p.plot(fr.omega, p, **kw)
-        ax_c.plot(fr.omega, fr.coherence, **kw)
-        if fit is not None:
-            dense = _dense_grid(fr.omega[0], fr.omega[-1], 120)
-            lg, lp = _loes_on(fit, 0, dense)
-            lp = _align_branch(lp, np.interp(dense, fr.omega, p))
-            thin = {"color": style["color"], "linestyle": ":", "linewidth": 1.0}
-            ax_g.plot(dense, lg, **thin, label=f"{label} LOES")
-            ax_p.plot(dense, lp, **thin)
-    ax_g.set_ylabel("gain, dB")
-    ax_p.set_ylabel("phase, deg")
-    ax_c.set_ylabel("coherence γ²")
-    ax_c.set_ylim(0.0, 1.05)
-    ax_c.set_xlabel("frequency ω, rad/s")
-    ax_g.set_title(f"{comparison.baseline} (baseline) and {comparison.candidate} (candidate)")
-    ax_g.legend(loc="best", framealpha=0.9)
-    _layout(fig, axes)
-    return fig
-
-
-@_styled
-def ratio_figure(comparison: Comparison, envelopes: Envelopes | None = None) -> Figure:
-    """Candidate/baseline gain (dB) and phase (deg) on the common coherent grid with the
-    MUAD envelopes (their use for A-vs-B differences is not validated [seed])."""
-    env_fn = envelopes if envelopes is not None else default_envelopes()
-    fig = _new_figure(3.6)
-    axes = _subplots(fig, 2, 1, (1.0, 1.0))
-    ax_g, ax_p = axes[:, 0]
-    w = comparison.omega
-    for ax, y in ((ax_g, comparison.ratio_gain_db), (ax_p, comparison.ratio_phase_deg)):
-        ax.axhline(0.0, color="#555555", linewidth=0.6)
-        ax.plot(w, y, **MEASURED, marker="o", markersize=2.6, markerfacecolor="white",
-                markevery=max(1, len(w) // 25), label="candidate / baseline")
-    if env_fn is not None:
-        w_env = _dense_grid(*MUAD_RANGE, 101)  # 50 per decade, decades on the grid
-        env = envelope_arrays(env_fn, w_env)
-        ax_g.plot(w_env, env["upper_gain_db"], **ENVELOPE, label="MUAD envelope")
-        ax_g.plot(w_env, env["lower_gain_db"], **ENVELOPE)
-        ax_p.plot(w_env, env["upper_phase_deg"], **ENVELOPE)
-        ax_p.plot(w_env, env["lower_phase_deg"], **ENVELOPE)
-    ax_g.set_title(f"{comparison.candidate} / {comparison.baseline}")
-    ax_g.set_ylabel("gain ratio, dB")
-    ax_p.set_ylabel("phase difference, deg")
-    ax_p.set_xlabel("frequency ω, rad/s")
-    ax_g.legend(loc="best", framealpha=0.9)
-    _layout(fig, axes)
+    """One figure per fit: for each response, its Bode plot with the LOES (left: gain,
+    phase, coherence) beside the HOS/LOES mismatch with the MUAD envelopes (right)."""
+    n = max(1, len(fit.responses))
+    block_in = 2.15
+    fig = _new_figure(block_in * n + 0.05)
+    fig.patch.set_visible(False)
+    env, w_env = _muad_env(envelopes)
+    thr = fit.coherence_threshold
+    h = fig.get_figheight()
+    for i, rid in enumerate(fit.responses):
+        top = 1.0 - (i * block_in + 0.22) / h
+        bottom = 1.0 - ((i + 1) * block_in - 0.36) / h
+        left_axes = _block_axes(fig, 0.075, 0.485, top, bottom, (3.0, 3.0, 1.1))
+        right_axes = _block_axes(fig, 0.585, 0.99, top, bottom, (1.0, 1.0))
+        fr = responses.get(rid)
+        _draw_bode(left_axes[0], left_axes[1], left_axes[2], fit, i, fr, rid, thr, i == 0)
+        if i < len(fit.per_response):
+            _draw_mismatch(right_axes[0], right_axes[1], fit, i, fr, thr, env, w_env, i == 0)
+        _finish_block(fig, left_axes)
+        _finish_block(fig, right_axes)
     return fig
 
 

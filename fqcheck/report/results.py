@@ -13,6 +13,7 @@ from fqcheck.data.findings import Finding
 from fqcheck.freqresp.records import TimeOffset
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.loes.result import CostConvention, FitResult
+from fqcheck.report.records import RecordTrace
 
 RESULTS_SCHEMA_VERSION = 2
 
@@ -81,9 +82,15 @@ class Results:
     # True inside (all its responses), False outside, None not evaluable
     muad_by_fit: Mapping[str, bool | None] = field(default_factory=dict)
     timing: tuple[TimingCheckResult, ...] = ()  # spec timing_checks, in order
+    response_datasets: Mapping[str, str] = field(default_factory=dict)  # response -> dataset
+    records: Mapping[str, RecordTrace] = field(default_factory=dict)  # dataset -> thinned record
+    # the run: started (ISO 8601 UTC), and the git state of the spec's and fqcheck's
+    # repositories (report.provenance.run_provenance)
+    provenance: Mapping[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        for name in ("datasets", "responses", "fits", "versions", "fit_datasets", "muad_by_fit"):
+        for name in ("datasets", "responses", "fits", "versions", "fit_datasets", "muad_by_fit",
+                     "response_datasets", "records", "provenance"):
             object.__setattr__(self, name, MappingProxyType(dict(getattr(self, name))))
 
     @property

@@ -8,7 +8,7 @@ from pathlib import Path
 import jinja2
 
 from fqcheck.errors import RenderingBugError
-from fqcheck.report.formatting import fmt
+from fqcheck.report.summary import sig
 
 TEMPLATE = "report.html.j2"
 
@@ -41,5 +41,5 @@ def environment() -> jinja2.Environment:
         lstrip_blocks=True,
         keep_trailing_newline=True,
     )
-    env.filters["num"] = fmt
+    env.filters["num"] = sig  # constants as stated: 0.02, 25, 50
     return env

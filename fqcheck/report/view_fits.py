@@ -1,0 +1,144 @@
+"""View of the LOES fits: one figure each (Bode beside mismatch), the parameters with their
+standard errors and units (K's from the response's units), the checks on the fit."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping
+from typing import Any
+
+import numpy as np
+
+from fqcheck.loes.result import FitResult
+from fqcheck.report import names, plots, summary
+from fqcheck.report.numbering import Counter, Figures
+from fqcheck.report.results import Results
+from fqcheck.report.words import mend, sentence
+
+
+def slug(s: str) -> str:
+    """An HTML id fragment: ASCII alphanumerics kept, everything else hex-escaped."""
+    return "".join(c if c.isascii() and c.isalnum() else f"_{ord(c):x}" for c in s)
+
+
+def relative_degree(fit: FitResult) -> int:
+    """deg(den) - deg(num) of the LOES, from its gain slope far above every root."""
+    try:
+        h = np.abs(np.asarray(fit.evaluate(np.array([1e5, 1e6]), 0), dtype=complex))
+    except Exception:  # a fit that cannot be evaluated has no slope to read
+        return 0
+    if not np.all(np.isfinite(h)) or np.any(h == 0):
+        return 0
+    return round(-math.log10(h[1] / h[0]))
+
+
+def param_units(fit: FitResult, name: str, results: Results) -> str:
+    """The parameter's units; for the gain K those of the response times (rad/s)^r."""
+    p = fit.params[name]
+    if p.units:
+        return p.units
+    if name != "K":
+        return names.quantity_info(name)[1]
+    fr = results.responses.get(fit.responses[0]) if fit.responses else None
+    units = plots.ratio_units(fr.output_units, fr.input_units) if fr is not None else ""
+    return names.k_units(units, relative_degree(fit))
+
+
+def param_rows(fit: FitResult, results: Results) -> list[dict[str, str]]:
+    rows = []
+    for name, p in fit.params.items():
+        status = "fixed" if p.fixed else ("at bound" if p.at_bound else "free")
+        if p.fixed:
+            value, err, bounds = names.fixed(p.value, ("sig", 4)), "–", "–"
+        else:
+            value, err = names.value_pm(p.value, p.stderr)
+            if math.isinf(p.min) and math.isinf(p.max):
+                bounds = "none"
+            else:
+                bounds = f"{summary.sig(p.min, 3)} to {summary.sig(p.max, 3)}"
+        rows.append({"name": names.symbol(name), "value": value, "stderr": err,
+                     "units": param_units(fit, name, results), "bounds": bounds,
+                     "status": status, "flag": "at-bound" if p.at_bound else ""})
+    return rows
+
+
+def loes_tables(results: Results, tables: Counter) -> list[dict[str, Any]]:
+    """One table per LOES form, rows = fits, columns = parameters then cost (seed Table 1)."""
+    by_form: dict[str, list[FitResult]] = {}
+    for fit in results.fits.values():
+        by_form.setdefault(fit.form, []).append(fit)
+    out = []
+    for form, fits in by_form.items():
+        keys: list[str] = []
+        for f in fits:
+            keys += [n for n in f.params if n not in keys]
+        units = {n: param_units(f, n, results) for f in fits for n in f.params}
+        rows = []
+        for f in fits:
+            cells = []
+            for n in keys:
+                p = f.params.get(n)
+                cells.append("" if p is None else names.fixed(p.value, ("sig", 4))
+                             + ("†" if p.fixed else "") + ("‡" if p.at_bound else ""))
+            rows.append({"fit": f.name, "anchor": f"fit-{slug(f.name)}", "cells": cells,
+                         "cost": names.fixed(f.cost, ("sig", 3)), "rating": f.rating})
+        heads = [names.head(n, units.get(n, "")) for n in keys]
+        out.append({"table": tables.next(f"LOES results, form {form}"), "heads": heads,
+                    "rows": rows, "form": form})
+    return out
+
+
+def fit_view(fit: FitResult, results: Results, figures: Figures, tables: Counter,
+             checks: Iterable[dict[str, Any]], envelopes: plots.Envelopes | None,
+             muad: bool | None) -> dict[str, Any]:
+    lo, hi = fit.range
+    rng = f"{names.fixed(lo, ('sig', 3))}–{names.fixed(hi, ('sig', 3))} rad/s"
+    figure = figures.add(
+        f"Fit {fit.name}: measured response and LOES (left), HOS − LOES mismatch at the "
+        f"{fit.convention.n_points} cost points"
+        + (" with the MUAD envelopes" if envelopes is not None else "")
+        + f" (right); fit range {rng} shaded, γ² < {fit.coherence_threshold:g} marked ×.",
+        lambda: plots.fit_figure(fit, results.responses, envelopes))
+    corr = []
+    if fit.correlation.shape == (len(fit.correlation_names),) * 2:
+        for i, a in enumerate(fit.correlation_names):
+            for j, b in enumerate(fit.correlation_names):
+                if j > i and abs(fit.correlation[i, j]) >= 0.9 and not any(
+                        a in w and b in w and "correlat" in w for w in fit.warnings):
+                    corr.append((names.symbol(a), names.symbol(b),
+                                 names.fixed(fit.correlation[i, j], ("dec", 2))))
+    return {
+        "id": fit.name, "anchor": f"fit-{slug(fit.name)}", "form": fit.form,
+        "responses": ", ".join(fit.responses), "range": rng,
+        "cost": names.fixed(fit.cost, ("sig", 3)), "rating": fit.rating,
+        "converged": fit.converged, "message": sentence(mend(fit.message)),
+        "n_starts": fit.n_starts, "n_best_basin": fit.n_best_basin,
+        "ill_posed": fit.ill_posed, "warnings": [sentence(mend(w)) for w in fit.warnings],
+        "per_response": [{"response": r.response, "cost": names.fixed(r.cost, ("sig", 3))}
+                         for r in fit.per_response],
+        "params": param_rows(fit, results), "table": tables.next(f"Parameters of {fit.name}"),
+        "figure": figure,
+        "muad": {True: "inside", False: "outside", None: "not checked against"}[muad],
+        "checks": list(checks), "correlation": corr,
+    }
+
+
+def condition_text(condition: Mapping[str, object]) -> str:
+    """"climb, Altitude 15000 ft, TAS 150 m/s": a data set's condition in words."""
+    parts = []
+    for k, v in condition.items():
+        label = names.condition_label(k)
+        if isinstance(v, str):
+            parts.append(v if k in ("config", "configuration") else f"{label} {v}")
+            continue
+        name, _, units = label.partition(", ")
+        value = condition_value(v)
+        parts.append(f"{name} {value}" + (f" {units}" if units else ""))
+    return ", ".join(parts)
+
+
+def condition_value(v: object) -> str:
+    """A condition value as the spec states it (``150``, ``0.78``, ``cruise``)."""
+    if isinstance(v, bool) or not isinstance(v, int | float):
+        return str(v)
+    return f"{v:g}".replace("-", "−")
