@@ -1,8 +1,16 @@
 """Wall time, CPU time and peak memory of the main job, ``fqcheck run specs/717_column.yaml``.
 
-Prints the wall and CPU seconds of each stage (import, load, identification, fitting,
-criteria and comparisons, results.json, and the report: figures drawn in forked
-processes while this one lays out the PDF) and, as the baseline
+First, side by side in fresh interpreters (``--runs N``, default 3): the bare import of
+scipy, matplotlib and weasyprint (the baseline: best of three), the whole ``fqcheck run``
+(all three formats) and ``fqcheck run --format json`` (the numbers only), each as wall
+seconds and CPU seconds (the child's user + system, with the figure processes it forked),
+their ratios to the baseline (goals: whole run <= 3x, json <= 1.5x) and the run's peak
+resident memory (goal < 400 MB). On a machine shared with other work the wall ratio
+is noisy; the CPU ratio is what the run itself costs.
+
+Then, in this process, the wall and CPU seconds of each stage (import, load,
+identification, fitting, criteria and comparisons, results.json, and the report: figures
+drawn in forked processes while this one lays out the PDF) and, as the baseline
 measured in the same process, the bare import time of scipy, matplotlib and
 weasyprint (the product goal: the whole run within 3x that baseline). CPU seconds
 include the forked figure processes (``os.times`` children). Peak memory is the
@@ -15,7 +23,7 @@ It also prints two floors, to say how far the goal is from what this machine all
 * the wall time if every CPU second after the import ran perfectly in parallel on the
   usable cores: import + CPU(after import) / cores.
 
-    python benchmarks/run_717.py [SPEC]
+    python benchmarks/run_717.py [SPEC] [--runs N]
 """
 
 from __future__ import annotations
@@ -33,17 +41,46 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def bare_import_s() -> float:
-    """Import time of scipy.signal/optimize, matplotlib.pyplot and weasyprint in a fresh
-    interpreter (best of three)."""
-    code = "import scipy.signal, scipy.optimize, matplotlib; matplotlib.use('Agg'); " \
-           "import matplotlib.pyplot, weasyprint"
-    best = float("inf")
-    for _ in range(3):
-        t0 = time.perf_counter()
-        subprocess.run([sys.executable, "-c", code], check=True)
-        best = min(best, time.perf_counter() - t0)
-    return best
+BARE_IMPORT = ("import scipy.signal, scipy.optimize, matplotlib; matplotlib.use('Agg'); "
+               "import matplotlib.pyplot, weasyprint")
+
+
+def child(args: list[str]) -> tuple[float, float, float]:
+    """(wall s, CPU s, peak RSS MB) of one fresh interpreter running ``args``."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, *args], check=False, stdout=subprocess.DEVNULL)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu, after.ru_maxrss / 1024.0
+
+
+def bare_import_s() -> tuple[float, float]:
+    """(wall, CPU) of importing scipy.signal/optimize, matplotlib.pyplot and weasyprint in
+    a fresh interpreter, best of three."""
+    runs = [child(["-c", BARE_IMPORT])[:2] for _ in range(3)]
+    return min(w for w, _ in runs), min(c for _, c in runs)
+
+
+def side_by_side(spec_path: Path, runs: int) -> None:
+    """The whole run and the json-only run against the bare import, ``runs`` times."""
+    code = "import sys; from fqcheck.cli import main; sys.exit(main(sys.argv[1:]))"
+    print(f"side by side, fresh interpreters, {runs} runs (machine shared: wall is noisy, "
+          "CPU is the run's own cost)")
+    print(f"{'run':>4s} {'baseline s':>10s} {'whole run s':>11s} {'ratio':>6s} "
+          f"{'CPU ratio':>9s} {'json s':>7s} {'ratio':>6s} {'CPU ratio':>9s} {'peak MB':>8s}")
+    for k in range(runs):
+        base_wall, base_cpu = bare_import_s()
+        with tempfile.TemporaryDirectory() as tmp:
+            wall, cpu, peak = child(["-c", code, "run", str(spec_path), "--quiet",
+                                     "--out", str(Path(tmp, "all"))])
+            j_wall, j_cpu, _ = child(["-c", code, "run", str(spec_path), "--quiet",
+                                      "--format", "json", "--out", str(Path(tmp, "json"))])
+        print(f"{k + 1:4d} {base_wall:10.2f} {wall:11.2f} {wall / base_wall:6.2f} "
+              f"{cpu / base_cpu:9.2f} {j_wall:7.2f} {j_wall / base_wall:6.2f} "
+              f"{j_cpu / base_cpu:9.2f} {peak:8.0f}")
+    print("goals: whole run <= 3x the bare import, --format json <= 1.5x, peak < 400 MB\n")
 
 
 def cpu_s() -> float:
@@ -67,8 +104,15 @@ def without_figures(html: str) -> str:
 
 
 def main() -> None:
-    spec_path = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "specs" / "717_column.yaml"
-    baseline = bare_import_s()
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    runs = 3
+    if "--runs" in sys.argv:
+        runs = int(sys.argv[sys.argv.index("--runs") + 1])
+        args = [a for a in args if a != str(runs)]
+    spec_path = Path(args[0]) if args else ROOT / "specs" / "717_column.yaml"
+    if runs:
+        side_by_side(spec_path, runs)
+    baseline, _ = bare_import_s()
     c0, t0 = cpu_s(), time.perf_counter()
     from fqcheck import pipeline
     from fqcheck.report.json_out import dumps_results

@@ -29,19 +29,36 @@ def _default_out(spec_path: Path) -> Path:
     return Path("reports") / spec_path.stem
 
 
-def _cmd_run(args: argparse.Namespace) -> int:
-    from fqcheck import pipeline
+FORMATS = ("pdf", "html", "json")
 
-    spec_path = Path(args.spec)
-    out = Path(args.out) if args.out else _default_out(spec_path)
-    results = pipeline.run_to(spec_path, out)
-    print(summary_line(results, out))
+
+def _formats(text: str) -> tuple[str, ...]:
+    """``--format pdf,html,json``: the files to write (any order, each once)."""
+    chosen = tuple(dict.fromkeys(f.strip().lower() for f in text.split(",") if f.strip()))
+    bad = [f for f in chosen if f not in FORMATS]
+    if bad or not chosen:
+        raise FqcheckError(f"--format {text!r}: choose from {', '.join(FORMATS)}, "
+                           "comma-separated (e.g. --format json)", key="format")
+    return chosen
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from fqcheck.progress import ProgressDisplay
+
+    formats = _formats(args.format)
+    with ProgressDisplay(quiet=args.quiet) as progress:
+        from fqcheck import pipeline
+
+        spec_path = Path(args.spec)
+        out = Path(args.out) if args.out else _default_out(spec_path)
+        results = pipeline.run_to(spec_path, out, formats=formats, progress=progress)
+    print(summary_line(results, out, formats))
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
 
 
-def summary_line(results: Results, out: Path) -> str:
+def summary_line(results: Results, out: Path, formats: Sequence[str] = FORMATS) -> str:
     """'INCONCLUSIVE: of 24 required items 20 pass, 0 fail, 4 inconclusive (3 informational);
-    report in DIR/report.pdf'."""
+    report in DIR/report.pdf' (or the first file written: report.html, results.json)."""
     outcomes = [o for _, o in results.claim_outcomes]
     n_info = len(results.checks) + len(results.comparisons) - len(outcomes)
     n_advisory = sum(v.advisory for v in results.checks)
@@ -50,8 +67,10 @@ def summary_line(results: Results, out: Path) -> str:
     if n_info:
         info = f" ({n_info} informational" + (f", {n_advisory} of them advisory" if n_advisory
                                              else "") + ")"
+    first = next(name for fmt, name in (("pdf", "report.pdf"), ("html", "report.html"),
+                                        ("json", "results.json")) if fmt in formats)
     return (f"{results.verdict.upper()}: of {len(outcomes)} required items {counts}{info}; "
-            f"report in {out}/report.pdf")
+            f"{'report' if first != 'results.json' else 'results'} in {out}/{first}")
 
 
 def _count(n: int, noun: str) -> str:
@@ -120,6 +139,11 @@ def build_parser() -> argparse.ArgumentParser:
     r = sub.add_parser("run", help="run a campaign spec and write its report")
     r.add_argument("spec", help="the campaign's YAML spec")
     r.add_argument("--out", help="report directory (default reports/<spec stem>/)")
+    r.add_argument("--format", default="pdf,html,json",
+                   help="files to write, comma-separated: pdf, html, json (default all three; "
+                        "json alone gives the numbers without drawing a figure)")
+    r.add_argument("--quiet", "-q", action="store_true",
+                   help="no progress display (it is shown only on a terminal, after 1 s)")
     r.set_defaults(func=_cmd_run)
     v = sub.add_parser("validate", help="check a spec without running it")
     v.add_argument("spec")

@@ -21,6 +21,7 @@ from fqcheck.report.plots import (
     ENVELOPE,
     LOW_COHERENCE,
     MEASURED,
+    RING,
     Envelopes,
     _align_branch,
     _block_axes,
@@ -35,7 +36,7 @@ from fqcheck.report.plots import (
 
 
 def _draw_side(ax_g: Axes, ax_p: Axes, ax_c: Axes, label: str, fr: FrequencyResponse,
-               fit: FitResult | None, style: Mapping[str, Any], marker: str, thr: float,
+               fit: FitResult | None, style: Mapping[str, Any], marker: Any, thr: float,
                phase_ref: tuple[np.ndarray, np.ndarray] | None) -> np.ndarray:
     every = max(1, len(fr.omega) // 15)
     kw = {**style, "marker": marker, "markersize": 2.6, "markevery": every,
@@ -52,7 +53,7 @@ def _draw_side(ax_g: Axes, ax_p: Axes, ax_c: Axes, label: str, fr: FrequencyResp
         ax_g.plot(fr.omega[low], fr.gain_db[low], **mark)
         ax_p.plot(fr.omega[low], p[low], **mark)
     if fit is not None:
-        dense = _dense_grid(fr.omega[0], fr.omega[-1], 120)
+        dense = _dense_grid(fr.omega[0], fr.omega[-1], 80)
         lg, lp = _loes_on(fit, 0, dense)
         lp = _align_branch(lp, np.interp(dense, fr.omega, p))
         thin = {"color": style["color"], "linestyle": ":", "linewidth": 0.9}
@@ -103,7 +104,7 @@ def comparison_figure(
     ref: tuple[np.ndarray, np.ndarray] | None = None
     units = ""
     for label, fr, fit, style, marker in (
-        (f"{comparison.baseline} (baseline)", baseline, baseline_fit, MEASURED, "o"),
+        (f"{comparison.baseline} (baseline)", baseline, baseline_fit, MEASURED, RING),
         (f"{comparison.candidate} (candidate)", candidate, candidate_fit, CANDIDATE, "s"),
     ):
         if fr is None:
@@ -146,7 +147,7 @@ def comparison_figure(
                 ax.fill_between(bw, np.where(np.isfinite(lo_b), lo_b, np.nan),
                                 np.where(np.isfinite(hi_b), hi_b, np.nan), color="#b9c9e6",
                                 linewidth=0)
-        ax.plot(w, y, **MEASURED, marker="o", markersize=2.2, markerfacecolor="white",
+        ax.plot(w, y, **MEASURED, marker=RING, markersize=2.6, markerfacecolor="white",
                 markevery=max(1, len(w) // 25), label="candidate / baseline")
         limits.append(_ratio_limits(np.asarray(y, float), np.asarray(lo_b, float),
                                     np.asarray(hi_b, float), 2.0 if k == "gain" else 10.0))

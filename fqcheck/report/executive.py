@@ -65,12 +65,12 @@ def claim_items(results: Results) -> list[dict[str, Any]]:
                     "why": sentence(brief(why, cat)),
                     "resolve": sentence(brief(resolve, cat)) if resolve else "",
                     "factor": record_factor(v.resolve), "responses": rids,
-                    "datasets": datasets})
+                    "datasets": datasets, "data_bound": v.evaluated})
     for c in results.comparisons:
         if not c.required or c.verdict == "pass":
             continue
         parts = [p for p in c.components if p.decides and p.outcome == c.verdict]
-        why = "; ".join(f"{p.name}: {brief(p.summary or p.sentence).rstrip('.')}"
+        why = "; ".join(f"{p.name}: {_lower_first(brief(p.summary or p.sentence)).rstrip('.')}"
                         for p in parts[:2]) or (c.reasons[0] if c.reasons else "")
         rids, datasets = set(), set()
         for side in (c.baseline, c.candidate):
@@ -83,8 +83,27 @@ def claim_items(results: Results) -> list[dict[str, Any]]:
                     "why": sentence(mend(why)),
                     "resolve": sentence(brief(c.resolve)) if c.resolve else "",
                     "factor": record_factor(c.resolve), "responses": rids,
-                    "datasets": datasets})
+                    "datasets": datasets, "data_bound": True})
     return out
+
+
+def merged_rows(items: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """The items for the first page's table: those with the same verdict, reason and
+    resolve (say four checks on missing boundaries) in one row naming them all."""
+    rows: dict[tuple[str, str, str], dict[str, Any]] = {}
+    for it in items:
+        key = (it["status"], it["why"], it["resolve"])
+        if key in rows:
+            rows[key]["ids"].append((it["id"], it["anchor"]))
+        else:
+            rows[key] = {**it, "ids": [(it["id"], it["anchor"])]}
+    return list(rows.values())
+
+
+def _lower_first(text: str) -> str:
+    """A sentence continued after a colon: its first word in lower case unless a name."""
+    word = text.split(" ", 1)[0]
+    return text[:1].lower() + text[1:] if word.isalpha() and word[1:].islower() else text
 
 
 _NUMBER = re.compile(r"[-+]?\d+(?:\.\d+)?")
@@ -169,7 +188,8 @@ def refly(results: Results, items: list[dict[str, Any]]) -> list[dict[str, str]]
         asks[ds] = [f"up to {factor:.1f}× the record length ({sweeps}× the sweeps{minutes}) "
                     f"to resolve {', '.join(i for *_, i in sorted(needs, reverse=True))}"]
     seen: set[tuple[str, str]] = set()
-    rids = set().union(*(it["responses"] for it in items)) if items else set()
+    bound = [it for it in items if it["data_bound"]]  # a missing boundary is no re-fly
+    rids = set().union(*(it["responses"] for it in bound)) if bound else set()
     for f in results.findings:
         if f.severity != "warning" or f.code not in REFLY_CODES or f.subject not in rids:
             continue

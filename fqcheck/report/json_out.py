@@ -319,6 +319,7 @@ def results_to_json(results: Results) -> dict[str, Any]:
         "convention": _convention(results.convention),
         "boundaries": [_boundary(b) for b in all_boundaries(results)],
         "versions": software_versions(results),
+        "run": dict(results.provenance),
         "claim": [{"id": i, "outcome": o} for i, o in results.claim_outcomes],
         "verdict": results.verdict,
     }

@@ -122,7 +122,7 @@ QUANTITIES: dict[str, tuple[str, str, tuple[str, int]]] = {
     "inv_T_h1": ("1/T_h1", "rad/s", ("sig", 3)),
     "inv_T_S": ("1/T_S", "rad/s", ("sig", 3)),
     "inv_T_R": ("1/T_R", "rad/s", ("sig", 3)),
-    "gain_limited": ("gain-limited", "", ("int", 0)),
+    "gain_limited": ("gain-limited", "", ("bool", 0)),
     "n_points": ("points", "", ("int", 0)),
     "n_outside": ("points outside", "", ("int", 0)),
     "band_low": ("band from", "rad/s", ("sig", 3)),
@@ -196,6 +196,8 @@ def fixed(x: object, rule: tuple[str, int]) -> str:
     if math.isinf(v):
         return "∞" if v > 0 else "−∞"
     kind, n = rule
+    if kind == "bool":
+        return "yes" if v else "no"
     if kind == "int":
         text = f"{round(v):d}"
     elif kind == "dec":
@@ -220,7 +222,9 @@ def with_units(name: str, value: object, units: str | None = None) -> str:
 
 
 def statement(name: str, value: object, units: str | None = None) -> str:
-    """"τ_e = 0.0797 s"."""
+    """"τ_e = 0.0797 s"; a yes/no quantity as "gain-limited: no"."""
+    if quantity_info(name)[2][0] == "bool":
+        return f"{symbol(name)}: {number(name, value)}"
     return f"{symbol(name)} = {with_units(name, value, units)}"
 
 

@@ -24,6 +24,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure
+from matplotlib.path import Path
 from matplotlib.ticker import LogLocator, MaxNLocator, NullLocator
 from matplotlib.transforms import ScaledTranslation
 
@@ -46,6 +47,10 @@ LOW_COHERENCE: dict[str, Any] = {
     "markersize": 4,
     "markeredgewidth": 0.8,
 }
+#: A hollow "circle" of 8 straight sides: the same mark at 3 pt, a third of the path points
+#: of matplotlib's Bezier circle (the PDF renderer pays per point).
+RING = Path.unit_regular_polygon(8)
+
 BAND: dict[str, Any] = {"color": "#e6e6e6", "zorder": 0}
 
 #: omega (rad/s) -> envelope arrays; see ``envelope_arrays`` for accepted shapes.
@@ -172,7 +177,7 @@ def _decorate(ax: Axes, fig: Figure, x_labels: bool) -> None:
     size = matplotlib.rcParams["ytick.labelsize"]
     height_pt = ax.get_position().height * fig.get_figheight() * 72
     # a label every 2.5 font sizes at most (matplotlib's "auto" allows two: crowded)
-    nbins = int(np.clip(height_pt // (2.5 * size), 4, 9))
+    nbins = int(np.clip(height_pt // (3.0 * size), 3, 7))
     major_y = _in(np.asarray(MaxNLocator(nbins=nbins, steps=[1, 2, 5, 10])
                              .tick_values(y0, y1)), y0, y1)
     _grid_line(ax, minor_x, True, color="#e3e3e3", linewidth=0.3)
@@ -224,7 +229,7 @@ def _align_branch(phase_deg: np.ndarray, reference_deg: np.ndarray) -> np.ndarra
     return np.asarray(phase_deg) + 360.0 * np.round(np.median(d) / 360.0)
 
 
-def _dense_grid(lo: float, hi: float, n: int = 150) -> np.ndarray:
+def _dense_grid(lo: float, hi: float, n: int = 90) -> np.ndarray:
     """Log-spaced frequencies for a smooth model curve: 150 points over a plot's few
     decades are finer than the pen (and every point is paid for in the PDF renderer)."""
     return np.asarray(np.logspace(np.log10(lo), np.log10(hi), n))
@@ -317,10 +322,10 @@ def _draw_mismatch(ax_g: Axes, ax_p: Axes, fit: FitResult, i: int,
             dp = dp + 360.0 * np.round(np.median(rf.mismatch_phase_deg - ref) / 360.0)
             ax_g.plot(w, dg, color="black", linewidth=0.7, label="coherent grid")
             ax_p.plot(w, dp, color="black", linewidth=0.7)
-    ax_g.plot(rf.omega, rf.mismatch_gain_db, "o", color="black", markersize=3.0,
-              markerfacecolor="white", label="cost points")
-    ax_p.plot(rf.omega, rf.mismatch_phase_deg, "o", color="black", markersize=3.0,
-              markerfacecolor="white")
+    ax_g.plot(rf.omega, rf.mismatch_gain_db, marker=RING, linestyle="none", color="black",
+              markersize=3.4, markerfacecolor="white", label="cost points")
+    ax_p.plot(rf.omega, rf.mismatch_phase_deg, marker=RING, linestyle="none", color="black",
+              markersize=3.4, markerfacecolor="white")
     if env is not None:
         ax_g.plot(w_env, env["upper_gain_db"], **ENVELOPE, label="MUAD envelope")
         ax_g.plot(w_env, env["lower_gain_db"], **ENVELOPE)
@@ -339,7 +344,7 @@ def _draw_mismatch(ax_g: Axes, ax_p: Axes, fit: FitResult, i: int,
 
 def _muad_env(envelopes: Envelopes | None) -> tuple[Mapping[str, np.ndarray] | None, np.ndarray]:
     env_fn = envelopes if envelopes is not None else default_envelopes()
-    w_env = _dense_grid(*MUAD_RANGE, 101)  # 50 per decade, decades on the grid
+    w_env = _dense_grid(*MUAD_RANGE, 41)  # 20 per decade, decades on the grid
     return (envelope_arrays(env_fn, w_env) if env_fn is not None else None), w_env
 
 

@@ -20,7 +20,7 @@ from fqcheck.data.timehistory import TimeHistory
 from fqcheck.freqresp.quality import CLIPPING_MIN_S, flat_extreme_runs
 
 #: Points kept per channel: two per bin (min and max).
-MAX_POINTS = 600
+MAX_POINTS = 300
 
 
 @dataclass(frozen=True)

@@ -97,7 +97,7 @@ def _labels(results: Results) -> dict[str, str]:
         cfg = ""
         if d is not None:
             cfg = str(d.condition.get("config", d.condition.get("configuration", "")))
-        extra = ", ".join(x for x in (ds if ds != v.subject else "", cfg) if x)
+        extra = ", ".join(dict.fromkeys(x for x in (ds if ds != v.subject else "", cfg) if x))
         out[v.id] = f"{v.subject} ({extra})" if extra else v.subject
     return out
 
@@ -213,7 +213,7 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None,
         "verdict": results.verdict.upper(), "verdict_css": results.verdict,
         "verdict_mark": summary.STATUS_MARK[results.verdict.upper()],
         "counts": _counts(results, rows), "confidence_pct": f"{100 * confidence:g}\u00a0%",
-        "claim_items": items,
+        "claim_items": items, "claim_rows": executive.merged_rows(items),
         "quality_warnings": executive.quality_warnings(results, items),
         "refly": executive.refly(results, items),
         "open_items": executive.open_items(results),

@@ -48,6 +48,7 @@ def boundary_index(refs: Iterable[BoundaryRef]) -> tuple[list[dict[str, Any]],
         if b.document and not g["document"]:
             g["document"] = b.document + (f" ({b.edition})" if b.edition else "")
         row = summary.boundary_row(b, full=True)
+        row["value"] = mend(row["value"])
         row["no"] = f"A{n}"
         row["anchor"] = f"bnd-{n}"
         row["name"] = row["name"].replace("_", "_\u200b")  # break after underscores only

@@ -18,7 +18,7 @@ from fqcheck.report.names import QUANTITIES
 _SYMBOLS = {n: QUANTITIES[n][0] for n in QUANTITIES if "_" in n or n in ("tau", "cap")}
 _SYMBOLS.update({"omega": "ω", "zeta": "ζ", "rho": "ρ"})
 _NAMES = sorted(_SYMBOLS, key=len, reverse=True)
-_NAME_RE = re.compile(r"(?<![\w.<])(" + "|".join(map(re.escape, _NAMES)) + r")(?![\w.>])")
+_NAME_RE = re.compile(r"(?<![\w.<])(" + "|".join(map(re.escape, _NAMES)) + r")(?![\w>]|\.\w)")
 _RANGE_RE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)-(\d+(?:\.\d+)?)(?=\s*(?:rad/s|Hz|s\b|dB|deg|%"
                        r"|\)|,|;|$))")
 _LEVELS_RE = re.compile(r"\bLevel (\d)[-–](\d)\b")
@@ -41,6 +41,7 @@ def mend(text: str, category: str = "") -> str:
                r"supply them in the spec under settings.boundaries (keys \1)", s)
     s = _LEVELS_RE.sub(r"Levels \1–\2", s)
     s = _RANGE_RE.sub(r"\1–\2", s)
+    s = re.sub(r"(?<=[\s(])-(?=\d)", "−", s)  # a true minus sign
     s = _NAME_RE.sub(lambda m: _SYMBOLS[m.group(1)], s)
     s = re.sub(r"(\d)x\b", r"\1×", s)
     return s
@@ -53,8 +54,8 @@ _BRIEF = (
     (re.compile(r"\((\d+) % of the envelope on the estimate\)"),
      r"(the estimate uses \1 % of the envelope)"),
     (re.compile(r" \(a sweep with more input there, or a required band without it\)"), ""),
-    (re.compile(r"; (\d+ %): Levels? ([\d–]+) over the confidence region of [^.;]+"),
-     r" (\1 confidence: \2)"),
+    (re.compile(r"; (\d+ %): (Levels? [\d–-]+) over the confidence region of [^.;]+"),
+     r" (\1: \2)"),
     (re.compile(r"^not evaluated: "), ""),
     # the spread test: the numbers it decides on, not the pairs' names again
     (re.compile(r"^The \S+ vs \S+ difference has cost ([\d.]+) \((\d+ %): ([\d.]+)-([\d.]+)\) "

@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 # results.json keys that are text, provenance or big arrays, not numbers to pin
 GOLDEN_DROP = (
-    "responses", "comparisons.*.ratio", "comparisons.*.reasons", "fqcheck_version",
+    "responses", "comparisons.*.ratio", "comparisons.*.reasons", "fqcheck_version", "run",
     "versions", "spec", "purpose", "boundaries", "checks.*.boundaries", "checks.*.reason",
     "fits.*.message", "fits.*.warnings", "findings.*.message", "convention.description",
     "checks.*.why", "checks.*.resolve", "comparisons.*.resolve",

@@ -11,12 +11,34 @@ from collections.abc import Callable
 
 import numpy as np
 
-from fqcheck.compare.comparison import Comparison, ParamDifference
+from fqcheck.compare.comparison import Comparison, Component, ParamDifference
+from fqcheck.criteria.bands import DifferenceBand
 from fqcheck.criteria.verdict import BoundaryRef, Verdict
 from fqcheck.data.findings import Finding
+from fqcheck.data.timehistory import Channel, TimeHistory
 from fqcheck.freqresp.response import FrequencyResponse
 from fqcheck.loes.result import CostConvention, FitResult, ParamResult, ResponseFit
+from fqcheck.report.records import RecordTrace, trace
 from fqcheck.report.results import DatasetSummary, InputFile, Results
+
+#: The run's start in every synthetic campaign (the report's date without SOURCE_DATE_EPOCH).
+STARTED = "2024-06-01T12:00:00Z"
+#: The amplitude the synthetic force transducer clips at, lb (condition 0 only).
+CLIP_LB = 8.0
+
+
+def record(ds: str, clip: bool) -> RecordTrace:
+    """Two 60 s sweeps at 50 Hz: force Fcc (clipped at CLIP_LB when ``clip``), column
+    position dcc and pitch rate q."""
+    t = np.arange(0, 120.0, 0.02)
+    f = 10.0 * np.sin(2 * np.pi * (0.05 + 0.02 * (t % 60.0)) * (t % 60.0))
+    if clip:
+        f = np.clip(f, -CLIP_LB, CLIP_LB)
+    h = TimeHistory(ds, t, 50.0, {"Fcc": Channel("Fcc", f, "lb"),
+                                  "dcc": Channel("dcc", 0.3 * f, "in"),
+                                  "q": Channel("q", 0.5 * np.gradient(f, t), "deg/s")},
+                    segments=((0, 3000), (3000, 6000)))
+    return trace(h, ["Fcc", "dcc"], ["dcc", "q"], ((2.0, 62.0), (70.0, 130.0)))
 
 CONVENTION = CostConvention()
 
@@ -152,7 +174,7 @@ def make_results(
     ``hostile`` is appended to ids and free text to exercise escaping.
     """
     rng = np.random.default_rng(seed)
-    datasets, responses, fits, fit_datasets = {}, {}, {}, {}
+    datasets, responses, fits, fit_datasets, records, response_datasets = {}, {}, {}, {}, {}, {}
     checks, comparisons, findings = [], [], []
     configs = ["cruise", "approach", "climb", "landing", "cruise-high", "holding"]
     for k in range(n_conditions):
@@ -163,6 +185,7 @@ def make_results(
             {"config": cfg, "altitude_ft": 31000 - 9000 * (k % 4), "V_tas_mps": 230 - 30 * (k % 4)},
             duration_s=240.0, sample_rate_hz=50.0,
         )
+        records[ds] = record(ds, clip=k == 0)
         truth_orig = (1.8, 20.4, 0.41, 0.012)
         truth_new = (1.8, 19.8, 0.45, 0.014)
         pairs = []
@@ -170,6 +193,7 @@ def make_results(
             rid = f"col_{label}_{cfg}{hostile}"
             fr = measured_response(rid, second_order(truth[0] * truth[1] ** 2, *truth[1:]), rng)
             responses[rid] = fr
+            response_datasets[rid] = ds
             K = truth[0] * truth[1] ** 2 * (1 + 0.01 * rng.standard_normal())
             params = {
                 "K": p("K", K, 0.02 * K, units="in/lb"),
@@ -197,6 +221,7 @@ def make_results(
         truth = (2.0, 1.36, 0.81, 1.4, 0.2)
         fr = measured_response(rid, short_period(*truth), rng, inp="dcc", out="q")
         responses[rid] = fr
+        response_datasets[rid] = ds
         params = {
             "K_q": p("K_q", 2.03, 0.05, units="deg/s/in"),
             "omega_sp": p("omega_sp", 1.36, 0.04, lo=0.3, hi=10, units="rad/s"),
@@ -211,7 +236,11 @@ def make_results(
         checks.append(Verdict(
             id=f"tau_e_{cfg}{hostile}", criterion="equivalent_time_delay", subject=fid,
             subject_kind="fit", values={"tau": 0.2}, passed=False, level=2, required_level=1,
-            margin=-0.1, margin_units="s", boundaries=tuple(TAU_BOUNDS), level_uncertain=True,
+            margin=-0.1, margin_units="s (tau)", boundaries=tuple(TAU_BOUNDS),
+            level_uncertain=True, outcome="fail", confidence=0.95, level_range=(2, 2),
+            outcome_reason="Level 2 on the estimate; 95 %: Level 2 over the confidence region "
+                           "of tau.",
+            details={"value_stderrs": {"tau": 0.0123}},
         ))
         n_alpha = (V_tas := 230.0 - 30 * (k % 4)) / 9.80665 / 1.4  # (V/g)(1/T_theta2)
         checks.append(Verdict(
@@ -220,7 +249,11 @@ def make_results(
                     "n_alpha": n_alpha},
             # CAP = 1.36^2 / n_alpha ~ 0.11-0.13 < 0.16: Level 2 in Category C
             passed=False, level=2, required_level=1, margin=-0.04, margin_units="1/(g s^2)",
-            boundaries=CAP_BOUNDS,
+            boundaries=CAP_BOUNDS, outcome="inconclusive", confidence=0.95, level_range=(1, 2),
+            outcome_reason="Level 2 on the estimate; 95 %: Level 1-2 over the confidence "
+                           "region of zeta_sp, omega_sp.",
+            resolve="the estimate itself lies outside the required boundary: more data would "
+                    "most likely show a fail",
             details={"category": "C", "label": f"{cfg}, V {V_tas:g} m/s",
                      "value_stderrs": {"cap": 0.004, "zeta_sp": 0.03}},
         ))
@@ -233,9 +266,22 @@ def make_results(
         w = responses[base.responses[0]].omega
         ratio = responses[cand.responses[0]].H / responses[base.responses[0]].H
         keep = responses[base.responses[0]].coherence >= 0.6
+        wk = w[keep]
+        half = np.full(wk.shape, 0.4)
         comparisons.append(Comparison(
             id=f"transparency_{cfg}{hostile}", kind="redesign_transparency",
-            baseline=pairs[0], candidate=pairs[1], verdict="pass",
+            baseline=pairs[0], candidate=pairs[1], verdict="inconclusive" if k == 0 else "pass",
+            components=(Component("MUAD col_new/col_orig", "inconclusive" if k == 0 else "pass",
+                                  "Inconclusive over 0.3-10 rad/s: the 95 % band straddles the "
+                                  "lower gain envelope from 0.30 to 2.97 rad/s.",
+                                  "about 12.9x the record length (or 13x the sweeps), for the "
+                                  "random error to clear the envelopes"),),
+            resolve=("MUAD col_new/col_orig: about 12.9x the record length (or 13x the "
+                     "sweeps), for the random error to clear the envelopes") if k == 0 else "",
+            claim_omega=wk,
+            claim_band=DifferenceBand(20 * np.log10(np.abs(ratio[keep])) - half,
+                                      20 * np.log10(np.abs(ratio[keep])) + half, 3 * half),
+            details={"band": [0.3, 10.0]},
             reasons=(f"the new column's response stays inside the MUAD envelopes over "
                      f"0.3-10 rad/s at {cfg}{hostile}",
                      "no parameter difference exceeds what the data can resolve"),
@@ -266,5 +312,8 @@ def make_results(
         boundaries=(MUAD_BOUND, *TAU_BOUNDS, *CAP_BOUNDS),
         versions={"fqcheck": "0.1.0", "numpy": np.__version__},
         aircraft=aircraft, purpose="Redesign transparency of the control column feel system",
-        data_date="2003-05-14", fit_datasets=fit_datasets,
+        data_date="2003-05-14", fit_datasets=fit_datasets, records=records,
+        response_datasets=response_datasets,
+        provenance={"started": STARTED, "spec_commit": "0123456789abcdef" * 2 + "01234567",
+                    "spec_dirty": "no", "spec_file_modified": "no"},
     )

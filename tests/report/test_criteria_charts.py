@@ -50,7 +50,7 @@ def test_cap_boxes_are_the_boundary_data(cat: str) -> None:
         assert (r.get_x(), r.get_y()) == pytest.approx((z0, c0))
         assert (r.get_x() + r.get_width(), r.get_y() + r.get_height()) == pytest.approx((z1, c1))
     labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
-    assert "cond 0" in labels and "cond 1" in labels
+    assert "1: cond 0" in labels and "2: cond 1" in labels  # numbered as on the chart
     assert "UNVERIFIED" not in " ".join(labels)  # every CAP and zeta_sp number is sourced
     # error bars from the stderrs: one errorbar container per condition
     assert len(fig.axes[0].containers) == 2

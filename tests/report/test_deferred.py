@@ -57,6 +57,6 @@ def test_failed_optional_figure_falls_back_to_the_plain_render(
 
 def test_failed_figure_is_a_rendering_bug(results: Results,
                                           monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(plots, "bode_figure", _broken)
+    monkeypatch.setattr(plots, "fit_figure", _broken)
     with pytest.raises(RenderingBugError, match="could not be drawn"):
         render_documents(results)

@@ -13,7 +13,7 @@ from pathlib import Path
 import pypdf
 import pytest
 from conftest import HOSTILE
-from synthetic import muad_envelopes
+from synthetic import STARTED, muad_envelopes
 
 from fqcheck.errors import ReportError
 from fqcheck.report import write_report
@@ -59,27 +59,28 @@ def test_pdf_byte_identical_across_renders(results: Results, html: str, pdf_byte
 
 def test_pdf_sections_verdicts_and_provenance(results: Results, pdf_bytes: bytes) -> None:
     _, text = _pdf_text(pdf_bytes)
-    for title in ("Contents", "1 Summary", "2 Low-order equivalent system fits", "4 Comparisons",
-                  "5 Data quality", "Appendix A The spec as run", "Appendix B Boundaries used",
-                  "Appendix C Cost convention", "Appendix D Provenance"):
+    for title in ("1 Results at a glance", "2 Records and data quality", "3 LOES fits",
+                  "4 Criteria charts and checks on responses", "5 Comparisons",
+                  "Appendix A Boundaries", "Appendix B Method and uncertainty",
+                  "Appendix C Provenance", "Appendix D The spec as run"):
         assert title in text, title
     flat = " ".join(text.split())
     expected = {"pass": "✓ PASS", "fail": "✗ FAIL", "inconclusive": "? INCONCLUSIVE"}
     for i, v in enumerate(results.checks, 1):
-        title = criterion_title(v.criterion)
+        title = criterion_title(v.criterion, short=v.subject in results.fits)
         word = expected[v.result] if v.evaluated else "– NOT EVALUATED"
-        assert f"{word} {title} (check {i}, {v.id})" in flat, v.id
+        on = "" if v.subject in results.fits else f" on {v.subject}"
+        assert f"{word} {title}{on} check {i}, {v.id}" in flat, v.id
     for c in results.comparisons:
-        mark = "✓ PASS" if c.verdict == "pass" else "✗ FAIL"
-        assert f"{mark} The redesign transparency comparison of {c.candidate}" in flat
+        mark = expected[c.verdict]
+        assert f"{c.id} {mark} The redesign transparency of {c.candidate} (candidate)" in flat
     squashed = _squash(text)
     assert results.spec_sha256 in squashed
     for f in results.inputs:
         assert f.sha256 in squashed
     n_pass = sum(v.result == "pass" for v in results.checks)
-    assert f"Of the {len(results.checks)} checks, {n_pass} pass" in flat
-    assert n_pass == 2  # per condition: 2 MUAD pass; delay and CAP fail; bandwidth n/e
-    assert "Level 2; Level 1 required" in flat
+    assert n_pass == 2  # per condition: 2 MUAD pass; delay fails, CAP inconclusive, bandwidth n/e
+    assert "Level 2 on the estimate (95 %: Level 2)" in flat
 
 
 def test_pdf_metadata_and_bookmarks(results: Results, pdf_bytes: bytes) -> None:
@@ -89,9 +90,10 @@ def test_pdf_metadata_and_bookmarks(results: Results, pdf_bytes: bytes) -> None:
     assert meta.title == results.title
     assert meta.author == "fqcheck"
     assert "Flying-qualities" in (meta.subject or "")
-    assert meta["/CreationDate"].startswith("D:20030514")  # the fixture's data date
+    assert meta["/CreationDate"].startswith("D:20240601120000")  # the run's start
     outline = [o.title for o in reader.outline if not isinstance(o, list)]
-    assert "1 Summary" in outline and "Appendix D Provenance" in outline
+    assert outline[0] == "Executive summary"
+    assert "1 Results at a glance" in outline and "Appendix C Provenance" in outline
     box = reader.pages[0].mediabox
     assert (round(float(box.width) * 25.4 / 72), round(float(box.height) * 25.4 / 72)) == (210, 297)
 
@@ -104,7 +106,7 @@ def test_document_date_from_source_date_epoch(results: Results,
     with pytest.raises(ReportError, match="SOURCE_DATE_EPOCH"):
         document_datetime(results)
     monkeypatch.delenv("SOURCE_DATE_EPOCH")
-    assert document_datetime(results).year == 2003
+    assert document_datetime(results).strftime("%Y-%m-%dT%H:%M:%SZ") == STARTED
 
 
 def test_criteria_charts_and_default_muad_envelopes(results: Results) -> None:
@@ -147,8 +149,10 @@ def test_mismatch_and_bode_plot_the_fit(results: Results) -> None:
 
 
 def test_parameter_table_marks_fixed_and_at_bound(html: str) -> None:
-    assert "1.400 (fixed)" in html  # T_theta2 of the q fits is fixed at 1.4 s
-    assert re.search(r'<tr class="at-bound"><td class="id">tau</td>', html)
+    # T_theta2 of the q fits is fixed at 1.4 s: its value, no error, "fixed"
+    assert re.search(r'<td class="id">T_θ2</td><td class="num">1.400</td><td class="num">–</td>'
+                     r'<td class="units">s</td><td class="num small">–</td><td>fixed</td>', html)
+    assert re.search(r'<tr class="at-bound"><td class="id">τ_e</td>', html)
     assert "<td>at bound</td>" in html
 
 

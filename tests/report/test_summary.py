@@ -100,7 +100,7 @@ def test_boundary_values_and_merged_rows() -> None:
 
 def test_summary_is_one_row_per_check_and_comparison(results: Results, html: str) -> None:
     summary = html.split('id="tab2"')[1].split("</table>")[0]
-    assert summary.count("<tr class=\"row-") == len(results.checks)
+    assert summary.count("<tr><td class=\"num\">") == len(results.checks)
     assert "worst_gain_excursion_db" not in summary and " = −1.2" not in summary
     assert "τ_e = " in summary and "% of envelope" in summary
     # the MUAD row: the largest share of its envelope any cost point uses, computed here
@@ -119,10 +119,10 @@ def test_summary_is_one_row_per_check_and_comparison(results: Results, html: str
     assert f"max. {kind} " in summary
     assert f"at {sig(w, 3)} rad/s, {100 * share:.0f} % of envelope" in summary
     cmp = html.split('id="tab3"')[1].split("</table>")[0]
-    assert cmp.count("<tr class=\"row-") == len(results.comparisons)
-    for c in results.comparisons:
-        first = next(r for r in c.reasons if not r.startswith("Claim:"))
-        assert html_escape(first.split("(")[0].strip()) in cmp
+    assert cmp.count("<tr><td class=\"num\">") == len(results.comparisons)
+    for c in results.comparisons:  # the finding its verdict rests on (the deciding part)
+        first = c.components[0].sentence.split(":")[0].replace("0.3-10", "0.3–10")
+        assert html_escape(first) in cmp
 
 
 def test_parallel_figures_byte_identical_to_serial(results: Results) -> None:
