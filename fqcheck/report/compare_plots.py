@@ -139,8 +139,7 @@ def comparison_figure(
                 lo_b, hi_b = band[1], band[2]
                 ax.fill_between(bw, np.where(np.isfinite(lo_b), lo_b, np.nan),
                                 np.where(np.isfinite(hi_b), hi_b, np.nan), color="#b9c9e6",
-                                linewidth=0, label=f"{100 * comparison.confidence:g} % band "
-                                "(simultaneous)")
+                                linewidth=0, label=f"{100 * comparison.confidence:g} % band")
             else:
                 yb = np.interp(bw, w, y) if w.size else bw * np.nan
                 lo_b, hi_b = yb - band[3], yb + band[3]
@@ -148,7 +147,7 @@ def comparison_figure(
                                 np.where(np.isfinite(hi_b), hi_b, np.nan), color="#b9c9e6",
                                 linewidth=0)
         ax.plot(w, y, **MEASURED, marker=RING, markersize=2.6, markerfacecolor="white",
-                markevery=max(1, len(w) // 25), label="candidate / baseline")
+                markevery=max(1, len(w) // 25), label="ratio")
         limits.append(_ratio_limits(np.asarray(y, float), np.asarray(lo_b, float),
                                     np.asarray(hi_b, float), 2.0 if k == "gain" else 10.0))
     if env is not None and w.size:
@@ -178,6 +177,7 @@ def comparison_figure(
     r_p.set_ylabel("phase difference, deg")
     r_p.set_xlabel("frequency ω, rad/s")
     r_g.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, frameon=False,
+               handletextpad=0.4,
                fontsize=5.8, handlelength=1.8, columnspacing=0.8, borderaxespad=0.1)
     _finish_block(fig, left)
     _finish_block(fig, right)

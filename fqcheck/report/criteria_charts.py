@@ -133,7 +133,7 @@ def _plain_log_ticks(ax: Axes, xticks: Sequence[float], yticks: Sequence[float])
 def _finish(ax: Axes, fig: Figure) -> Figure:
     """Grid, and the legend below the axes (never over the regions)."""
     if ax.get_legend_handles_labels()[0]:
-        ax.legend(fontsize=5.8, loc="upper left", bbox_to_anchor=(-0.2, -0.16), ncol=2,
+        ax.legend(fontsize=5.8, loc="upper left", bbox_to_anchor=(-0.2, -0.21), ncol=2,
                   frameon=False, handlelength=1.6, columnspacing=0.8, borderaxespad=0.0)
     ax.grid(True, which="both", color="0.85", linewidth=0.35)
     ax.xaxis.label.set_fontsize(7)

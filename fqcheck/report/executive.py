@@ -57,13 +57,15 @@ def claim_items(results: Results) -> list[dict[str, Any]]:
         if not v.evaluated:
             why = v.reason or why
         cat = _category(why) or str(v.details.get("category", ""))
+        why = sentence(brief(why, cat))
+        if v.level is not None and v.required_level:
+            why += f"; Level {v.required_level} required"
         resolve = v.resolve if v.evaluated else ""
         rids, datasets = _subjects(results, v.subject)
         out.append({"id": v.id, "anchor": "", "status": status,
                     "css": status.lower().replace(" ", "-"), "mark": STATUS_MARK[status],
                     "what": f"{v.criterion.replace('_', ' ')} on {v.subject}",
-                    "why": sentence(brief(why, cat)),
-                    "resolve": sentence(brief(resolve, cat)) if resolve else "",
+                    "why": why, "resolve": sentence(brief(resolve, cat)) if resolve else "",
                     "factor": record_factor(v.resolve), "responses": rids,
                     "datasets": datasets, "data_bound": v.evaluated})
     for c in results.comparisons:
@@ -174,6 +176,7 @@ def _condition(results: Results, ds: str) -> str:
 def refly(results: Results, items: list[dict[str, Any]]) -> list[dict[str, str]]:
     """Per dataset behind a failed or inconclusive item: what to fly again and why."""
     asks: dict[str, list[str]] = {}
+    resolves: dict[str, list[str]] = {}
     longer: dict[str, list[tuple[float, int, str]]] = {}
     for it in items:
         if it["factor"] is not None:
@@ -185,8 +188,8 @@ def refly(results: Results, items: list[dict[str, Any]]) -> list[dict[str, str]]
         minutes = ""
         if d is not None and d.duration_s:
             minutes = f", about {factor * d.duration_s / 60.0:.0f} min of sweeps"
-        asks[ds] = [f"up to {factor:.1f}× the record length ({sweeps}× the sweeps{minutes}) "
-                    f"to resolve {', '.join(i for *_, i in sorted(needs, reverse=True))}"]
+        asks[ds] = [f"up to {factor:.1f}× the record length ({sweeps}× the sweeps{minutes})"]
+        resolves[ds] = [i for *_, i in sorted(needs, reverse=True)]
     seen: set[tuple[str, str]] = set()
     bound = [it for it in items if it["data_bound"]]  # a missing boundary is no re-fly
     rids = set().union(*(it["responses"] for it in bound)) if bound else set()
@@ -197,11 +200,13 @@ def refly(results: Results, items: list[dict[str, Any]]) -> list[dict[str, str]]
         if ds and (ds, f.code) not in seen:
             seen.add((ds, f.code))
             asks.setdefault(ds, []).append(REFLY_CODES[f.code])
+            resolves.setdefault(ds, []).append(f.subject)
     out = []
     for ds, what in asks.items():
         cond = _condition(results, ds)
         label = f"{ds} ({cond})" if cond and cond != ds else ds
-        out.append({"dataset": label, "what": "; ".join(dict.fromkeys(what))})
+        out.append({"dataset": label, "what": "; ".join(dict.fromkeys(what)),
+                    "resolves": ", ".join(dict.fromkeys(resolves.get(ds, [])))})
     return out
 
 

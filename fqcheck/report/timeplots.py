@@ -77,7 +77,7 @@ def time_history_figure(records: Sequence[RecordTrace]) -> Figure:
     fig = _new_figure(ROW_IN * len(records) + 0.45, TEXT_WIDTH_IN)
     fig.patch.set_visible(False)
     h = fig.get_figheight()
-    left, right, gap_x = 0.085, 0.99, 0.045
+    left, right, gap_x = 0.09, 0.99, 0.045
     width = (right - left - gap_x * (ncols - 1)) / ncols
     for i, rec in enumerate(records):
         top = 1.0 - (0.12 + i * ROW_IN + 0.14) / h
@@ -96,8 +96,8 @@ def time_history_figure(records: Sequence[RecordTrace]) -> Figure:
             ax.set_title(f"{ch.name} ({role}){units}", fontsize=6.5, pad=1.5, loc="left")
             _decorate_linear(ax, fig, x_labels=True)
             if k == 0:
-                ax.text(-0.42, 0.5, rec.dataset, transform=ax.transAxes, rotation=90,
-                        ha="center", va="center", fontsize=6.5, fontweight="bold")
+                fig.text(0.012, (top + bottom) / 2, rec.dataset, rotation=90, ha="center",
+                         va="center", fontsize=6.5, fontweight="bold")
     fig.text(0.5, 0.06 / h, "time, s (segments concatenated)", ha="center",
              fontsize=matplotlib.rcParams["axes.labelsize"])
     return fig

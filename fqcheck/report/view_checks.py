@@ -122,6 +122,12 @@ def margin_text(v: Verdict) -> str:
     on the estimate, in the quantity it is measured in."""
     if v.margin is None or not math.isfinite(v.margin):
         return ""
+    per = v.details.get("margins")
+    if isinstance(per, Mapping) and len(per) > 1:  # a region: the move along each axis
+        parts = [f"{names.with_units(q, m)} in {names.symbol(q)}" for q, m in per.items()
+                 if isinstance(m, int | float) and math.isfinite(m)]
+        if len(parts) > 1:
+            return " or ".join(parts) + " (moving one value at a time)"
     m = re.fullmatch(r"\s*(.*?)\s*\((.*)\)\s*", v.margin_units or "")
     units, what = (m.group(1), m.group(2)) if m else (v.margin_units, "")
     units = "" if units in ("-", "–") else units

@@ -24,6 +24,15 @@ _RANGE_RE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)-(\d+(?:\.\d+)?)(?=\s*(?:rad/s
 _LEVELS_RE = re.compile(r"\bLevel (\d)[-–](\d)\b")
 
 
+_E_RE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?)e([+-]?\d+)\b")
+_SUP = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def _times_ten(m: re.Match[str]) -> str:
+    """"7.692e-05" -> "7.692×10⁻⁵" (the report never prints e-notation)."""
+    return f"{m.group(1)}×10{str(int(m.group(2))).translate(_SUP)}"
+
+
 def mend(text: str, category: str = "") -> str:
     """``text`` in the report's typography (numbers unchanged)."""
     if not text:
@@ -44,6 +53,7 @@ def mend(text: str, category: str = "") -> str:
     s = re.sub(r"(?<=[\s(])-(?=\d)", "−", s)  # a true minus sign
     s = _NAME_RE.sub(lambda m: _SYMBOLS[m.group(1)], s)
     s = re.sub(r"(\d)x\b", r"\1×", s)
+    s = _E_RE.sub(_times_ten, s)
     return s
 
 
