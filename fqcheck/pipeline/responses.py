@@ -8,6 +8,7 @@ from fqcheck import freqresp
 from fqcheck.data import TimeHistory
 from fqcheck.errors import FqcheckError
 from fqcheck.pipeline.campaign import Campaign, convention
+from fqcheck.report.parallel import fork_map
 from fqcheck.spec import Spec
 
 
@@ -41,33 +42,46 @@ def _grid(c: Campaign, rid: str, band: tuple[float, float] | None) -> np.ndarray
 
 
 def identify_responses(c: Campaign) -> None:
+    """Every response, identified in forked processes (``report.parallel.fork_map``: the
+    numbers are those of the serial loop); a response that failed is identified again
+    here, so its error is raised exactly as the serial loop raises it."""
+    rids = list(c.spec.responses)
+    c.progress("identify", rids[0] if rids else "", 0, len(rids))
+
+    def arrived(k: int) -> None:
+        c.progress("identify", rids[k], k + 1, len(rids))
+
+    outcomes = fork_map(lambda k: _identify(c, rids[k]), len(rids), arrived)
+    for rid, out in zip(rids, outcomes, strict=True):
+        c.responses[rid] = _identify(c, rid) if isinstance(out, BaseException) else out
+
+
+def _identify(c: Campaign, rid: str) -> freqresp.FrequencyResponse:
     spec = c.spec
-    for i, (rid, r) in enumerate(spec.responses.items()):
-        c.progress("identify", rid, i, len(spec.responses))
-        key = f"responses.{rid}"
-        if r.dataset in c.models:
-            c.responses[rid] = freqresp.model_response(
-                c.models[r.dataset], _grid(c, rid, None), name=rid,
-                input=r.input or "input", output=r.output or "output")
-            continue
-        h = c.histories[r.dataset]
-        if r.input is None or r.output is None:
-            raise spec.error("a response of time histories names its input and output channels",
-                             f"{key}.{'input' if r.input is None else 'output'}")
-        longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
-        try:
-            band = freqresp.default_band(h.sample_rate_hz, h.duration_s, longest)
-            if r.conditioned_on is None:
-                fr = freqresp.identify(h, r.input, r.output, omega=_grid(c, rid, band),
-                                       windows_s=r.windows, overlap=r.overlap, name=rid)
-            else:
-                fr = _conditioned(c, rid, h, _grid(c, rid, band))
-            c.responses[rid] = _filter_removed(c, rid, h, fr)
-        except FqcheckError as err:
-            if err.file is not None and err.line is not None:
-                raise
-            raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
-                             type(err)) from err
+    r = spec.responses[rid]
+    key = f"responses.{rid}"
+    if r.dataset in c.models:
+        return freqresp.model_response(
+            c.models[r.dataset], _grid(c, rid, None), name=rid,
+            input=r.input or "input", output=r.output or "output")
+    h = c.histories[r.dataset]
+    if r.input is None or r.output is None:
+        raise spec.error("a response of time histories names its input and output channels",
+                         f"{key}.{'input' if r.input is None else 'output'}")
+    longest = max(b - a for a, b in h.segments) / h.sample_rate_hz
+    try:
+        band = freqresp.default_band(h.sample_rate_hz, h.duration_s, longest)
+        if r.conditioned_on is None:
+            fr = freqresp.identify(h, r.input, r.output, omega=_grid(c, rid, band),
+                                   windows_s=r.windows, overlap=r.overlap, name=rid)
+        else:
+            fr = _conditioned(c, rid, h, _grid(c, rid, band))
+        return _filter_removed(c, rid, h, fr)
+    except FqcheckError as err:
+        if err.file is not None and err.line is not None:
+            raise
+        raise spec.error(err.message, f"{key}.{err.key}" if err.key else key, err.hint,
+                         type(err)) from err
 
 
 def _conditioned(c: Campaign, rid: str, h: TimeHistory,

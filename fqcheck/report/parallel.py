@@ -154,6 +154,55 @@ class PendingSVGs:
             self._async = []
 
 
+_TASK: Callable[[int], Any] | None = None  # fork_map's function, inherited by the children
+
+
+def _run_task(index: int) -> Any:
+    assert _TASK is not None
+    try:
+        return _TASK(index)
+    except Exception as exc:  # returned, not raised: the parent decides what it means
+        try:
+            import pickle
+
+            pickle.dumps(exc)
+        except Exception:
+            return RuntimeError(repr(exc))
+        return exc
+
+
+def fork_map(fn: Callable[[int], Any], n: int, done: Callable[[int], None] | None = None,
+             processes: int | None = None) -> list[Any]:
+    """``[fn(0), ..., fn(n - 1)]`` computed in forked processes (``FQCHECK_JOBS``, else the
+    usable CPUs; serially here without ``fork`` or with one process); an item that raised
+    gives its exception. ``done(k)`` is called here, in order, as item ``k`` arrives. The
+    children inherit ``fn`` by the fork; only the index goes out and the result back, so
+    the results are those of the serial map."""
+    global _TASK
+    workers = processes_wanted(n) if processes is None else max(1, min(processes, n))
+    out: list[Any] = []
+    if workers <= 1 or "fork" not in multiprocessing.get_all_start_methods():
+        _TASK = fn
+        try:
+            for k in range(n):
+                out.append(_run_task(k))
+                if done is not None:
+                    done(k)
+        finally:
+            _TASK = None
+        return out
+    _TASK = fn
+    try:
+        with multiprocessing.get_context("fork").Pool(workers) as pool:
+            for k, item in enumerate(pool.imap(_run_task, range(n), chunksize=1)):
+                out.append(item)
+                if done is not None:
+                    done(k)
+    finally:
+        _TASK = None
+    return out
+
+
 def start_svgs(jobs: Sequence[Job], processes: int | None = None) -> PendingSVGs:
     """Start drawing every job; the outcomes are collected with ``PendingSVGs.get``."""
     return PendingSVGs(jobs, processes)

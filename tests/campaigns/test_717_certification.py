@@ -229,9 +229,9 @@ def test_every_condition_is_in_the_results_and_the_pdf(run: tuple[Results, dict,
     assert {c for c, v in _checks(rj).items() if not v["pass"]} == {
         "delay_landing", "bandwidth_approach", "bandwidth_landing", "bandwidth_climb",
         "bandwidth_cruise", "zeta_sp_cruise", "cap_cruise"}
-    section = _pdf_section(out / "report.pdf", "Flying-qualities criteria")
-    i_cap, i_w = section.find("CAP vs zeta_sp"), section.find("omega_sp vs n/alpha")
-    i_bw = section.find("Bandwidth criterion: tau_p vs omega_BW")
+    section = _pdf_section(out / "report.pdf", "Criteria charts and checks on responses")
+    i_cap, i_w = section.find("CAP against ζ_sp"), section.find("ω_sp against n/α")
+    i_bw = section.find("Bandwidth: τ_p against ω_BW")
     assert 0 <= i_cap < i_w, "criteria charts missing from the PDF"
     cap_chart = section[i_cap:i_w]
     for c in CONDITIONS:

@@ -18,6 +18,7 @@ import pytest
 
 from fqcheck import pipeline
 from fqcheck.report import render_html
+from fqcheck.report.words import mend
 from fqcheck.report.results import Results
 from tests.campaigns.campaign_helpers import truth
 
@@ -50,7 +51,7 @@ def test_record_too_short_for_the_fit_range(results: Results, report_text: str) 
     w_min = 10 * np.pi / duration  # seed Eq. 1
     assert f"identifies down to {w_min:.3g} rad/s" in msg
     assert "fit range starts at 0.1 rad/s" in msg
-    assert msg in report_text
+    assert mend(msg) in report_text  # as printed: the report's typography, same numbers
 
 
 def test_clipped_force_transducer(results: Results, report_text: str) -> None:
@@ -58,7 +59,7 @@ def test_clipped_force_transducer(results: Results, report_text: str) -> None:
     assert "channel Fcc" in msg
     force = np.genfromtxt(DATA, delimiter=",", names=True)["col_force"]
     assert np.max(np.abs(force)) == pytest.approx(16.0)  # the generator's full scale
-    assert msg in report_text
+    assert mend(msg) in report_text  # as printed: the report's typography, same numbers
 
 
 def test_low_coherence_band(results: Results, report_text: str) -> None:
@@ -67,7 +68,7 @@ def test_low_coherence_band(results: Results, report_text: str) -> None:
     low = fr.omega[(fr.coherence < 0.6) & (fr.omega >= 0.1) & (fr.omega <= 10)]
     assert low.size > 0
     assert f"{low[0]:.3g}" in msg
-    assert msg in report_text
+    assert mend(msg) in report_text  # as printed: the report's typography, same numbers
 
 
 def test_the_fit_is_not_rated_good(results: Results) -> None:
@@ -91,4 +92,4 @@ def test_undeclared_theta_delay_is_found(results: Results, report_text: str) -> 
     assert f"`delay: {t.suggested_input_delay_s:.4f}` on channel theta" in msg
     assert t.suggested_input_delay_s == pytest.approx(sensors["theta"]["delay_s"],
                                                       abs=max(3 * o.stderr_s, 0.002))
-    assert msg in report_text
+    assert mend(msg) in report_text  # as printed: the report's typography, same numbers

@@ -170,10 +170,11 @@ def test_report_overlays_both_aircraft_on_the_criteria_charts(run):
     from pypdf import PdfReader
 
     text = "".join(p.extract_text() for p in PdfReader(run[1] / "report.pdf").pages)
+    flat = " ".join(text.split())
     assert ("Comparison str_pitch_rate, baseline against candidate. Control anticipation "
-            "parameter") in text
-    assert "Comparison str_attitude_bandwidth, baseline against candidate. Bandwidth" not in text
-    assert "md11 (baseline)" in text and "md10 (candidate)" in text  # the chart legends
+            "parameter") in flat
+    assert "Comparison str_attitude_bandwidth, baseline against candidate. Bandwidth" not in flat
+    assert "baseline: md11" in text and "candidate: md10" in text  # the chart legends
     checks = {c["id"]: c for c in run[0]["checks"]}
     for side in ("md11", "md10"):
         bw = checks[f"bandwidth:theta_{side}"]

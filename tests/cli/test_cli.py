@@ -75,7 +75,7 @@ def test_a_broken_template_is_an_internal_error_not_bad_input(tmp_path: Path, ca
     def broken(model):  # type: ignore[no-untyped-def]
         raise RenderingBugError("report template report.html.j2 failed: boom")
 
-    monkeypatch.setattr("fqcheck.report.writer.render_template", broken)
+    monkeypatch.setattr("fqcheck.report.html.render_template", broken)
     out = tmp_path / "out"
     assert cli.main(["run", str(_spec(tmp_path, MODEL_SPEC)), "--out", str(out)]) == 3
     assert "internal error" in capsys.readouterr().err

@@ -232,8 +232,10 @@ def test_the_report_tabulates_the_timing_checks(skewed_all: tuple[dict, dict, di
     timing, _, _, html = skewed_all
     table = html.split('class="data timing fixed"')[1].split("</table>")[0]
     assert "Timing checks" in table
-    assert table.count("<tr>") == 1 + len(CHECKS)  # the header row and one per check
+    assert table.count("<tr>") == 2 + len(CHECKS)  # header, one per check, the footnote
     y = timing["y_u"]
     row = table.split('<td class="id">y_u</td>')[1].split("</tr>")[0]
-    assert f"{1e3 * y['offset_s']:+.1f} ± {1e3 * y['stderr_s']:.1f}" in row
-    assert "y vs u (rec)" in row and "beyond tolerance" in row
+    from fqcheck.report.names import value_pm
+
+    assert "{} ± {}".format(*value_pm(1e3 * y["offset_s"], 1e3 * y["stderr_s"])) in row
+    assert "y against u (rec)" in row and "beyond tolerance" in row
