@@ -72,8 +72,11 @@ def claim_items(results: Results) -> list[dict[str, Any]]:
         if not c.required or c.verdict == "pass":
             continue
         parts = [p for p in c.components if p.decides and p.outcome == c.verdict]
-        why = "; ".join(f"{p.name}: {_lower_first(brief(p.summary or p.sentence)).rstrip('.')}"
-                        for p in parts[:2]) or (c.reasons[0] if c.reasons else "")
+        why = "; ".join(
+            [f"{p.name}: {_lower_first(brief(p.summary or p.sentence)).rstrip('.')}"
+             for p in parts[:1]]
+            + [f"{p.name}: {p.outcome} (Section 5)" for p in parts[1:]]) or (
+            c.reasons[0] if c.reasons else "")
         rids, datasets = set(), set()
         for side in (c.baseline, c.candidate):
             r, d = _subjects(results, side)
@@ -187,8 +190,8 @@ def refly(results: Results, items: list[dict[str, Any]]) -> list[dict[str, str]]
         d = results.datasets.get(ds)
         minutes = ""
         if d is not None and d.duration_s:
-            minutes = f", about {factor * d.duration_s / 60.0:.0f} min of sweeps"
-        asks[ds] = [f"up to {factor:.1f}× the record length ({sweeps}× the sweeps{minutes})"]
+            minutes = f", ≈ {factor * d.duration_s / 60.0:.0f} min"
+        asks[ds] = [f"≤ {factor:.1f}× the record length ({sweeps}× the sweeps{minutes})"]
         resolves[ds] = [i for *_, i in sorted(needs, reverse=True)]
     seen: set[tuple[str, str]] = set()
     bound = [it for it in items if it["data_bound"]]  # a missing boundary is no re-fly

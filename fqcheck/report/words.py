@@ -62,7 +62,7 @@ _BRIEF = (
     (re.compile(r"The (\d+ %) band of the difference crosses"), r"the \1 band crosses"),
     (re.compile(r"between (\d[\d.]*) and (\d[\d.]*) rad/s"), r"at \1–\2 rad/s"),
     (re.compile(r"\((\d+) % of the envelope on the estimate\)"),
-     r"(the estimate uses \1 % of the envelope)"),
+     r"(estimate: \1 % of the envelope)"),
     (re.compile(r" \(a sweep with more input there, or a required band without it\)"), ""),
     (re.compile(r"; (\d+ %): (Levels? [\d–-]+) over the confidence region of [^.;]+"),
      r" (\1: \2)"),

@@ -44,7 +44,7 @@ def test_page_one_states_the_verdict_and_each_reason(results: Results, pages: li
     assert "Level 2 on the estimate (95 %: Level 2)" in first  # the fail, briefly
     assert "Levels 1–2" in first  # the inconclusive CAP, ζ_sp and ω_sp not raw keys
     assert "transparency_cruise" in first and "12.9× the record length" in first
-    assert "Re-fly".upper() in first and "about 52 min of sweeps" in first  # 12.9 x 240 s
+    assert "Re-fly".upper() in first and "≈ 52 min" in first  # 12.9 x 240 s of sweeps
     assert "Prepared by" in first and "Approved by" in first
     assert "Report generated 2024-06-01 12:00 UTC" in first
     assert "commit 0123456789ab" in first

@@ -153,3 +153,12 @@ def test_serial_html_equals_parallel_html(results: Results, html: str,
 
     monkeypatch.setenv("FQCHECK_JOBS", "1")
     assert render_html(results) == html  # the fixture rendered with the pool
+
+
+def test_fork_map_equals_the_serial_map() -> None:
+    arrived: list[int] = []
+    assert parallel.fork_map(lambda k: k * k, 5, arrived.append, processes=2) == [0, 1, 4, 9, 16]
+    assert arrived == [0, 1, 2, 3, 4]  # told in order, here
+    out = parallel.fork_map(lambda k: 12 // (k - 2), 4, processes=2)
+    assert out[:2] == [-6, -12] and out[3] == 12 and isinstance(out[2], ZeroDivisionError)
+    assert parallel.fork_map(lambda k: k + 1, 3, processes=1) == [1, 2, 3]
