@@ -181,9 +181,10 @@ def refly(results: Results, items: list[dict[str, Any]]) -> list[dict[str, str]]
     asks: dict[str, list[str]] = {}
     resolves: dict[str, list[str]] = {}
     longer: dict[str, list[tuple[float, int, str]]] = {}
+    flown = {k for k, d in results.datasets.items() if d.kind == "measured"}  # not models
     for it in items:
         if it["factor"] is not None:
-            for ds in sorted(it["datasets"]):
+            for ds in sorted(it["datasets"] & flown):
                 longer.setdefault(ds, []).append((*it["factor"], it["id"]))
     for ds, needs in longer.items():
         factor, sweeps, _ = max(needs)
@@ -200,7 +201,7 @@ def refly(results: Results, items: list[dict[str, Any]]) -> list[dict[str, str]]
         if f.severity != "warning" or f.code not in REFLY_CODES or f.subject not in rids:
             continue
         ds = _finding_dataset(results, f.subject)
-        if ds and (ds, f.code) not in seen:
+        if ds in flown and (ds, f.code) not in seen:
             seen.add((ds, f.code))
             asks.setdefault(ds, []).append(REFLY_CODES[f.code])
             resolves.setdefault(ds, []).append(f.subject)
