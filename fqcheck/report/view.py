@@ -151,10 +151,10 @@ def view_model(results: Results, envelopes: plots.Envelopes | None = None,
     conditions_table = tables.next("Test points: data sets and flight conditions")
     summary_table = tables.next("Every check")
     cmp_summary_table = tables.next("Every comparison") if results.comparisons else None
-    loes = loes_tables(results, tables)
     record_figures = _record_figures(results, figures)
     findings_table = tables.next("Data-quality findings (near-identical ones merged)")
     timing_table = tables.next("Timing checks") if results.timing else None
+    loes = loes_tables(results, tables)  # numbered in document order: Section 3 opens with them
 
     groups: list[dict[str, Any]] = []
     placed: set[str] = set()
