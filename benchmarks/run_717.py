@@ -73,9 +73,11 @@ def side_by_side(spec_path: Path, runs: int) -> None:
     for k in range(runs):
         base_wall, base_cpu = bare_import_s()
         with tempfile.TemporaryDirectory() as tmp:
-            wall, cpu, peak = child(["-c", code, "run", str(spec_path), "--quiet",
+            # --no-cache: every run computes every stage (the stage cache would make the
+            # second and later runs read the responses and fits)
+            wall, cpu, peak = child(["-c", code, "run", str(spec_path), "--quiet", "--no-cache",
                                      "--out", str(Path(tmp, "all"))])
-            j_wall, j_cpu, _ = child(["-c", code, "run", str(spec_path), "--quiet",
+            j_wall, j_cpu, _ = child(["-c", code, "run", str(spec_path), "--quiet", "--no-cache",
                                       "--format", "json", "--out", str(Path(tmp, "json"))])
         print(f"{k + 1:4d} {base_wall:10.2f} {wall:11.2f} {wall / base_wall:6.2f} "
               f"{cpu / base_cpu:9.2f} {j_wall:7.2f} {j_wall / base_wall:6.2f} "
@@ -129,16 +131,18 @@ def main() -> None:
         return out
 
     spec = timed("load spec", pipeline.load, spec_path)
-    c = pipeline.Campaign(spec, {}, {}, {}, {}, {}, [])
-    inputs = timed("read data", pipeline.datasets.load_datasets, c)
-    timed("phugoid", pipeline.datasets.identify_phugoids, c)
-    timed("identification", pipeline.responses.identify_responses, c)
-    timed("fitting", pipeline.fits.fit_all, c)
-    timed("data-quality findings", pipeline.responses.quality_findings, c)
-    checks = timed("criteria", pipeline.checks.check_all, c)
-    timed("timing checks", pipeline.timing.check_timing, c)
-    comparisons = timed("comparisons", pipeline.comparisons.compare_all, c)
-    results = pipeline.campaign.freeze(c, inputs, checks, comparisons)
+    data = timed("read data", pipeline.datasets.load, spec)
+    phugoids = timed("phugoid", pipeline.datasets.identify_phugoids, spec, data)
+    frs = timed("identification", pipeline.responses.identify, spec, data)
+    fitted = timed("fitting", pipeline.fits.fit, spec, frs, phugoids)
+    findings = timed("data-quality findings", pipeline.responses.quality_findings, spec, data,
+                     frs)
+    checks = timed("criteria", pipeline.checks.check_all, spec, frs, fitted)
+    timing, timing_findings = timed("timing checks", pipeline.timing.check_timing, spec, data)
+    comparisons = timed("comparisons", pipeline.comparisons.compare_all, spec, frs, fitted,
+                        checks)
+    results = pipeline.campaign.freeze(spec, data, frs, fitted, findings + timing_findings,
+                                       timing, checks, comparisons)
     timed("render: results.json", dumps_results, results)
     html, _ = timed("render: figures, HTML and PDF", render_documents, results)
     with tempfile.TemporaryDirectory() as out:

@@ -1,28 +1,163 @@
-"""Command line: ``fqcheck run | validate | schema | criteria``.
+"""Command line: ``fqcheck run | validate | init | schema | criteria``.
 
 Exit codes (architecture.md): 0 the campaign's claim is shown (every required check
 and comparison passes at the stated confidence); 1 the run completed but the claim
 failed or is inconclusive (the report is written and says which items and why); 2 bad
-input (one message naming file, line and key; nothing written); 3 a bug in fqcheck.
-"""
+input (one message naming file, line and key; nothing written); 3 a bug in fqcheck; 130
+interrupted (Ctrl-C: one line saying what is on disk).
+
+What reaches the terminal is one line per message: control characters from the spec
+or the arguments are shown escaped, a library's warning is one ``fqcheck: warning:``
+line (the pipeline turns its own warnings into findings of the report), and no
+traceback is ever printed unless ``FQCHECK_DEBUG=1``."""
 
 from __future__ import annotations
 
-import argparse
-import json
 import os
+import signal
 import sys
-from collections.abc import Sequence
-from pathlib import Path
-from typing import TYPE_CHECKING
 
-from fqcheck import __version__
-from fqcheck.errors import FqcheckError
+
+def _interrupted_at_start_up(signum: int, frame: object) -> None:
+    os.write(2, b"fqcheck: interrupted; nothing written\n")
+    os._exit(130)
+
+
+# Ctrl-C while the command line loads (before main() installs its handler): nothing is
+# written yet, so end at once, quietly. Only for the command itself, not an importer.
+if __name__ == "__main__" or os.path.basename(sys.argv[0] if sys.argv else "") == "fqcheck":
+    signal.signal(signal.SIGINT, _interrupted_at_start_up)
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import logging  # noqa: E402
+import threading  # noqa: E402
+import unicodedata  # noqa: E402
+import warnings  # noqa: E402
+from collections.abc import Iterator, Sequence  # noqa: E402
+from contextlib import contextmanager  # noqa: E402
+from pathlib import Path  # noqa: E402
+from types import FrameType  # noqa: E402
+from typing import TYPE_CHECKING, Any, NoReturn  # noqa: E402
+
+from fqcheck import __version__  # noqa: E402
+from fqcheck.errors import FqcheckError, ReportError  # noqa: E402
 
 if TYPE_CHECKING:
     from fqcheck.report.results import Results
 
-EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
+
+
+# control, surrogate, private-use, unassigned, line and paragraph separator characters
+_ESCAPED = {"Cc", "Cs", "Co", "Cn", "Zl", "Zp"}
+
+
+def safe(text: object) -> str:
+    """``text`` on one line, its control and bidirectional-formatting characters escaped
+    (``\\x1b``, ``\\u202e``), so nothing from a spec can drive the terminal."""
+    out = []
+    for ch in str(text):
+        cat = unicodedata.category(ch)
+        if cat in _ESCAPED or (cat == "Cf" and ch != "\u200d"):  # keep the emoji joiner
+            code = ord(ch)
+            out.append(f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}")
+        else:
+            out.append(ch)
+    return "".join(out)
+
+
+def _say(line: str, stream: Any = None) -> None:
+    """Print one line; characters the stream cannot encode are shown as escapes."""
+    stream = stream if stream is not None else sys.stdout
+    text = safe(line)
+    encoding = getattr(stream, "encoding", None) or "utf-8"
+    try:
+        text.encode(encoding)
+    except (UnicodeEncodeError, LookupError):
+        text = text.encode("ascii", "backslashreplace").decode("ascii")
+    print(text, file=stream, flush=True)
+
+
+class _Interrupts:
+    """SIGINT raises KeyboardInterrupt and is remembered: an exception that follows an
+    interrupt (an import it broke, say) is the interrupt, not a bug."""
+
+    def __init__(self) -> None:
+        self.seen = False
+
+    def handler(self, signum: int, frame: FrameType | None) -> None:
+        self.seen = True
+        raise KeyboardInterrupt
+
+    @contextmanager
+    def installed(self) -> Iterator[None]:
+        self.seen = False
+        if threading.current_thread() is not threading.main_thread():
+            yield
+            return
+        previous = signal.signal(signal.SIGINT, self.handler)
+        try:
+            yield
+        finally:
+            # the command is done: a Ctrl-C while the interpreter exits changes nothing
+            signal.signal(signal.SIGINT, signal.SIG_IGN if previous is _interrupted_at_start_up
+                          else previous)
+
+
+class _Messages:
+    """Warnings and log records as single ``fqcheck: warning:`` lines, each said once."""
+
+    def __init__(self) -> None:
+        self.said: set[str] = set()
+
+    def warn(self, text: str) -> None:
+        line = "fqcheck: warning: " + " ".join(str(text).split())
+        if line not in self.said:
+            self.said.add(line)
+            _say(line, sys.stderr)
+
+    def showwarning(self, message: Warning | str, category: type[Warning], filename: str,
+                    lineno: int, file: Any = None, line: str | None = None) -> None:
+        self.warn(f"{message} ({category.__name__}, {Path(filename).name}:{lineno})")
+
+    @contextmanager
+    def installed(self) -> Iterator[None]:
+        previous = warnings.showwarning
+        warnings.showwarning = self.showwarning
+        handler = _LogHandler(self)
+        root = logging.getLogger()
+        root.addHandler(handler)
+        try:
+            yield
+        finally:
+            root.removeHandler(handler)
+            warnings.showwarning = previous
+
+
+class _LogHandler(logging.Handler):
+    def __init__(self, messages: _Messages) -> None:
+        super().__init__(logging.WARNING)
+        self.messages = messages
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            self.messages.warn(f"{record.name}: {record.getMessage()}")
+        except Exception:  # a log message that cannot be formatted is not worth a crash
+            self.handleError(record)
+
+
+_interrupts = _Interrupts()
+
+
+def _check_environment() -> None:
+    """Refuse malformed environment variables before anything reads them (numpy reads
+    SOURCE_DATE_EPOCH at import); an empty SOURCE_DATE_EPOCH is the same as none."""
+    if "SOURCE_DATE_EPOCH" in os.environ and not os.environ["SOURCE_DATE_EPOCH"].strip():
+        del os.environ["SOURCE_DATE_EPOCH"]
+    from fqcheck.report import environment
+
+    environment.check()
 
 
 def _default_out(spec_path: Path) -> Path:
@@ -42,18 +177,135 @@ def _formats(text: str) -> tuple[str, ...]:
     return chosen
 
 
-def _cmd_run(args: argparse.Namespace) -> int:
-    from fqcheck.progress import ProgressDisplay
+class _RunState:
+    """What is on disk if a run stops now (for the interrupt message)."""
 
+    def __init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        self.out: Path | None = None
+        self.previous = False
+        self.programme = False
+
+    def interrupted(self) -> str:
+        if self.programme:  # each campaign's report is swapped in whole, or not at all
+            return "interrupted; every report is either the previous one or a complete new one"
+        if self.out is not None:
+            from fqcheck.report import atomic
+
+            try:
+                target = self.out.resolve()
+            except (OSError, RuntimeError):
+                target = self.out
+            if target in atomic.committed:
+                return "interrupted; the new report is complete"
+            if self.previous:
+                return "interrupted; the previous report is intact"
+        return "interrupted; nothing written"
+
+
+_state = _RunState()
+
+
+def _spec_paths(given: Sequence[str]) -> tuple[list[Path], bool]:
+    """The spec files named (a directory: its *.yaml and *.yml, sorted), and whether this is
+    a programme (several specs, or a directory)."""
+    paths: list[Path] = []
+    programme = len(given) > 1
+    for g in given:
+        p = Path(g)
+        try:
+            is_dir = p.is_dir()
+        except OSError:  # a name too long ...: the loader says so
+            is_dir = False
+        if is_dir and p.suffix.lower() in (".yaml", ".yml"):
+            raise FqcheckError("is a directory, not a spec file", file=p, key="SPEC")
+        if is_dir:
+            programme = True
+            found = sorted([*p.glob("*.yaml"), *p.glob("*.yml")])
+            if not found:
+                raise FqcheckError("the directory holds no *.yaml spec", file=p, key="SPEC")
+            paths.extend(found)
+        else:
+            paths.append(p)
+    return paths, programme
+
+
+def _cache_dir(args: argparse.Namespace) -> Path | None:
+    if args.no_cache:
+        return None
+    from fqcheck.pipeline.cache import default_directory
+
+    return Path(args.cache) if args.cache else default_directory()
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    if args.out is not None and not args.out.strip():
+        raise ReportError("is empty", key="--out", hint="give the report directory")
     formats = _formats(args.format)
+    specs, programme = _spec_paths(args.spec)
+    if programme or args.scheduler:
+        if set(formats) != set(FORMATS):
+            raise FqcheckError(f"--format {args.format!r} is for one campaign; a programme "
+                               "writes every report in full (its index links them)",
+                               key="format")
+        return _run_programme(args, specs)
+    spec_path = specs[0]
+    out = Path(args.out) if args.out is not None else _default_out(spec_path)
+    from fqcheck.progress import ProgressDisplay
+    from fqcheck.report import atomic
+
+    _state.out = out
+    _state.previous = atomic.holds_report(out)
     with ProgressDisplay(quiet=args.quiet) as progress:
         from fqcheck import pipeline
 
-        spec_path = Path(args.spec)
-        out = Path(args.out) if args.out else _default_out(spec_path)
-        results = pipeline.run_to(spec_path, out, formats=formats, progress=progress)
-    print(summary_line(results, out, formats))
+        cache = pipeline.StageCache(_cache_dir(args))
+        results = pipeline.run_to(spec_path, out, cache, formats=formats, progress=progress)
+    _say(summary_line(results, out, formats))
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
+
+
+def _run_programme(args: argparse.Namespace, specs: list[Path]) -> int:
+    """Every spec into ``<out>/<spec stem>/`` (default reports/), the index beside them."""
+    from fqcheck.programme import programme_exit_code, run_programme, write_index
+
+    root = Path(args.out) if args.out else Path("reports")
+    _state.programme = True
+    stems: dict[str, Path] = {}
+    for p in specs:
+        if p.stem in stems and stems[p.stem].resolve() != p.resolve():
+            raise FqcheckError(f"two specs would write the same report directory "
+                               f"{root / p.stem}: {stems[p.stem]} and {p}", key="SPEC",
+                               hint="rename one, or run them with different --out")
+        stems[p.stem] = p
+    tasks = [(str(p), str(root / stem)) for stem, p in stems.items()]
+    jobs = args.jobs if args.jobs is not None else _usable_cpus()
+    outcomes = run_programme(tasks, jobs=jobs, cache_dir=_cache_dir(args),
+                             scheduler=args.scheduler)
+    for o in outcomes:
+        if o.verdict is None:
+            _say(f"{o.spec}: {'BAD INPUT' if o.exit_code == EXIT_BAD_INPUT else 'ERROR'}: "
+                 f"{o.error}", sys.stderr)
+        else:
+            note = " (up to date)" if o.up_to_date else ""
+            _say(f"{o.spec}: {o.verdict.upper()}{note}; report in {o.out}/report.pdf")
+    _, html = write_index(outcomes, root)
+    code = programme_exit_code(outcomes)
+    verdicts = [o.verdict for o in outcomes]
+    counts = ", ".join(f"{verdicts.count(k)} {k}" for k in ("pass", "fail", "inconclusive"))
+    bad = verdicts.count(None)
+    _say(f"PROGRAMME: {len(outcomes)} campaigns: {counts}"
+         + (f", {bad} not run (bad input or error)" if bad else "") + f"; index in {html}")
+    return code
+
+
+def _usable_cpus() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
 
 
 def summary_line(results: Results, out: Path, formats: Sequence[str] = FORMATS) -> str:
@@ -78,15 +330,23 @@ def _count(n: int, noun: str) -> str:
 
 
 def _cmd_validate(args: argparse.Namespace) -> int:
-    from fqcheck import pipeline
+    from fqcheck import api  # the spec stage and the registries only: no scipy, no report
 
-    spec = pipeline.load(Path(args.spec))
+    spec = api.load(Path(args.spec))
+    if args.full:
+        from fqcheck import pipeline
+
+        pipeline.run(spec)  # every stage, nothing written: refuses what run refuses
     counts = [_count(len(spec.datasets), "dataset"), _count(len(spec.responses), "response"),
               _count(len(spec.fits), "fit"), _count(len(spec.checks), "check"),
               _count(len(spec.comparisons), "comparison")]
     if spec.timing_checks:
         counts.append(_count(len(spec.timing_checks), "timing check"))
-    print(f"{args.spec}: valid ({', '.join(counts)})")
+    if args.full:
+        _say(f"{args.spec}: valid ({', '.join(counts)}); every stage ran on the data")
+    else:
+        _say(f"{args.spec}: valid as a spec ({', '.join(counts)}); the data were not read "
+             "(--full runs every stage on them)")
     return EXIT_PASS
 
 
@@ -132,26 +392,149 @@ def _cmd_criteria(args: argparse.Namespace) -> int:
     return EXIT_PASS
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line (and exit 2) like any other bad input."""
+
+    def error(self, message: str) -> NoReturn:
+        _say(f"fqcheck: error: {self.prog}: {message} (hint: {self.prog} --help)", sys.stderr)
+        raise SystemExit(EXIT_BAD_INPUT)
+
+
+EXIT_CODES = """\
+exit codes:
+  0  the campaign's claim passes (every required check and comparison, at the stated
+     confidence)
+  1  the run completed but the claim fails or is inconclusive (the report says which
+     items and why)
+  2  bad input: one line naming the file, line and key; nothing written
+  3  a bug in fqcheck (one line; FQCHECK_DEBUG=1 shows the traceback)"""
+
+HELP = {
+    "run": ("run campaign specs and write their reports",
+            "Identify the frequency responses, fit the LOES, evaluate the criteria and the\n"
+            "comparisons, and write report.pdf, report.html and results.json into the report\n"
+            "directory (replaced atomically; nothing is written when the input is bad).\n"
+            "Several specs, or a directory, run as a programme with an index of verdicts.",
+            "examples:\n"
+            "  fqcheck run specs/717_column.yaml               # -> reports/717_column/\n"
+            "  fqcheck run specs/717_column.yaml --out /tmp/r  # another directory\n"
+            "  fqcheck run specs/ --jobs 2                     # a programme, reports/index.html\n"
+            "  fqcheck run specs/717_column.yaml --no-cache    # recompute every stage\n\n"
+            + EXIT_CODES + "\n  (a programme exits with the worst code of its campaigns)"),
+    "validate": ("check a spec (--full: run it, writing nothing)",
+                 "Parse and validate the spec (keys, types, units, references, data files\n"
+                 "present) without reading the data; prints what it declares. With --full,\n"
+                 "also read the data and run every stage without writing a report: whatever\n"
+                 "run would refuse (a window longer than the record, a fit range with no\n"
+                 "coherent point), validate --full refuses.",
+                 "examples:\n"
+                 "  fqcheck validate specs/717_column.yaml         # the spec, in under a second\n"
+                 "  fqcheck validate --full specs/717_column.yaml  # and the data, every stage\n\n"
+                 "exit codes:\n"
+                 "  0  the spec is valid\n"
+                 "  2  it is not: one line naming the file, line and key\n"
+                 "  3  a bug in fqcheck"),
+    "init": ("write a starter spec from a data file",
+             "Read a record (CSV, MATLAB, HDF5, Parquet) and write a starter spec: its\n"
+             "columns as channels, the time column and sample rate, the sweep segments found\n"
+             "in the record, the units the header states, and comments on what to fill in.",
+             "examples:\n"
+             "  fqcheck init data/flight_001.csv                # -> flight_001.yaml\n"
+             "  fqcheck init data/flight_001.csv --out specs/flight_001.yaml\n"
+             "  fqcheck init data/flight_001.csv --out -        # print it\n\n"
+             "exit codes:\n"
+             "  0  the spec was written (then: fqcheck validate it)\n"
+             "  2  bad input (the record cannot be read, the spec exists: --force)\n"
+             "  3  a bug in fqcheck"),
+    "schema": ("print the spec's JSON Schema",
+               "The JSON Schema of a campaign spec, for editors (yaml-language-server:\n"
+               "  # yaml-language-server: $schema=fqcheck-spec.schema.json).",
+               "examples:\n"
+               "  fqcheck schema > fqcheck-spec.schema.json\n\n"
+               "exit codes:\n  0  printed\n  3  a bug in fqcheck"),
+    "criteria": ("list the criteria and every boundary with its document, edition and "
+                 "paragraph/table/figure",
+                 "Every criterion id a check may name, its title and references, and each\n"
+                 "boundary it reads under --standard with its value, confidence and source.",
+                 "examples:\n  fqcheck criteria\n  fqcheck criteria --standard MIL-F-8785C "
+                 "--criterion cap --sources\n\nexit codes:\n  0  printed\n"
+                 "  2  an unknown criterion\n  3  a bug in fqcheck"),
+}
+
+
+def _cmd_init(args: argparse.Namespace) -> int:
+    from fqcheck.spec.starter import write_starter
+
+    target = write_starter(Path(args.record), None if args.out is None else args.out,
+                           force=args.force)
+    if target is not None:
+        print(f"{target}: starter spec written; fill in the items marked TODO, then "
+              f"`fqcheck validate {target}`")
+    return EXIT_PASS
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="fqcheck", description=__doc__.splitlines()[0])
+    fmt = argparse.RawDescriptionHelpFormatter
+    p = _Parser(
+        prog="fqcheck", formatter_class=fmt,
+        description="Flying-qualities checks from piloted frequency sweeps: a YAML spec of a\n"
+                    "test campaign in, a certification-support report out.",
+        epilog="examples:\n"
+               "  fqcheck init data/flight_001.csv      # a starter spec from a record\n"
+               "  fqcheck validate specs/717_column.yaml\n"
+               "  fqcheck run specs/717_column.yaml     # report in reports/717_column/\n\n"
+               "'fqcheck COMMAND --help' gives each command's examples and exit codes.\n\n"
+               + EXIT_CODES)
     p.add_argument("--version", action="version", version=f"fqcheck {__version__}")
-    sub = p.add_subparsers(dest="command", required=True)
-    r = sub.add_parser("run", help="run a campaign spec and write its report")
-    r.add_argument("spec", help="the campaign's YAML spec")
-    r.add_argument("--out", help="report directory (default reports/<spec stem>/)")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                           parser_class=_Parser)
+
+    def command(name: str) -> argparse.ArgumentParser:
+        short, desc, epilog = HELP[name]
+        return sub.add_parser(name, help=short, description=desc, epilog=epilog,
+                              formatter_class=fmt)
+
+    r = command("run")
+    r.add_argument("spec", nargs="+", metavar="SPEC",
+                   help="a campaign's YAML spec; several, or a directory of them, run as a "
+                        "programme (one report directory each and an index)")
+    r.add_argument("--out", help="report directory (default reports/<spec stem>/), replaced "
+                                 "only if empty or an earlier fqcheck report; for a "
+                                 "programme the parent of the report directories (default "
+                                 "reports/)")
     r.add_argument("--format", default="pdf,html,json",
                    help="files to write, comma-separated: pdf, html, json (default all three; "
                         "json alone gives the numbers without drawing a figure)")
     r.add_argument("--quiet", "-q", action="store_true",
                    help="no progress display (it is shown only on a terminal, after 1 s)")
+    r.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="campaigns run at once on a local process pool (default: the usable "
+                        "CPUs)")
+    cache = r.add_mutually_exclusive_group()
+    cache.add_argument("--cache", metavar="DIR",
+                       help="the stage cache (default $FQCHECK_CACHE_DIR, else "
+                            "$XDG_CACHE_HOME/fqcheck, else ~/.cache/fqcheck)")
+    cache.add_argument("--no-cache", action="store_true",
+                       help="compute every response and fit, read and write no cache")
+    r.add_argument("--scheduler", metavar="ADDRESS",
+                   help="run the campaigns on the Dask cluster at ADDRESS (tcp://host:port; "
+                        "pip install 'fqcheck[dask]')")
     r.set_defaults(func=_cmd_run)
-    v = sub.add_parser("validate", help="check a spec without running it")
-    v.add_argument("spec")
+    v = command("validate")
+    v.add_argument("spec", help="the campaign's YAML spec")
+    v.add_argument("--full", action="store_true",
+                   help="also read the data and run every stage, writing nothing: "
+                        "refuses whatever run would refuse (takes as long as a run)")
     v.set_defaults(func=_cmd_validate)
-    s = sub.add_parser("schema", help="print the spec's JSON Schema")
+    i = command("init")
+    i.add_argument("record", help="a data file: .csv, .mat, .h5/.hdf5, .parquet")
+    i.add_argument("--out", help="the spec to write (default <record stem>.yaml in the "
+                   "current directory; '-' prints it)")
+    i.add_argument("--force", action="store_true", help="replace an existing spec")
+    i.set_defaults(func=_cmd_init)
+    s = command("schema")
     s.set_defaults(func=_cmd_schema)
-    c = sub.add_parser("criteria", help="list the criteria and every boundary with its "
-                                        "document, edition and paragraph/table/figure")
+    c = command("criteria")
     c.add_argument("--standard", choices=("MIL-STD-1797A", "MIL-F-8785C"),
                    default="MIL-STD-1797A", help="edition whose boundaries are listed")
     c.add_argument("--criterion", help="list one criterion only")
@@ -162,21 +545,44 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    _state.reset()
+    messages = _Messages()
+    with _interrupts.installed(), messages.installed():
+        try:
+            args = build_parser().parse_args(argv)
+            _check_environment()
+            return int(args.func(args))
+        except SystemExit as exc:  # argparse: --help, --version, a usage error
+            return int(exc.code) if isinstance(exc.code, int) else EXIT_BAD_INPUT
+        except FqcheckError as exc:
+            if _interrupts.seen:
+                return _interrupted()
+            _say(f"fqcheck: error: {exc}", sys.stderr)
+            return EXIT_BAD_INPUT
+        except KeyboardInterrupt:
+            return _interrupted()
+        except BaseException as exc:  # a bug, not bad input: say so in one line
+            if _interrupts.seen:  # e.g. an ImportError from an import Ctrl-C broke
+                return _interrupted()
+            if os.environ.get("FQCHECK_DEBUG"):
+                raise
+            if not isinstance(exc, Exception):
+                raise
+            _say("fqcheck: internal error (please report; set FQCHECK_DEBUG=1 for the "
+                 f"traceback): {type(exc).__name__}: {exc}", sys.stderr)
+            return EXIT_INTERNAL
+
+
+def _interrupted() -> int:
+    main_thread = threading.current_thread() is threading.main_thread()
+    if main_thread:  # a second Ctrl-C must not cut the line short
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
-        return int(args.func(args))
-    except FqcheckError as exc:
-        print(f"fqcheck: error: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except KeyboardInterrupt:
-        print("fqcheck: interrupted; nothing written", file=sys.stderr)
-        return 130
-    except Exception as exc:  # a bug, not bad input: say so in one line
-        if os.environ.get("FQCHECK_DEBUG"):
-            raise
-        print(f"fqcheck: internal error (please report; set FQCHECK_DEBUG=1 for the traceback): "
-              f"{type(exc).__name__}: {exc}", file=sys.stderr)
-        return EXIT_INTERNAL
+        _say(f"fqcheck: {_state.interrupted()}", sys.stderr)
+    finally:
+        if main_thread:
+            signal.signal(signal.SIGINT, _interrupts.handler)
+    return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

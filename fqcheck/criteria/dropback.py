@@ -20,9 +20,9 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy import signal
 
 from fqcheck.criteria._common import (
     as_polygon,
@@ -41,6 +41,9 @@ from fqcheck.criteria.inputs import CriterionInputs, Options
 from fqcheck.criteria.verdict import BoundaryRef, Verdict
 from fqcheck.errors import SpecError
 
+if TYPE_CHECKING:
+    from scipy import signal
+
 ID = "dropback"
 TITLE = "Gibson attitude dropback and pitch-rate overshoot (DB/q_ss, q_m/q_ss)"
 REFERENCES = ("Gibson, AGARD-CP-333 (1982): dropback satisfactory region",
@@ -48,6 +51,7 @@ REFERENCES = ("Gibson, AGARD-CP-333 (1982): dropback satisfactory region",
 PREFIXES = ("dropback",)
 KEY = "dropback.satisfactory.region"
 PARAMS = ("inv_T_theta2", "zeta_sp", "omega_sp", "tau")
+MAX_SAMPLES = 2_000_000  # of the simulated step-and-release (usually ~10 000)
 
 
 def dropback_closed_form(inv_T_theta2: float, zeta_sp: float, omega_sp: float,
@@ -58,6 +62,8 @@ def dropback_closed_form(inv_T_theta2: float, zeta_sp: float, omega_sp: float,
 
 def _rational(inv_T_theta2: float, zeta_sp: float, omega_sp: float) -> signal.TransferFunction:
     # unit steady state: (T_theta2 s + 1) / (s^2/w^2 + 2 zeta s/w + 1)
+    from scipy import signal  # imported here: `fqcheck validate` loads no scipy
+
     return signal.TransferFunction([1.0 / inv_T_theta2, 1.0],
                                    [1.0 / omega_sp**2, 2.0 * zeta_sp / omega_sp, 1.0])
 
@@ -72,6 +78,8 @@ def peak_rate_ratio(inv_T_theta2: float, zeta_sp: float, omega_sp: float) -> flo
     """q_m/q_ss: peak of the unit step response of the rational part (delay only shifts)."""
     ts = _settling_time(zeta_sp, omega_sp)
     t = np.linspace(0.0, 15.0 * ts, 6001)
+    from scipy import signal
+
     _, y = signal.step(_rational(inv_T_theta2, zeta_sp, omega_sp), T=t)
     return float(max(np.max(y), 1.0))
 
@@ -92,8 +100,14 @@ def simulate_step_release(
     hold = round(hold / dt) * dt
     t_on = 0.0
     t_end = t_on + hold + 15.0 * ts + tau
-    t = np.arange(0, round(t_end / dt) + 1) * dt
+    n = round(t_end / dt) + 1 if math.isfinite(t_end / dt) else math.inf
+    if not 2 <= n <= MAX_SAMPLES:
+        raise ValueError(f"the simulated step-and-release would take {n:.3g} samples "
+                         f"(at most {MAX_SAMPLES})")
+    t = np.arange(0, n) * dt
     u = ((t >= t_on + tau - dt / 2) & (t < t_on + tau + hold - dt / 2)).astype(float)
+    from scipy import signal
+
     _, q, _ = signal.lsim(_rational(inv_T_theta2, zeta_sp, omega_sp), U=u, T=t, interp=False)
     theta = np.concatenate(([0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * dt)))
     return t, q, theta, t_on + hold
@@ -123,6 +137,9 @@ def evaluate(
         return not_evaluated(id, ID, inputs, options,
                              "dropback needs a stable short period and 1/T_theta2 > 0 "
                              f"(got {v0}).")
+    if not v0["tau"] >= 0:  # type: ignore[operator]
+        return not_evaluated(id, ID, inputs, options,
+                             f"dropback needs a delay tau >= 0 (got {v0['tau']:g} s).")
     ref = bset.get(KEY)
     if ref is None:
         raise SpecError("missing the dropback region", key=KEY)
@@ -140,7 +157,10 @@ def evaluate(
 
     base = base_from(inputs, PARAMS)
     x, y = point(v0)  # type: ignore[arg-type]
-    t, _, theta, t_rel = simulate_step_release(*(v0[n] for n in PARAMS))  # type: ignore[arg-type]
+    try:
+        t, _, theta, t_rel = simulate_step_release(*(v0[n] for n in PARAMS))  # type: ignore[arg-type]
+    except ValueError as exc:
+        return not_evaluated(id, ID, inputs, options, f"dropback: {exc}.")
     db_sim = dropback_from_history(t, theta, t_rel)
     passed = point_in_polygon(x, y, poly)
     uncertain, _ = level_uncertainty(base, inside, passed)

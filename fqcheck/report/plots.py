@@ -245,17 +245,19 @@ def _loes_on(fit: FitResult, i: int, omega: np.ndarray) -> tuple[np.ndarray, np.
 
 
 def ratio_units(output_units: str, input_units: str) -> str:
-    """"(deg/s)/lb": the units of a response gain, parenthesised where needed."""
-    if not (output_units and input_units):
-        return ""
-    out = f"({output_units})" if "/" in output_units else output_units
-    inp = f"({input_units})" if "/" in input_units or " " in input_units else input_units
-    return f"{out}/{inp}"
+    """"(deg/s)/lbf": the units of a response gain ('' when either is not stated;
+    ``data.units.ratio``)."""
+    from fqcheck.data.units import ratio
+
+    return ratio(output_units, input_units)
 
 
 def _units_label(fr: FrequencyResponse) -> str:
-    units = ratio_units(fr.output_units, fr.input_units)
-    return f" re 1 {units}" if units else ""
+    """' re 1 (deg/s)/lbf' for the gain axis ('' when the units are not stated)."""
+    from fqcheck.freqresp.units import gain_units
+
+    g = gain_units(fr)
+    return f" re 1 {g}" if g and g != "1" else ""
 
 
 def _draw_bode(ax_g: Axes, ax_p: Axes, ax_c: Axes, fit: FitResult, i: int,

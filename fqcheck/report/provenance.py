@@ -13,27 +13,21 @@ time recorded is that date too, so results.json is reproducible as well.
 
 from __future__ import annotations
 
-import os
 import subprocess
 from collections.abc import Mapping
 from datetime import UTC, datetime
 from pathlib import Path
 
-from fqcheck.errors import ReportError
+from fqcheck.report import environment
 
 ISO = "%Y-%m-%dT%H:%M:%SZ"
 
 
 def source_date_epoch() -> datetime | None:
-    """``SOURCE_DATE_EPOCH`` as a UTC datetime, None when unset; a bad value is bad input."""
-    raw = os.environ.get("SOURCE_DATE_EPOCH", "").strip()
-    if not raw:
-        return None
-    try:
-        return datetime.fromtimestamp(int(raw), tz=UTC)
-    except (ValueError, OverflowError, OSError) as exc:
-        raise ReportError(f"SOURCE_DATE_EPOCH={raw!r} is not a Unix time",
-                          key="SOURCE_DATE_EPOCH") from exc
+    """``SOURCE_DATE_EPOCH`` as a UTC datetime, None when unset; a bad value is bad input
+    (``report.environment``)."""
+    epoch = environment.source_date_epoch()
+    return None if epoch is None else datetime.fromtimestamp(epoch, tz=UTC)
 
 
 def _git(cwd: Path, *args: str) -> str | None:

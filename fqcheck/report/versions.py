@@ -24,6 +24,7 @@ REPORTED = {
     "scipy": "scipy",
     "control": "control",
     "pydantic": "pydantic",
+    "pint": "Pint",
     "pyyaml": "PyYAML",
     "jinja2": "Jinja2",
     "matplotlib": "matplotlib",
@@ -80,9 +81,9 @@ def native_versions() -> dict[str, str]:
     except Exception:  # provenance must never fail a run
         blas = []
     if blas:
-        out["blas"] = ", ".join(
-            f"{i.get('internal_api', '?')} {i.get('version', '?')}" for i in blas
-        )
+        # sorted: the libraries' load order depends on which module imported them first
+        out["blas"] = ", ".join(sorted(
+            f"{i.get('internal_api', '?')} {i.get('version', '?')}" for i in blas))
     return out
 
 

@@ -72,13 +72,21 @@ def loes_tables(results: Results, tables: Counter) -> list[dict[str, Any]]:
         keys: list[str] = []
         for f in fits:
             keys += [n for n in f.params if n not in keys]
-        units = {n: param_units(f, n, results) for f in fits for n in f.params}
+        seen: dict[str, set[str]] = {}
+        for f in fits:
+            for n in f.params:
+                seen.setdefault(n, set()).add(param_units(f, n, results))
+        # a column's units in its head when every fit of the table has the same ones,
+        # else beside each value
+        units = {n: next(iter(u)) for n, u in seen.items() if len(u) == 1}
         rows = []
         for f in fits:
             cells = []
             for n in keys:
                 p = f.params.get(n)
+                own = "" if n in units or p is None else param_units(f, n, results)
                 cells.append("" if p is None else names.fixed(p.value, ("sig", 4))
+                             + (f" {own}" if own else "")
                              + ("†" if p.fixed else "") + ("‡" if p.at_bound else ""))
             rows.append({"fit": f.name, "anchor": f"fit-{slug(f.name)}", "cells": cells,
                          "cost": names.fixed(f.cost, ("sig", 3)), "rating": f.rating})

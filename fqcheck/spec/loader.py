@@ -18,10 +18,12 @@ from typing import Any
 import numpy as np
 from pydantic import BaseModel, PrivateAttr, ValidationError
 
+from fqcheck.data import units as units_
 from fqcheck.data.readers import load_time_history, open_table
 from fqcheck.data.timehistory import TimeHistory
 from fqcheck.errors import DataError, FqcheckError, SpecError
-from fqcheck.spec import crossref
+from fqcheck.spec import crossref, unitcheck
+from fqcheck.spec.expand import expand, origin_of
 from fqcheck.spec.schema import (
     UNION_TAGS,
     CostSettings,
@@ -43,10 +45,12 @@ class Spec(SpecDocument):
     """
 
     _path: Path = PrivateAttr(default=Path())
+    _display: str = PrivateAttr(default="")  # how errors name the spec (its path as given)
     _text: str = PrivateAttr(default="")
     _sha256: str = PrivateAttr(default="")
     _lines: Mapping[KeyPath, int] = PrivateAttr(default_factory=dict)
     _fit_order: tuple[str, ...] = PrivateAttr(default=())
+    _origins: Mapping[KeyPath, str] = PrivateAttr(default_factory=dict)
 
     @property
     def path(self) -> Path:
@@ -76,7 +80,8 @@ class Spec(SpecDocument):
     def error(self, message: str, key: str, hint: str | None = None,
               cls: type[FqcheckError] = SpecError) -> FqcheckError:
         """An error located at ``key`` of this spec (for problems found later by the pipeline)."""
-        return cls(_one_line(message), file=self._path, line=self.nearest_line(key), key=key,
+        return cls(_one_line(message) + _from(self._origins, _to_path(key, self._lines)),
+                   file=self._display or self._path, line=self.nearest_line(key), key=key,
                    hint=_one_line(hint) if hint else None)
 
     def locate(self, err: FqcheckError, dataset: str) -> FqcheckError:
@@ -88,9 +93,10 @@ class Spec(SpecDocument):
         ds = self.datasets.get(dataset)
         data_file = ds.file if isinstance(ds, FileDataset) else (err.file or "")
         key = f"datasets.{dataset}" + (f".{err.key}" if err.key else "")
-        message = err.message + (f" in data file {data_file}" if data_file else "")
-        new = type(err)(message, file=self._path, line=self.nearest_line(key), key=key,
-                        hint=err.hint)
+        message = (err.message + (f" in data file {data_file}" if data_file else "")
+                   + _from(self._origins, _to_path(key, self._lines)))
+        new = type(err)(message, file=self._display or self._path,
+                        line=self.nearest_line(key), key=key, hint=err.hint)
         new.__cause__ = err
         return new
 
@@ -119,7 +125,9 @@ class Spec(SpecDocument):
                 self.data_path(dataset), name=dataset, time=ds.time,
                 channels={n: c for n, c in ds.channels.items() if c.time is None},
                 segments=ds.segments, sample_rate_hz=ds.sample_rate_hz,
-                format=self.data_format(dataset), condition=ds.condition)
+                format=self.data_format(dataset), condition=ds.condition,
+                allow_external=self.allow_outside_paths,
+                canonical_units=self.settings.units)
         except FqcheckError as err:
             raise self.locate(err, dataset) from err
 
@@ -127,8 +135,9 @@ class Spec(SpecDocument):
                               history: TimeHistory) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """A channel with its own ``time`` column (``read_dataset`` leaves it out).
 
-        Returns (its time stamps s, its values = scale * column, the file time of every
-        sample of ``history``), all on the file's clock; rows where the channel's time is
+        Returns (its time stamps s, its values = scale * column converted to the canonical
+        units (``units_of``), the file time of every sample of ``history``), all on the
+        file's clock; rows where the channel's time is
         blank/NaN are not its samples, a blank value at a stamped time is a DataError.
         ``history.time_s`` runs on across joined segments, so each segment's file times
         are rebuilt as in ``load_time_history``: the first stamp at or after the segment
@@ -141,7 +150,8 @@ class Spec(SpecDocument):
         assert c.time is not None
         key = f"channels.{channel}"
         try:
-            with open_table(self.data_path(dataset), self.data_format(dataset)) as table:
+            with open_table(self.data_path(dataset), self.data_format(dataset),
+                            allow_external=self.allow_outside_paths) as table:
                 got: dict[str, np.ndarray] = {}
                 for k, col in (("time", c.time), ("column", c.column)):
                     try:
@@ -173,7 +183,14 @@ class Spec(SpecDocument):
                               len(t_file) - 1)] for s0, _ in ds.segments])
         for (a, b), t0 in zip(history.segments, starts, strict=True):
             new_t[a:b] = t0 + np.arange(b - a) * dt
-        return t[stamped], x[stamped] * c.scale, new_t
+        return t[stamped], x[stamped] * (c.scale * self.units_of(dataset, channel)[1]), new_t
+
+    def units_of(self, dataset: str, channel: str) -> tuple[str, float]:
+        """(canonical units, factor from the stated units) of a file dataset's channel."""
+        ds = self.datasets[dataset]
+        if not isinstance(ds, FileDataset):
+            raise KeyError(f"dataset {dataset!r} has no data file")
+        return units_.to_canonical(ds.channels[channel].units, self.settings.units)
 
     def channels_of(self, dataset: str) -> tuple[str, ...]:
         return crossref.channel_names(self, dataset)
@@ -212,11 +229,16 @@ class Spec(SpecDocument):
         return self._fit_order
 
 
+JSON_SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
+SCHEMA_FILE = "docs/fqcheck-spec.schema.json"  # the committed copy the specs' modeline names
+
+
 def json_schema() -> dict[str, Any]:
-    """The spec's JSON Schema (for ``fqcheck schema`` and editors)."""
+    """The spec's JSON Schema (for ``fqcheck schema`` and editors): draft 2020-12, as
+    pydantic writes it, with ``$schema`` naming the dialect."""
     schema = SpecDocument.model_json_schema()
     schema["title"] = "fqcheck campaign spec, version 1"
-    return schema
+    return {"$schema": JSON_SCHEMA_DIALECT, **schema}
 
 
 def load_spec(
@@ -235,7 +257,12 @@ def load_spec(
     p = Path(path)
     fname = str(path)
     try:
-        raw = p.read_bytes()
+        if p.is_dir():
+            raise IsADirectoryError
+        if p.exists() and not p.is_file():  # a FIFO or a device would block or never end
+            raise SpecError("is not a regular file (a pipe or a device?)", file=fname)
+        with open(p, "rb") as f:
+            raw = f.read(MAX_SPEC_BYTES + 1)
     except FileNotFoundError:
         raise SpecError("spec file not found", file=fname) from None
     except IsADirectoryError:
@@ -244,8 +271,8 @@ def load_spec(
         raise SpecError(f"cannot read the spec: {_one_line(exc.strerror or str(exc))}",
                         file=fname) from None
     if len(raw) > MAX_SPEC_BYTES:
-        raise SpecError(f"the spec is {len(raw)} bytes; more than {MAX_SPEC_BYTES} is not a "
-                        "spec", file=fname)
+        raise SpecError(f"the spec is more than {MAX_SPEC_BYTES} bytes, which is not a spec",
+                        file=fname)
     if b"\x00" in raw:
         raise SpecError("the spec contains NUL bytes (a binary file?)", file=fname,
                         line=raw[: raw.index(b"\x00")].count(b"\n") + 1)
@@ -254,32 +281,68 @@ def load_spec(
     except UnicodeDecodeError as exc:
         raise SpecError(f"the spec is not UTF-8 text (bad byte at offset {exc.start})",
                         file=fname, line=raw[: exc.start].count(b"\n") + 1) from None
+    return _load_text(text, raw, p, fname, known_forms=known_forms,
+                      known_criteria=known_criteria, check_files=check_files)
 
+
+def load_spec_text(
+    text: str,
+    path: str | Path,
+    *,
+    name: str | None = None,
+    known_forms: Mapping[str, Sequence[str]] | None = None,
+    known_criteria: Sequence[str] | None = None,
+    check_files: bool = True,
+) -> Spec:
+    """A spec from its YAML ``text``, as if it were the file ``path`` (relative data paths
+    resolve against its directory).  Errors name ``name`` (default: ``path``)."""
+    if len(text.encode("utf-8")) > MAX_SPEC_BYTES:
+        raise SpecError(f"the spec is more than {MAX_SPEC_BYTES} bytes", file=name or path)
+    return _load_text(text, text.encode("utf-8"), Path(path), str(name or path),
+                      known_forms=known_forms, known_criteria=known_criteria,
+                      check_files=check_files)
+
+
+def _load_text(
+    text: str,
+    raw: bytes,
+    p: Path,
+    fname: str,
+    *,
+    known_forms: Mapping[str, Sequence[str]] | None,
+    known_criteria: Sequence[str] | None,
+    check_files: bool,
+) -> Spec:
     data, lines = load_yaml(text, fname)
     if not isinstance(data, dict):
         raise SpecError(f"the spec must be a mapping of keys (fqcheck, title, datasets, ...), "
                         f"not a {_kind(data)}", file=fname, line=lines.get((), 1))
+    data, lines, origins = expand(data, lines, fname)
     try:
         spec = Spec.model_validate(data)
     except ValidationError as exc:
-        raise _from_validation_error(exc, data, lines, fname) from None
+        raise _from_validation_error(exc, data, lines, fname, origins) from None
 
     def where(key: str, message: str, hint: str | None) -> SpecError:
-        return SpecError(_one_line(message), file=fname,
-                         line=_nearest(lines, _to_path(key, lines)), key=key,
+        path = _to_path(key, lines)
+        return SpecError(_one_line(message) + _from(origins, path), file=fname,
+                         line=_nearest(lines, path), key=key,
                          hint=_one_line(hint) if hint else None)
 
     crossref.check(spec, p, where, known_forms=known_forms, known_criteria=known_criteria,
                    check_files=check_files)
+    unitcheck.check(spec, where)
     deps = {fid: [(m.group(2), f"fits.{fid}.fixed.{k}")
                   for k, v in f.fixed.items()
                   if isinstance(v, str) and (m := crossref.REF_RE.match(v)) and
                   m.group(1) == "fits"]
             for fid, f in spec.fits.items()}
     spec._path = p.absolute()
+    spec._display = fname if fname != str(p) else ""
     spec._text = text
     spec._sha256 = hashlib.sha256(raw).hexdigest()
     spec._lines = types.MappingProxyType(dict(lines))
+    spec._origins = types.MappingProxyType(dict(origins))
     spec._fit_order = tuple(crossref.order(deps, where))
     return spec
 
@@ -413,9 +476,22 @@ def _describe(err: Mapping[str, Any], path: KeyPath, data: Any,
         return ("a dataset needs exactly one of file (measured), model (analytic) or simulate",
                 crossref.did_you_mean(next(iter(v), ""), ("file", "model", "simulate"))
                 if v else None)
+    if typ == "units_error":
+        ctx = err.get("ctx") or {}
+        return str(ctx.get("message", err["msg"])), (str(ctx.get("hint")) or None
+                                                     if ctx.get("hint") else None)
     if typ == "model_kind":
         return ("a model is either a transfer function {num, den, delay} or a state space "
                 "{A, B, C, D, delay, input, output}, not both or neither"), None
+    ctx = err.get("ctx") or {}
+    if typ == "too_long":
+        return (f"{ctx.get('actual_length', '?')} items; at most {ctx.get('max_length')} "
+                "(fqcheck's limit, docs/reliability.md)"), None
+    if typ == "string_too_long":
+        got = err.get("input")
+        n = len(got) if isinstance(got, str) else "?"
+        return (f"a string of {n} characters; at most {ctx.get('max_length')} "
+                "(fqcheck's limit, docs/reliability.md)"), None
     msg = _clean(err["msg"])
     hint = None
     if typ == "literal_error":
@@ -443,8 +519,15 @@ def _first(groups: Mapping[tuple[KeyPath, bool], list[Mapping[str, Any]]],
     return min(items, key=lambda kv: _nearest(lines, kv[0][0]) or 0)
 
 
+def _from(origins: Mapping[KeyPath, str], path: KeyPath) -> str:
+    """' (from test_matrix.points[3] (line 40), rule ...)' for a generated key, else ''."""
+    origin = origin_of(origins, path)
+    return f" (from {origin})" if origin else ""
+
+
 def _from_validation_error(exc: ValidationError, data: Any, lines: Mapping[KeyPath, int],
-                           fname: str) -> SpecError:
+                           fname: str, origins: Mapping[KeyPath, str] | None = None
+                           ) -> SpecError:
     groups: dict[tuple[KeyPath, bool], list[Mapping[str, Any]]] = {}
     e: Mapping[str, Any]
     for e in exc.errors(include_url=False):
@@ -465,6 +548,7 @@ def _from_validation_error(exc: ValidationError, data: Any, lines: Mapping[KeyPa
     more = len(groups) - 1
     if more:
         message += f" (and {more} more error{'s' if more > 1 else ''})"
+    message += _from(origins or {}, path)
     line = _nearest(lines, path)
     if key_error:  # the bad id is in the message; the key is the section holding it
         path = path[:-1]
@@ -472,4 +556,4 @@ def _from_validation_error(exc: ValidationError, data: Any, lines: Mapping[KeyPa
                      hint=_one_line(hint) if hint else None)
 
 
-__all__ = ["Spec", "json_schema", "load_spec"]
+__all__ = ["Spec", "json_schema", "load_spec", "load_spec_text"]

@@ -18,8 +18,8 @@ import pytest
 
 from fqcheck import pipeline
 from fqcheck.report import render_html
-from fqcheck.report.words import mend
 from fqcheck.report.results import Results
+from fqcheck.report.words import mend
 from tests.campaigns.campaign_helpers import truth
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -52,7 +52,9 @@ def _run(tmp_path: Path, text: str, capsys: pytest.CaptureFixture[str]) -> tuple
     spec.parent.mkdir(parents=True)
     spec.write_text(text)
     out = tmp_path / "out"
-    rc = cli.main(["run", str(spec), "--out", str(out)])
+    # no stage cache: a fit made with a broken optimizer (below) must not be stored, or a
+    # later run of the same campaign in this session reads it (it did: exit 1, not 0)
+    rc = cli.main(["run", str(spec), "--out", str(out), "--no-cache"])
     err = capsys.readouterr().err
     assert "Traceback" not in err and "internal error" not in err, err
     for name in ("report.pdf", "report.html", "results.json"):
@@ -90,6 +92,7 @@ def test_optimizer_failure_is_a_result(tmp_path: Path, capsys: pytest.CaptureFix
         raise np.linalg.LinAlgError("SVD did not converge")
 
     monkeypatch.setattr(fitting, "least_squares", broken)
+    monkeypatch.setenv("FQCHECK_CACHE_DIR", str(tmp_path / "cache"))  # the optimizer must run
     rc, res = _run(tmp_path, SMOKE, capsys)
     assert calls, "the optimizer was never called"
     assert rc == cli.EXIT_FAIL

@@ -42,6 +42,10 @@ def record(ds: str, clip: bool) -> RecordTrace:
 
 CONVENTION = CostConvention()
 
+# text a spec author (or an attacker) might put in a title: rendered as text, never run
+HOSTILE = '<script>alert(1)</script> <img src="file:///etc/passwd"> {{ 7*7 }} $x$ &amp;'
+
+
 
 def second_order(K: float, w: float, zeta: float, tau: float) -> Callable[[np.ndarray], np.ndarray]:
     """Seed Eq. 6: K e^(-tau s) / (s^2 + 2 zeta w s + w^2)."""

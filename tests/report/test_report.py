@@ -12,8 +12,7 @@ from pathlib import Path
 
 import pypdf
 import pytest
-from conftest import HOSTILE
-from synthetic import STARTED, muad_envelopes
+from synthetic import HOSTILE, STARTED, muad_envelopes
 
 from fqcheck.errors import ReportError
 from fqcheck.report import write_report
@@ -71,9 +70,11 @@ def test_pdf_sections_verdicts_and_provenance(results: Results, pdf_bytes: bytes
         word = expected[v.result] if v.evaluated else "– NOT EVALUATED"
         on = "" if v.subject in results.fits else f" on {v.subject}"
         assert f"{word} {title}{on} check {i}, {v.id}" in flat, v.id
-    for c in results.comparisons:
-        mark = expected[c.verdict]
-        assert f"{c.id} {mark} The redesign transparency of {c.candidate} (candidate)" in flat
+    for k, c in enumerate(results.comparisons, 1):
+        assert f"5.{k} {c.id} {expected[c.verdict]}" in flat  # its heading, the figure first
+        assert f"The redesign transparency of {c.candidate} (candidate) against " \
+               f"{c.baseline} (baseline)" in flat
+    assert ". ." not in flat
     squashed = _squash(text)
     assert results.spec_sha256 in squashed
     for f in results.inputs:

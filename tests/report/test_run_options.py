@@ -60,7 +60,7 @@ def test_format_json_writes_the_numbers_only(capsys: pytest.CaptureFixture[str],
     out = tmp_path / "r"
     code = cli.main(["run", str(QUICK), "--format", "json", "--quiet", "--out", str(out)])
     assert code in (cli.EXIT_PASS, cli.EXIT_FAIL)
-    assert sorted(p.name for p in out.iterdir()) == ["results.json"]
+    assert sorted(p.name for p in out.iterdir()) == [".fqcheck-report", "results.json"]
     doc = json.loads((out / "results.json").read_text("utf-8"))
     assert doc["verdict"] in ("pass", "fail", "inconclusive") and doc["fits"]
     assert "progress" not in json.dumps(doc)

@@ -7,7 +7,6 @@ from typing import Annotated, Any, Literal
 from pydantic import (
     Discriminator,
     Field,
-    Strict,
     StrictBool,
     Tag,
     field_validator,
@@ -16,18 +15,32 @@ from pydantic import (
 
 from fqcheck.data.models import TransferFunctionModel
 from fqcheck.spec.schema.base import (
+    MAX_ITEMS,
+    MAX_PARAMS,
+    Fraction,
+    FreeMapping,
+    FrequencyPair,
     Id,
     NonEmpty,
     NonNegativeNumber,
-    Pair,
-    PositiveNumber,
     StrictModel,
     Text,
+    Windows,
     increasing_pair,
     positive_pair,
 )
 from fqcheck.spec.schema.datasets import TransferFunctionSpec
 from fqcheck.spec.schema.settings import AircraftClass, Category, FlightPhase, Level, phase_category
+
+
+def _boundaries_kind(v: Any) -> str:
+    return "<boundary set name>" if isinstance(v, str) else "<inline boundaries>"
+
+
+#: A boundary set by name, or boundaries given inline (a mapping checked as free values).
+BoundariesSpec = Annotated[Annotated[NonEmpty, Tag("<boundary set name>")]
+                           | Annotated[FreeMapping, Tag("<inline boundaries>")],
+                           Discriminator(_boundaries_kind)]
 
 
 class Check(StrictModel):
@@ -37,12 +50,12 @@ class Check(StrictModel):
     criterion: NonEmpty
     fit: Id | None = None
     response: Id | None = None
-    boundaries: NonEmpty | dict[Text, Any] | None = None
+    boundaries: BoundariesSpec | None = None
     category: Category | None = None
     flight_phase: FlightPhase | None = None
     aircraft_class: AircraftClass | None = None
     required_level: Level | None = None
-    options: dict[Text, Any] = {}
+    options: FreeMapping = {}
     required: StrictBool | None = Field(
         None, description="part of the campaign's claim (default true); false: informational")
     id: NonEmpty  # last, so a missing criterion/subject is reported before the auto id
@@ -72,18 +85,27 @@ class Check(StrictModel):
         return self.fit if self.fit is not None else str(self.response)
 
 
-ParamTolerance = NonNegativeNumber | dict[Text, NonNegativeNumber]
+def _param_tolerance_kind(v: Any) -> str:
+    return "<per parameter>" if isinstance(v, dict) else "<every parameter>"
+
+
+#: One tolerance for every parameter, or a mapping parameter -> tolerance.
+ParamTolerance = Annotated[
+    Annotated[NonNegativeNumber, Tag("<every parameter>")]
+    | Annotated[dict[Text, NonNegativeNumber], Field(max_length=MAX_PARAMS),
+                Tag("<per parameter>")],
+    Discriminator(_param_tolerance_kind)]
 
 
 class ComparisonTolerances(StrictModel):
     """What a comparison's claim allows (docs/spec.md, comparisons).  Every number is a
     finite number: a NaN or an infinity can never turn a difference into a pass."""
 
-    band: Annotated[Pair, Field(description="[lo, hi] rad/s: the compared (required) "
-                                             "band")] | None = None
-    required_band: Annotated[Pair, Field(description="model_following: [lo, hi] rad/s "
-                                                      "where following must be accurate")
-                             ] | None = None
+    band: Annotated[FrequencyPair, Field(description="[lo, hi] rad/s: the compared "
+                                                      "(required) band")] | None = None
+    required_band: Annotated[FrequencyPair, Field(description="model_following: [lo, hi] "
+                                                               "rad/s where following must "
+                                                               "be accurate")] | None = None
     require_muad: StrictBool = True
     spread_fraction: NonNegativeNumber = 0.25
     param_rel: ParamTolerance | None = None
@@ -117,7 +139,7 @@ class Comparison(StrictModel):
                   "model_following"]
     baseline: Id
     candidate: Id
-    spread: list[Id] | None = None
+    spread: Annotated[list[Id], Field(max_length=MAX_ITEMS)] | None = None
     tolerances: ComparisonTolerances = ComparisonTolerances()
     required: StrictBool | None = Field(
         None, description="part of the campaign's claim (default true); false: informational")
@@ -159,10 +181,11 @@ class TimingCheck(StrictModel):
     input: Id
     output: Id
     relation: RelationSpec = "same"
-    band: Annotated[Pair, Field(description="[lo, hi] in rad/s, 0 < lo < hi")] | None = None
-    coherence_threshold: Annotated[float, Strict(), Field(gt=0, lt=1)] | None = None
+    band: Annotated[FrequencyPair,
+                    Field(description="[lo, hi] in rad/s, 0 < lo < hi")] | None = None
+    coherence_threshold: Fraction | None = None
     tolerance_s: NonNegativeNumber = 0.0
-    windows: Annotated[list[PositiveNumber], Field(min_length=1)] | None = None
+    windows: Windows | None = None
     id: NonEmpty  # last, like Check.id
 
     @model_validator(mode="before")

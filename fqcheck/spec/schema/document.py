@@ -14,7 +14,15 @@ from pydantic import (
 )
 
 from fqcheck.spec.schema.analysis import CustomForm, Fit, Phugoid, Response
-from fqcheck.spec.schema.base import SCHEMA_VERSION, Id, NonEmpty, StrictModel, Text
+from fqcheck.spec.schema.base import (
+    MAX_ITEMS,
+    SCHEMA_VERSION,
+    Id,
+    LongText,
+    NonEmpty,
+    StrictModel,
+    Text,
+)
 from fqcheck.spec.schema.checks import Check, Comparison, TimingCheck
 from fqcheck.spec.schema.datasets import (
     Dataset,
@@ -24,6 +32,7 @@ from fqcheck.spec.schema.datasets import (
     StateSpaceSpec,
     TransferFunctionSpec,
 )
+from fqcheck.spec.schema.scaling import ChannelSets, DatasetDefaults, TestMatrix
 from fqcheck.spec.schema.settings import Settings
 
 
@@ -33,17 +42,20 @@ class SpecDocument(StrictModel):
     fqcheck: StrictInt
     title: NonEmpty
     aircraft: Text = ""
-    purpose: Text = ""
+    purpose: LongText = ""
     data_date: Text = ""
     allow_outside_paths: StrictBool = False
     settings: Settings = Settings()
-    datasets: Annotated[dict[Id, Dataset], Field(min_length=1)]
-    responses: dict[Id, Response] = {}
-    fits: dict[Id, Fit] = {}
-    phugoid: dict[Id, Phugoid] = {}
-    checks: list[Check] = []
-    comparisons: list[Comparison] = []
-    timing_checks: list[TimingCheck] = []
+    channel_sets: ChannelSets = {}
+    dataset_defaults: DatasetDefaults = DatasetDefaults()
+    test_matrix: TestMatrix | None = None
+    datasets: Annotated[dict[Id, Dataset], Field(min_length=1, max_length=MAX_ITEMS)]
+    responses: Annotated[dict[Id, Response], Field(max_length=MAX_ITEMS)] = {}
+    fits: Annotated[dict[Id, Fit], Field(max_length=MAX_ITEMS)] = {}
+    phugoid: Annotated[dict[Id, Phugoid], Field(max_length=MAX_ITEMS)] = {}
+    checks: Annotated[list[Check], Field(max_length=MAX_ITEMS)] = []
+    comparisons: Annotated[list[Comparison], Field(max_length=MAX_ITEMS)] = []
+    timing_checks: Annotated[list[TimingCheck], Field(max_length=MAX_ITEMS)] = []
 
     @model_validator(mode="before")
     @classmethod
@@ -51,7 +63,8 @@ class SpecDocument(StrictModel):
         # "fits:" with nothing under it is an empty section, not an error
         if isinstance(v, dict):
             empty: dict[str, Any] = {"responses": {}, "fits": {}, "phugoid": {}, "checks": [],
-                                     "comparisons": [], "timing_checks": [], "settings": {}}
+                                     "comparisons": [], "timing_checks": [], "settings": {},
+                                     "channel_sets": {}, "dataset_defaults": {}}
             return {k: (empty[k] if k in empty and val is None else val) for k, val in v.items()}
         return v
 
@@ -71,4 +84,7 @@ UNION_TAGS: dict[str, type[BaseModel] | None] = {
     "<file dataset>": FileDataset, "<model dataset>": ModelDataset,
     "<simulate dataset>": SimulateDataset,
     "<relation name>": None, "<reference transfer function>": TransferFunctionSpec,
+    "<number>": None, "<text>": None,
+    "<boundary set name>": None, "<inline boundaries>": None,
+    "<every parameter>": None, "<per parameter>": None,
 }
