@@ -241,6 +241,13 @@ def value_pm(value: float, stderr: float | None) -> tuple[str, str]:
     return (f"{value:.{decimals}f}".replace("-", "−"), f"{stderr:.{decimals}f}")
 
 
+def units_text(units: str) -> str:
+    """Units as printed: powers as superscripts and products as a middle dot
+    ('in/lbf/s^2' -> 'in/lbf/s²', 'g*s' -> 'g·s')."""
+    out = re.sub(r"\^\(?(-?[0-9]+)\)?", lambda m: m.group(1).translate(_SUPERSCRIPT), units)
+    return out.replace("*", "·")
+
+
 def k_units(response_units: str, relative_degree: int) -> str:
     """The units of a LOES gain K (the coefficient of the highest power of s in the
     numerator): the response's units times (rad/s)^r, r = deg(den) - deg(num)."""

@@ -42,6 +42,8 @@ def _decorate_linear(ax: Axes, fig: Figure, x_labels: bool) -> None:
     size = 6.0
     pad = ScaledTranslation(-2.0 / 72, 0, fig.dpi_scale_trans)
     for y in ys:
+        if y > y1 - 0.1 * (y1 - y0):  # its label would run into the channel's title
+            continue
         ax.text(0.0, y, _tick_text(float(f"{y:.6g}")), transform=ax.get_yaxis_transform() + pad,
                 ha="right", va="center", fontsize=size)
     if x_labels:

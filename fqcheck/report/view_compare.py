@@ -71,8 +71,12 @@ def comparison_view(c: Comparison, i: int, results: Results, figures: Figures,
         + (" and the MUAD envelopes (dash-dot)." if envelopes is not None else "."),
         functools.partial(compare_plots.comparison_figure, c, b_fr, c_fr, b_fit, c_fit,
                           envelopes, _band(c), _coherence_min(b_fit, c_fit)))
+    # the parameter differences that only report (no tolerance) are the table below
+    reported_only = {p.sentence for p in c.components
+                     if p.name == "parameters" and not p.decides and c.param_differences}
     reasons = [sentence(mend(r)) for r in c.reasons
-               if not r.startswith("Claim:") and not r.startswith(MUAD_NOTE_START)]
+               if not r.startswith("Claim:") and not r.startswith(MUAD_NOTE_START)
+               and r not in reported_only]
     claim = next((r for r in c.reasons if r.startswith("Claim:")), "")
     diffs = []
     for d in c.param_differences:

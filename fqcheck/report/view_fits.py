@@ -36,7 +36,7 @@ def param_units(fit: FitResult, name: str, results: Results) -> str:
     """The parameter's units; for the gain K those of the response times (rad/s)^r."""
     p = fit.params[name]
     if p.units:
-        return p.units
+        return names.units_text(p.units)
     if name != "K":
         return names.quantity_info(name)[1]
     fr = results.responses.get(fit.responses[0]) if fit.responses else None
