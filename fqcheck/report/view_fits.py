@@ -96,6 +96,15 @@ def loes_tables(results: Results, tables: Counter) -> list[dict[str, Any]]:
     return out
 
 
+#: A fit's standard errors when they are not the random error's (Appendix B says what
+#: those cover, once).
+STDERR_NOTES = {
+    "residual variance": (
+        "Standard errors: 1 σ from the fit's residual scatter (no random error is known for "
+        "this response, e.g. a model): they measure the mismatch, not a measurement error."),
+}
+
+
 def fit_view(fit: FitResult, results: Results, figures: Figures, tables: Counter,
              checks: Iterable[dict[str, Any]], envelopes: plots.Envelopes | None,
              muad: bool | None) -> dict[str, Any]:
@@ -124,7 +133,9 @@ def fit_view(fit: FitResult, results: Results, figures: Figures, tables: Counter
         "ill_posed": fit.ill_posed, "warnings": [sentence(mend(w)) for w in fit.warnings],
         "per_response": [{"response": r.response, "cost": names.fixed(r.cost, ("sig", 3))}
                          for r in fit.per_response],
-        "params": param_rows(fit, results), "table": tables.next(f"Parameters of {fit.name}"),
+        "params": param_rows(fit, results),
+        "stderr_note": STDERR_NOTES.get(fit.stderr_basis, ""),
+        "table": tables.next(f"Parameters of {fit.name}"),
         "figure": figure,
         "muad": {True: "inside", False: "outside", None: "not checked against"}[muad],
         "checks": list(checks), "correlation": corr,
