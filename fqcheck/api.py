@@ -40,6 +40,14 @@ def known_forms() -> dict[str, tuple[str, ...]]:
     return {name: form.param_names for name, form in FORMS.items()}
 
 
+def known_denominators() -> dict[str, tuple[str, ...]]:
+    """{form name: denominator parameter names} (a reference into a simultaneous fit must
+    name one parameter)."""
+    from fqcheck.loes.forms import FORMS
+
+    return {name: tuple(form.denominator_params) for name, form in FORMS.items()}
+
+
 def known_criteria() -> tuple[str, ...]:
     from fqcheck.criteria.registry import CRITERION_IDS
 
@@ -54,6 +62,7 @@ def load(spec: SpecSource, *, base_dir: str | Path | None = None, name: str = "s
 
     if isinstance(spec, str | Path):
         return load_spec(spec, known_forms=known_forms(), known_criteria=known_criteria(),
+                         known_denominators=known_denominators(),
                          check_files=check_files)
     if not isinstance(spec, Mapping):
         raise SpecError(f"a spec is a path or a mapping, not {type(spec).__name__}",
@@ -61,7 +70,8 @@ def load(spec: SpecSource, *, base_dir: str | Path | None = None, name: str = "s
     text = spec_text(spec)
     path = Path(base_dir if base_dir is not None else ".").absolute() / f"{name}.yaml"
     return load_spec_text(text, path, name=f"<{name}>", known_forms=known_forms(),
-                          known_criteria=known_criteria(), check_files=check_files)
+                          known_criteria=known_criteria(), check_files=check_files,
+                          known_denominators=known_denominators())
 
 
 def run(spec: SpecSource | Spec, *, out: str | Path | None = None,

@@ -59,15 +59,40 @@ def _option_ok(name: str, value: object) -> bool:
     return True
 
 
+def _first_response_names(fit: loes.FitResult) -> dict[str, str]:
+    """{name a criterion reads: parameter of the fit}: the parameters of its first response.
+    In a simultaneous fit that is the shared denominator and ``<response>.<name>`` of the
+    first response under its bare name (e.g. CAP's inv_T_theta2 of q in a q + nz fit)."""
+    own = f"{fit.responses[0]}." if len(fit.responses) > 1 else None
+    out: dict[str, str] = {}
+    for n in fit.params:
+        if own is not None and n.startswith(own):
+            out[n[len(own):]] = n
+        elif own is None or "." not in n:
+            out[n] = n
+    return out
+
+
+def _first_response_params(fit: loes.FitResult) -> dict[str, tuple[float, float]]:
+    """(value, stderr) of the parameters a criterion reads (``_first_response_names``)."""
+    return {bare: (fit.params[n].value, fit.params[n].stderr)
+            for bare, n in _first_response_names(fit).items()}
+
+
 def parameter_covariance(fit: loes.FitResult) -> tuple[tuple[str, ...], np.ndarray]:
-    """The covariance of every parameter of ``fit``: zero for a fixed one, NaN for a free
-    one without a standard error, the fit's correlations between the others."""
-    names = tuple(fit.params)
-    se = np.array([0.0 if fit.params[n].fixed else fit.params[n].stderr for n in names])
+    """The covariance of the parameters a criterion reads, under the names it reads them:
+    zero for a fixed one, the source's variance (uncorrelated) for one fixed from a
+    reference, NaN for a free one without a standard error, the fit's correlations
+    between the free ones."""
+    bare_names = _first_response_names(fit)
+    names = tuple(bare_names)
+    params = [fit.params[bare_names[b]] for b in names]
+    se = np.array([p.stderr if (not p.fixed or p.source) else 0.0 for p in params])
     cov = np.diag(se * se)
     order = list(fit.correlation_names)
-    for i, a in enumerate(names):
-        for j, b in enumerate(names):
+    full = [bare_names[b] for b in names]
+    for i, a in enumerate(full):
+        for j, b in enumerate(full):
             if i != j and a in order and b in order and np.all(np.isfinite(se[[i, j]])):
                 cov[i, j] = fit.correlation[order.index(a), order.index(b)] * se[i] * se[j]
     return names, cov
@@ -108,7 +133,7 @@ def check(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
     fr = responses[rid]
     dataset = spec.responses[rid].dataset
     cond = spec.datasets[dataset].condition
-    params = ({n: (p.value, p.stderr) for n, p in fit.params.items()} if fit is not None else {})
+    params = _first_response_params(fit) if fit is not None else {}
     mismatch: Mismatch | None = None
     if fit is not None and chk.criterion == "muad" and fit.converged:
         w, dg, dp = loes.mismatch(fit, fr, 0)

@@ -48,7 +48,12 @@ def param_rows(fit: FitResult, results: Results) -> list[dict[str, str]]:
     rows = []
     for name, p in fit.params.items():
         status = "fixed" if p.fixed else ("at bound" if p.at_bound else "free")
-        if p.fixed:
+        if p.fixed and p.source:  # where the value comes from, with its propagated error
+            status = f"fixed from {p.source}"
+            value, err = (names.value_pm(p.value, p.stderr) if math.isfinite(p.stderr)
+                          else (names.fixed(p.value, ("sig", 4)), "–"))
+            bounds = "–"
+        elif p.fixed:
             value, err, bounds = names.fixed(p.value, ("sig", 4)), "–", "–"
         else:
             value, err = names.value_pm(p.value, p.stderr)

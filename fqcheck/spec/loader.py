@@ -247,12 +247,15 @@ def load_spec(
     known_forms: Mapping[str, Sequence[str]] | None = None,
     known_criteria: Sequence[str] | None = None,
     check_files: bool = True,
+    known_denominators: Mapping[str, Sequence[str]] | None = None,
 ) -> Spec:
     """Read, parse and validate a spec file.
 
     ``known_forms`` ({form name: parameter names}) and ``known_criteria`` (criterion
-    ids), when given, are checked too.  ``check_files`` also requires every data file
-    to exist.  Any problem is one SpecError (file, line, key, hint).
+    ids), when given, are checked too; ``known_denominators`` ({form name: denominator
+    parameter names}) checks that a reference to a simultaneous fit is unambiguous.
+    ``check_files`` also requires every data file to exist.  Any problem is one SpecError
+    (file, line, key, hint).
     """
     p = Path(path)
     fname = str(path)
@@ -282,7 +285,8 @@ def load_spec(
         raise SpecError(f"the spec is not UTF-8 text (bad byte at offset {exc.start})",
                         file=fname, line=raw[: exc.start].count(b"\n") + 1) from None
     return _load_text(text, raw, p, fname, known_forms=known_forms,
-                      known_criteria=known_criteria, check_files=check_files)
+                      known_criteria=known_criteria, check_files=check_files,
+                      known_denominators=known_denominators)
 
 
 def load_spec_text(
@@ -293,6 +297,7 @@ def load_spec_text(
     known_forms: Mapping[str, Sequence[str]] | None = None,
     known_criteria: Sequence[str] | None = None,
     check_files: bool = True,
+    known_denominators: Mapping[str, Sequence[str]] | None = None,
 ) -> Spec:
     """A spec from its YAML ``text``, as if it were the file ``path`` (relative data paths
     resolve against its directory).  Errors name ``name`` (default: ``path``)."""
@@ -300,7 +305,7 @@ def load_spec_text(
         raise SpecError(f"the spec is more than {MAX_SPEC_BYTES} bytes", file=name or path)
     return _load_text(text, text.encode("utf-8"), Path(path), str(name or path),
                       known_forms=known_forms, known_criteria=known_criteria,
-                      check_files=check_files)
+                      check_files=check_files, known_denominators=known_denominators)
 
 
 def _load_text(
@@ -312,6 +317,7 @@ def _load_text(
     known_forms: Mapping[str, Sequence[str]] | None,
     known_criteria: Sequence[str] | None,
     check_files: bool,
+    known_denominators: Mapping[str, Sequence[str]] | None,
 ) -> Spec:
     data, lines = load_yaml(text, fname)
     if not isinstance(data, dict):
@@ -330,7 +336,7 @@ def _load_text(
                          hint=_one_line(hint) if hint else None)
 
     crossref.check(spec, p, where, known_forms=known_forms, known_criteria=known_criteria,
-                   check_files=check_files)
+                   check_files=check_files, known_denominators=known_denominators)
     unitcheck.check(spec, where)
     deps = {fid: [(m.group(2), f"fits.{fid}.fixed.{k}")
                   for k, v in f.fixed.items()

@@ -22,30 +22,43 @@ channel_sets:
     dcc:   {column: col_pos, units: in}
     q:     {column: q, units: deg/s}
     theta: {column: theta, units: deg}
+    nz:    {column: nz, units: g}
 dataset_defaults: {sample_rate_hz: 50, channel_set: column}
 test_matrix:
-  columns: [id, file, description, segments, config, altitude_ft, V_tas_mps, weight_lb,
-            cg_percent_mac, channels.q.delay, channels.theta.delay,
-            omega_ph, zeta_ph, inv_T_theta1, inv_T_theta2]
-  rule_columns: [omega_ph, zeta_ph, inv_T_theta1, inv_T_theta2]
+  # release / end: the pull-and-release and the start of the repeat sweep, read off the
+  # col_force trace (s); the IRU delay from each aircraft's instrumentation calibration
+  columns: [id, file, description, config, altitude_ft, V_tas_mps, weight_lb,
+            cg_percent_mac, channels.q.delay, channels.theta.delay, release, end]
+  rule_columns: [release, end]
   points:
-    - [orig_climb, ../../examples/717_column/orig_climb.csv, "original column, climb", [[2.0, 123.0], [131.0, 252.6]], climb, 15000, 150.0, 110000, 22.0, 0.02, 0.02, 0.09, 0.06, 0.0219, 0.95]
-    - [orig_cruise, ../../examples/717_column/orig_cruise.csv, "original column, cruise", [[2.0, 125.7], [133.7, 256.4]], cruise, 31000, 230.0, 105000, 22.0, 0.02, 0.02, 0.055, 0.04, 0.008687, 0.72]
-    - [orig_approach, ../../examples/717_column/orig_approach.csv, "original column, approach", [[2.0, 118.3], [126.3, 247.9]], approach, 6000, 85.0, 100000, 22.0, 0.02, 0.02, 0.16, 0.08, 0.06547, 0.85]
-    - [new_climb, ../../examples/717_column/new_climb.csv, "redesigned column, climb", [[2.0, 120.6], [128.6, 252.3]], climb, 15000, 152.0, 106500, 26.0, 0.012, 0.012, 0.09, 0.06, 0.02217, 0.9357]
-    - [new_cruise, ../../examples/717_column/new_cruise.csv, "redesigned column, cruise", [[2.0, 121.6], [129.6, 248.6]], cruise, 31000, 232.0, 101500, 26.0, 0.012, 0.012, 0.055, 0.04, 0.008786, 0.7092]
-    - [new_approach, ../../examples/717_column/new_approach.csv, "redesigned column, approach", [[2.0, 121.2], [129.2, 249.0]], approach, 6000, 87.0, 96500, 26.0, 0.012, 0.012, 0.16, 0.08, 0.06655, 0.8373]
+    - [orig_climb, ../../examples/717_column/orig_climb.csv, "original column, climb (sweep, pull-and-release, repeat sweep)", climb, 15000, 150.0, 110000, 22.0, 0.02, 0.02, 134.3, 271.2]
+    - [orig_cruise, ../../examples/717_column/orig_cruise.csv, "original column, cruise (sweep, pull-and-release, repeat sweep)", cruise, 31000, 230.0, 105000, 22.0, 0.02, 0.02, 137.0, 333.9]
+    - [orig_approach, ../../examples/717_column/orig_approach.csv, "original column, approach (sweep, pull-and-release, repeat sweep)", approach, 6000, 85.0, 100000, 22.0, 0.02, 0.02, 129.6, 216.5]
+    - [new_climb, ../../examples/717_column/new_climb.csv, "redesigned column, climb (sweep, pull-and-release, repeat sweep)", climb, 15000, 152.0, 106500, 26.0, 0.012, 0.012, 131.9, 268.9]
+    - [new_cruise, ../../examples/717_column/new_cruise.csv, "redesigned column, cruise (sweep, pull-and-release, repeat sweep)", cruise, 31000, 232.0, 101500, 26.0, 0.012, 0.012, 132.9, 329.9]
+    - [new_approach, ../../examples/717_column/new_approach.csv, "redesigned column, approach (sweep, pull-and-release, repeat sweep)", approach, 6000, 87.0, 96500, 26.0, 0.012, 0.012, 132.6, 219.5]
+  phugoid:
+    "{id}": {channel: theta, release: "{release}", end: "{end}"}
   responses:
     "col_{id}": {input: Fcc, output: dcc}
     "q_{id}": {input: Fcc, output: q}
+    "qx_{id}": {input: dcc, output: q}
+    "nzx_{id}": {input: dcc, output: nz}
   fits:
     "col_{id}": {response: "col_{id}", form: second_order, range: [0.3, 30]}
+    "sp_{id}":
+      responses: ["qx_{id}", "nzx_{id}"]
+      form: [pitch_rate_4th, normal_accel_4th]
+      range: [0.3, 10]
+      share: [tau]
+      fixed: {omega_ph: "phugoid.{id}.omega", zeta_ph: "phugoid.{id}.zeta", inv_T_nz2: 0.0}
+      bounds: {inv_T_nz1: [-50, -0.3]}
     "q_{id}":
       response: "q_{id}"
       form: pitch_rate_4th
       range: [0.3, 10]
-      fixed: {omega_ph: "{omega_ph}", zeta_ph: "{zeta_ph}", inv_T_theta1: "{inv_T_theta1}",
-              inv_T_theta2: "{inv_T_theta2}"}
+      fixed: {omega_ph: "phugoid.{id}.omega", zeta_ph: "phugoid.{id}.zeta",
+              inv_T_theta1: "fits.sp_{id}.inv_T_theta1", inv_T_theta2: "fits.sp_{id}.inv_T_theta2"}
   checks:
     - {criterion: muad, fit: "col_{id}"}
     - {criterion: muad, fit: "q_{id}"}

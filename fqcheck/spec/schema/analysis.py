@@ -127,6 +127,8 @@ class Fit(StrictModel):
     initial: Annotated[dict[Text, Number], Field(max_length=MAX_PARAMS)] = {}
     bounds: Annotated[dict[Text, Pair], Field(max_length=MAX_PARAMS)] = {}
     cost: CostOverride | None = None
+    share: list[Id] = Field(default=[], description="parameters every response of a "
+                            "simultaneous fit shares beyond the denominator, e.g. [tau]")
 
     @field_validator("range")
     @classmethod
@@ -151,6 +153,8 @@ class Fit(StrictModel):
             if len(self.form) != len(self.responses):
                 raise ValueError(f"{len(self.form)} forms for {len(self.responses)} responses; "
                                  "give one form per response")
+        if self.share and len(self.response_ids) < 2:
+            raise ValueError("'share' needs a simultaneous fit ('responses' with two or more)")
         return self
 
     @property
