@@ -140,9 +140,15 @@ _SUFFIX_RULES = (("_db", "dB", ("dec", 2)), ("_deg", "deg", ("dec", 1)),
 
 
 def quantity_info(name: str) -> tuple[str, str, tuple[str, int]]:
-    """(symbol, units, rounding rule) of a parameter or criterion value name."""
+    """(symbol, units, rounding rule) of a parameter or criterion value name; a parameter
+    of one response of a simultaneous fit ('qx_climb.inv_T_theta1') reads
+    '1/T_θ1 (qx_climb)'."""
     if name in QUANTITIES:
         return QUANTITIES[name]
+    response, dot, own = name.partition(".")
+    if dot and response and own:
+        sym, units, rule = quantity_info(own)
+        return f"{sym} ({response})", units, rule
     for suffix, units, rule in _SUFFIX_RULES:
         if name.endswith(suffix) and len(name) > len(suffix):
             return _pretty_symbol(name[: -len(suffix)]), units, rule

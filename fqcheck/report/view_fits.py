@@ -67,37 +67,72 @@ def param_rows(fit: FitResult, results: Results) -> list[dict[str, str]]:
     return rows
 
 
+def _column_keys(fit: FitResult) -> dict[str, str]:
+    """Column key -> parameter name: a parameter of the i-th response of a simultaneous fit
+    ('qx_climb.K') is column '#i.K', so that the same parameter of every fit of the form
+    shares one column."""
+    out = {}
+    for name in fit.params:
+        response, dot, own = name.partition(".")
+        if dot and response in fit.responses:
+            out[f"#{fit.responses.index(response)}.{own}"] = name
+        else:
+            out[name] = name
+    return out
+
+
+def _column_head(key: str, fit: FitResult, results: Results, units: str) -> str:
+    if not key.startswith("#"):
+        return names.head(key, units)
+    index, _, own = key[1:].partition(".")
+    fr = results.responses.get(fit.responses[int(index)])
+    sym = names.symbol(own) + (f" ({fr.output}/{fr.input})" if fr is not None else "")
+    return f"{sym}, {units}" if units else sym
+
+
+#: Parameter columns beyond which a LOES table is printed with the fits as columns.
+MAX_PARAM_COLUMNS = 8
+
+
 def loes_tables(results: Results, tables: Counter) -> list[dict[str, Any]]:
-    """One table per LOES form, rows = fits, columns = parameters then cost (seed Table 1)."""
+    """One table per LOES form, rows = fits, columns = parameters then cost (seed Table 1);
+    a form with more than ``MAX_PARAM_COLUMNS`` parameters (a simultaneous fit) is
+    printed transposed, one column per fit."""
     by_form: dict[str, list[FitResult]] = {}
     for fit in results.fits.values():
         by_form.setdefault(fit.form, []).append(fit)
     out = []
     for form, fits in by_form.items():
+        columns = {f.name: _column_keys(f) for f in fits}
         keys: list[str] = []
         for f in fits:
-            keys += [n for n in f.params if n not in keys]
+            keys += [k for k in columns[f.name] if k not in keys]
         seen: dict[str, set[str]] = {}
         for f in fits:
-            for n in f.params:
-                seen.setdefault(n, set()).add(param_units(f, n, results))
+            for k, n in columns[f.name].items():
+                seen.setdefault(k, set()).add(param_units(f, n, results))
         # a column's units in its head when every fit of the table has the same ones,
         # else beside each value
-        units = {n: next(iter(u)) for n, u in seen.items() if len(u) == 1}
+        units = {k: next(iter(u)) for k, u in seen.items() if len(u) == 1}
         rows = []
         for f in fits:
             cells = []
-            for n in keys:
-                p = f.params.get(n)
-                own = "" if n in units or p is None else param_units(f, n, results)
+            for k in keys:
+                pname = columns[f.name].get(k)
+                p = f.params.get(pname) if pname is not None else None
+                own = ("" if k in units or p is None or pname is None
+                       else param_units(f, pname, results))
                 cells.append("" if p is None else names.fixed(p.value, ("sig", 4))
                              + (f" {own}" if own else "")
                              + ("†" if p.fixed else "") + ("‡" if p.at_bound else ""))
             rows.append({"fit": f.name, "anchor": f"fit-{slug(f.name)}", "cells": cells,
                          "cost": names.fixed(f.cost, ("sig", 3)), "rating": f.rating})
-        heads = [names.head(n, units.get(n, "")) for n in keys]
+        heads = [_column_head(k, fits[0], results, units.get(k, "")) for k in keys]
+        transposed = len(keys) > MAX_PARAM_COLUMNS
         out.append({"table": tables.next(f"LOES results, form {form}"), "heads": heads,
-                    "rows": rows, "form": form})
+                    "rows": rows, "form": form, "transposed": transposed,
+                    "by_param": [{"head": h, "cells": [r["cells"][j] for r in rows]}
+                                 for j, h in enumerate(heads)] if transposed else []})
     return out
 
 
@@ -121,6 +156,7 @@ def fit_view(fit: FitResult, results: Results, figures: Figures, tables: Counter
         + (" with the MUAD envelopes" if envelopes is not None else "")
         + f" (right); fit range {rng} shaded, γ² < {fit.coherence_threshold:g} marked ×.",
         lambda: plots.fit_figure(fit, results.responses, envelopes))
+    rows = param_rows(fit, results)
     corr = []
     if fit.correlation.shape == (len(fit.correlation_names),) * 2:
         for i, a in enumerate(fit.correlation_names):
@@ -138,7 +174,10 @@ def fit_view(fit: FitResult, results: Results, figures: Figures, tables: Counter
         "ill_posed": fit.ill_posed, "warnings": [sentence(mend(w)) for w in fit.warnings],
         "per_response": [{"response": r.response, "cost": names.fixed(r.cost, ("sig", 3))}
                          for r in fit.per_response],
-        "params": param_rows(fit, results),
+        "params": rows,
+        # a table too long or too wordy for half the page (a simultaneous fit, values fixed
+        # from references) takes the page's width, its checks below it
+        "wide": len(rows) > 8 or any(r["status"].startswith("fixed from") for r in rows),
         "stderr_note": STDERR_NOTES.get(fit.stderr_basis, ""),
         "table": tables.next(f"Parameters of {fit.name}"),
         "figure": figure,
