@@ -85,8 +85,8 @@ def test_the_fit_says_the_data_do_not_resolve_it(results: Results, report_text: 
     assert any(p.at_bound for p in fit.params.values())
     truth_ph = truth("717_quick_look")["records"]["cruise_short"]["airframe"]["omega_ph"]
     assert abs(fit.params["omega_ph"].value / truth_ph - 1) > 1.0  # not the phugoid
-    for w in fit.warnings:  # as sentences: the first letter capitalised
-        assert w[1:].rstrip(".") in report_text
+    for w in fit.warnings:  # as sentences (the first letter capitalised), as printed
+        assert mend(w)[1:].rstrip(".") in report_text
 
 
 def test_undeclared_theta_delay_is_found(results: Results, report_text: str) -> None:
