@@ -164,6 +164,19 @@ def _default_out(spec_path: Path) -> Path:
     return Path("reports") / spec_path.stem
 
 
+FORMATS = ("pdf", "html", "json")
+
+
+def _formats(text: str) -> tuple[str, ...]:
+    """``--format pdf,html,json``: the files to write (any order, each once)."""
+    chosen = tuple(dict.fromkeys(f.strip().lower() for f in text.split(",") if f.strip()))
+    bad = [f for f in chosen if f not in FORMATS]
+    if bad or not chosen:
+        raise FqcheckError(f"--format {text!r}: choose from {', '.join(FORMATS)}, "
+                           "comma-separated (e.g. --format json)", key="format")
+    return chosen
+
+
 class _RunState:
     """What is on disk if a run stops now (for the interrupt message)."""
 
@@ -230,20 +243,27 @@ def _cache_dir(args: argparse.Namespace) -> Path | None:
 def _cmd_run(args: argparse.Namespace) -> int:
     if args.out is not None and not args.out.strip():
         raise ReportError("is empty", key="--out", hint="give the report directory")
+    formats = _formats(args.format)
     specs, programme = _spec_paths(args.spec)
     if programme or args.scheduler:
+        if set(formats) != set(FORMATS):
+            raise FqcheckError(f"--format {args.format!r} is for one campaign; a programme "
+                               "writes every report in full (its index links them)",
+                               key="format")
         return _run_programme(args, specs)
     spec_path = specs[0]
     out = Path(args.out) if args.out is not None else _default_out(spec_path)
+    from fqcheck.progress import ProgressDisplay
     from fqcheck.report import atomic
 
     _state.out = out
     _state.previous = atomic.holds_report(out)
-    from fqcheck import pipeline
+    with ProgressDisplay(quiet=args.quiet) as progress:
+        from fqcheck import pipeline
 
-    cache = pipeline.StageCache(_cache_dir(args))
-    results = pipeline.run_to(spec_path, out, cache)
-    _say(summary_line(results, out))
+        cache = pipeline.StageCache(_cache_dir(args))
+        results = pipeline.run_to(spec_path, out, cache, formats=formats, progress=progress)
+    _say(summary_line(results, out, formats))
     return EXIT_PASS if results.verdict == "pass" else EXIT_FAIL
 
 
@@ -288,9 +308,9 @@ def _usable_cpus() -> int:
         return os.cpu_count() or 1
 
 
-def summary_line(results: Results, out: Path) -> str:
+def summary_line(results: Results, out: Path, formats: Sequence[str] = FORMATS) -> str:
     """'INCONCLUSIVE: of 24 required items 20 pass, 0 fail, 4 inconclusive (3 informational);
-    report in DIR/report.pdf'."""
+    report in DIR/report.pdf' (or the first file written: report.html, results.json)."""
     outcomes = [o for _, o in results.claim_outcomes]
     n_info = len(results.checks) + len(results.comparisons) - len(outcomes)
     n_advisory = sum(v.advisory for v in results.checks)
@@ -299,8 +319,10 @@ def summary_line(results: Results, out: Path) -> str:
     if n_info:
         info = f" ({n_info} informational" + (f", {n_advisory} of them advisory" if n_advisory
                                              else "") + ")"
+    first = next(name for fmt, name in (("pdf", "report.pdf"), ("html", "report.html"),
+                                        ("json", "results.json")) if fmt in formats)
     return (f"{results.verdict.upper()}: of {len(outcomes)} required items {counts}{info}; "
-            f"report in {out}/report.pdf")
+            f"{'report' if first != 'results.json' else 'results'} in {out}/{first}")
 
 
 def _count(n: int, noun: str) -> str:
@@ -481,6 +503,11 @@ def build_parser() -> argparse.ArgumentParser:
                                  "only if empty or an earlier fqcheck report; for a "
                                  "programme the parent of the report directories (default "
                                  "reports/)")
+    r.add_argument("--format", default="pdf,html,json",
+                   help="files to write, comma-separated: pdf, html, json (default all three; "
+                        "json alone gives the numbers without drawing a figure)")
+    r.add_argument("--quiet", "-q", action="store_true",
+                   help="no progress display (it is shown only on a terminal, after 1 s)")
     r.add_argument("--jobs", type=int, default=None, metavar="N",
                    help="campaigns run at once on a local process pool (default: the usable "
                         "CPUs)")

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import json
 import warnings
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -27,16 +27,19 @@ from fqcheck.data import Finding
 from fqcheck.freqresp.blas import one_blas_thread
 from fqcheck.pipeline import datasets, fits, responses
 from fqcheck.pipeline.cache import NO_CACHE, StageCache
-from fqcheck.pipeline.campaign import Data, freeze
+from fqcheck.pipeline.campaign import Data, Progress, freeze, progress_to, silent
 from fqcheck.pipeline.checks import check_all
 from fqcheck.pipeline.comparisons import compare_all
 from fqcheck.pipeline.timing import check_timing
 from fqcheck.report import atomic
+from fqcheck.report.provenance import run_provenance
 from fqcheck.report.results import Results
 from fqcheck.report.writer import write_report
 from fqcheck.spec import Spec, load_spec
 
-__all__ = ["NO_CACHE", "Data", "StageCache", "load", "run", "run_to"]
+FORMATS = ("pdf", "html", "json")
+
+__all__ = ["FORMATS", "NO_CACHE", "Data", "Progress", "StageCache", "load", "run", "run_to"]
 
 
 def load(spec_path: Path) -> Spec:
@@ -48,20 +51,22 @@ def load(spec_path: Path) -> Spec:
 
 
 def run_to(spec_path: Path, out_dir: Path, cache: StageCache = NO_CACHE,
-           run_key: Mapping[str, object] | None = None) -> Results:
-    """Run the campaign and replace ``out_dir`` with its report, atomically; ``run_key``
-    (what the report depends on, ``fqcheck.programme``) is written beside it as
-    ``.fqcheck-run.json`` so that a programme re-run can tell the report is current."""
+           run_key: Mapping[str, object] | None = None, formats: Collection[str] = FORMATS,
+           progress: Progress = silent) -> Results:
+    """Run the campaign and replace ``out_dir`` with its report, atomically: ``formats``
+    of report.pdf, report.html, results.json (the renderers load only when needed);
+    ``run_key`` (what the report depends on, ``fqcheck.programme``) is written beside it
+    as ``.fqcheck-run.json`` so that a programme re-run can tell the report is current."""
     atomic.check_output_dir(out_dir)
-    results = run(load(spec_path), cache)
+    results = run(load(spec_path), cache, progress)
     with atomic.atomic_directory(out_dir) as tmp:
-        write_report(results, tmp)
+        write_report(results, tmp, formats=formats, progress=progress)
         if run_key is not None:
             (tmp / ".fqcheck-run.json").write_text(json.dumps(run_key, sort_keys=True) + "\n")
     return results
 
 
-def run(spec: Spec, cache: StageCache = NO_CACHE) -> Results:
+def run(spec: Spec, cache: StageCache = NO_CACHE, progress: Progress = silent) -> Results:
     """Every stage of the campaign in order; returns the frozen Results. With a ``cache``
     the responses and fits whose inputs did not change are read, not computed.
 
@@ -70,13 +75,15 @@ def run(spec: Spec, cache: StageCache = NO_CACHE) -> Results:
     whose computation warned is never cached, so its finding comes back on every run).
 
     BLAS runs on one thread throughout (``freqresp.blas``): the results do not depend on the
-    machine's cores.
+    machine's cores. ``progress(stage, item, done, total)`` is told before each item of a
+    stage (the CLI's display); it sees the work, never changes it.
     """
-    with one_blas_thread():
-        return _run(spec, cache)
+    provenance = run_provenance(spec.path)
+    with one_blas_thread(), progress_to(progress):
+        return _run(spec, cache, provenance)
 
 
-def _run(spec: Spec, cache: StageCache) -> Results:
+def _run(spec: Spec, cache: StageCache, provenance: Mapping[str, str]) -> Results:
     warned: list[Finding] = []
     data = _stage(warned, "datasets", "reading the data", datasets.load, spec)
     phugoids = _stage(warned, "phugoid", "identifying the phugoid",
@@ -92,7 +99,7 @@ def _run(spec: Spec, cache: StageCache) -> Results:
     comparisons = _stage(warned, "comparisons", "comparing", compare_all, spec, frs, fitted,
                          checks)
     return freeze(spec, data, frs, fitted, tuple(findings) + tuple(timing_findings)
-                  + tuple(warned), timing, checks, comparisons)
+                  + tuple(warned), timing, checks, comparisons, provenance)
 
 
 T = TypeVar("T")

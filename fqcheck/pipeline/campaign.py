@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import hashlib
 import os
-from collections.abc import Mapping
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
@@ -21,6 +23,7 @@ from fqcheck.criteria.inputs import CriterionInputs, Mismatch, Options
 from fqcheck.criteria.registry import evaluate as evaluate_criterion
 from fqcheck.data import Finding, TimeHistory, TransferFunctionModel
 from fqcheck.data.readers import reader_libraries
+from fqcheck.report.records import RecordTrace, trace
 from fqcheck.report.results import DatasetSummary, InputFile, Results, TimingCheckResult
 from fqcheck.report.versions import distribution_version
 from fqcheck.spec import Spec
@@ -61,6 +64,33 @@ class Data:
 
 V = TypeVar("V")
 
+#: stage, item, done, total: told before each item of a stage (the CLI's progress display)
+Progress = Callable[[str, str, int, int], None]
+
+
+def silent(stage: str, item: str, done: int, total: int) -> None:
+    """The progress callback that shows nothing."""
+
+
+#: The progress callback of the run under way (``pipeline.run`` sets it): an observer the
+#: stages tell, outside their arguments, so it can never change what they compute.
+_PROGRESS: ContextVar[Progress] = ContextVar("fqcheck_progress", default=silent)
+
+
+def tell(stage: str, item: str, done: int, total: int) -> None:
+    """Tell the run's progress display that ``item`` (``done`` of ``total``) starts."""
+    _PROGRESS.get()(stage, item, done, total)
+
+
+@contextmanager
+def progress_to(progress: Progress) -> Iterator[None]:
+    """The stages run in this block tell ``progress``."""
+    token = _PROGRESS.set(progress)
+    try:
+        yield
+    finally:
+        _PROGRESS.reset(token)
+
 
 def frozen(mapping: Mapping[str, V]) -> Mapping[str, V]:
     """A read-only view of a stage's result mapping."""
@@ -70,8 +100,10 @@ def frozen(mapping: Mapping[str, V]) -> Mapping[str, V]:
 def freeze(spec: Spec, data: Data, responses: Mapping[str, freqresp.FrequencyResponse],
            fits: Mapping[str, loes.FitResult], findings: tuple[Finding, ...],
            timing: tuple[TimingCheckResult, ...], checks: tuple[criteria.Verdict, ...],
-           comparisons: tuple[compare.Comparison, ...]) -> Results:
-    """Every stage's result as Results (boundaries used, deduplicated in order)."""
+           comparisons: tuple[compare.Comparison, ...],
+           provenance: Mapping[str, str] | None = None) -> Results:
+    """Every stage's result as Results (boundaries used, deduplicated in order);
+    ``provenance``: the run's start and commits (``report.provenance.run_provenance``)."""
     seen: dict[tuple[str, str], criteria.BoundaryRef] = {}
     for v in checks:
         for b in v.boundaries:
@@ -89,7 +121,25 @@ def freeze(spec: Spec, data: Data, responses: Mapping[str, freqresp.FrequencyRes
         fit_datasets=fit_datasets,
         muad_by_fit={fid: _muad_inside(responses, fits, fid) for fid in fits},
         timing=timing,
+        response_datasets={rid: r.dataset for rid, r in spec.responses.items()},
+        records=_records(spec, data),
+        provenance=dict(provenance or {}),
     )
+
+
+def _records(spec: Spec, data: Data) -> dict[str, RecordTrace]:
+    """Every recorded or simulated dataset a response uses, thinned for the report's time
+    history figures: the responses' inputs, then their outputs."""
+    out: dict[str, RecordTrace] = {}
+    for ds_id, h in data.histories.items():
+        used = [r for r in spec.responses.values() if r.dataset == ds_id]
+        if not used:
+            continue
+        ds = spec.datasets[ds_id]
+        segments = ds.segments or () if isinstance(ds, FileDataset) else ()
+        out[ds_id] = trace(h, [r.input for r in used if r.input],
+                           [r.output for r in used if r.output], segments)
+    return out
 
 
 def _versions(spec: Spec) -> dict[str, str]:

@@ -19,13 +19,18 @@ from fqcheck.criteria.inputs import (
 )
 from fqcheck.criteria.setup import check_boundaries, check_options
 from fqcheck.errors import FqcheckError
+from fqcheck.pipeline.campaign import tell
 from fqcheck.spec import Spec
 
 
 def check_all(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
               fits: Mapping[str, loes.FitResult]) -> tuple[criteria.Verdict, ...]:
     """Every check of the spec, in order (:func:`check`)."""
-    return tuple(check(spec, responses, fits, i) for i in range(len(spec.checks)))
+    out = []
+    for i, chk in enumerate(spec.checks):
+        tell("check", chk.id, i, len(spec.checks))
+        out.append(check(spec, responses, fits, i))
+    return tuple(out)
 
 
 def _condition_number(cond: Mapping[str, object], name: str) -> float | None:

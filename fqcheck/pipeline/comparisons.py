@@ -8,6 +8,7 @@ from collections.abc import Mapping
 from fqcheck import compare, criteria, freqresp, loes
 from fqcheck.compare.transparency import Side, Tolerances
 from fqcheck.errors import DataError
+from fqcheck.pipeline.campaign import tell
 from fqcheck.spec import Spec
 
 
@@ -15,8 +16,11 @@ def compare_all(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
                 fits: Mapping[str, loes.FitResult], checks: tuple[criteria.Verdict, ...]
                 ) -> tuple[compare.Comparison, ...]:
     """Every comparison of the spec, in order, with the verdicts of the checks stage."""
-    return tuple(_compare(spec, responses, fits, checks, i)
-                 for i in range(len(spec.comparisons)))
+    out = []
+    for i, cmp in enumerate(spec.comparisons):
+        tell("compare", cmp.id, i, len(spec.comparisons))
+        out.append(_compare(spec, responses, fits, checks, i))
+    return tuple(out)
 
 
 def _side(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],

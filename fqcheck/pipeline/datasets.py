@@ -11,7 +11,7 @@ from fqcheck.data import Channel, TimeHistory
 from fqcheck.data import units as units_
 from fqcheck.errors import FqcheckError
 from fqcheck.loes.phugoid import PhugoidResult
-from fqcheck.pipeline.campaign import Data, frozen, sha256
+from fqcheck.pipeline.campaign import Data, frozen, sha256, tell
 from fqcheck.report.results import InputFile
 from fqcheck.spec import Spec
 from fqcheck.spec.schema import (
@@ -26,7 +26,9 @@ def load(spec: Spec) -> Data:
     histories: dict[str, TimeHistory] = {}
     models = {}
     inputs: list[InputFile] = []
-    for ds_id, ds in spec.datasets.items():
+    n = len(spec.datasets)
+    for i, (ds_id, ds) in enumerate(spec.datasets.items()):
+        tell("read", ds_id, i, n)
         if isinstance(ds, FileDataset):
             histories[ds_id] = _with_own_time_channels(spec, ds_id, spec.read_dataset(ds_id))
             inputs.append(InputFile(ds.file, sha256(spec.data_path(ds_id))))

@@ -18,7 +18,7 @@ from fqcheck import freqresp, loes
 from fqcheck.errors import FqcheckError
 from fqcheck.loes.phugoid import PhugoidResult
 from fqcheck.pipeline.cache import NO_CACHE, StageCache, array_digest
-from fqcheck.pipeline.campaign import convention, frozen
+from fqcheck.pipeline.campaign import convention, frozen, tell
 from fqcheck.spec import Spec
 from fqcheck.spec.schema import CustomForm
 
@@ -102,7 +102,8 @@ def fit(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
         ) -> Mapping[str, loes.FitResult]:
     """Every fit, in dependency order (a fixed value may name an earlier fit's result)."""
     out: dict[str, loes.FitResult] = {}
-    for fid in spec.fit_order:
+    for i, fid in enumerate(spec.fit_order):
+        tell("fit", fid, i, len(spec.fit_order))
         fixed, sources = resolve_fixed(spec, fid, phugoids, out)
         out[fid] = fit_one(spec, fid, responses, fixed, cache, sources)
     return frozen(out)

@@ -13,7 +13,7 @@ from fqcheck.errors import FqcheckError
 from fqcheck.freqresp import units as fr_units
 from fqcheck.freqresp.grid import merge_points
 from fqcheck.pipeline.cache import NO_CACHE, StageCache, array_digest
-from fqcheck.pipeline.campaign import Data, convention, frozen
+from fqcheck.pipeline.campaign import Data, convention, frozen, tell
 from fqcheck.spec import Spec
 from fqcheck.spec.schema import ModelDataset
 
@@ -46,7 +46,11 @@ def grid(spec: Spec, rid: str, band: tuple[float, float] | None) -> np.ndarray:
 def identify(spec: Spec, data: Data, cache: StageCache = NO_CACHE
              ) -> Mapping[str, freqresp.FrequencyResponse]:
     """Every response of the spec (:func:`identify_one`)."""
-    return frozen({rid: identify_one(spec, data, rid, cache) for rid in spec.responses})
+    out = {}
+    for i, rid in enumerate(spec.responses):
+        tell("identify", rid, i, len(spec.responses))
+        out[rid] = identify_one(spec, data, rid, cache)
+    return frozen(out)
 
 
 def _history_digest(h: TimeHistory, channels: list[str]) -> str:

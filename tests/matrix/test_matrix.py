@@ -25,6 +25,7 @@ def _results(spec: Path, out: Path) -> dict[str, Any]:
     api.run(spec, out=out)
     data: dict[str, Any] = json.loads((out / "results.json").read_text())
     data.pop("spec")
+    data.pop("run")  # when and from which commit, and whether this spec file is modified
     for f in data["inputs"]:
         f["path"] = Path(f["path"]).name
     for d in data["datasets"].values():

@@ -20,6 +20,13 @@ from fqcheck.report.json_out import dumps_results
 RATE_HZ = 50.0
 
 
+@pytest.fixture(autouse=True)
+def _reproducible_date(monkeypatch: pytest.MonkeyPatch) -> None:
+    """results.json and the report record the run's start; runs compared here byte for byte
+    are made at different times, so the date is fixed as a reproducible build fixes it."""
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
+
+
 def _record(path: Path, omega: float, zeta: float, seed: int) -> None:
     """An exponential sweep through omega^2 / (s^2 + 2 zeta omega s + omega^2), two sweeps."""
     from scipy import signal

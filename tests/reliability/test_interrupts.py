@@ -29,6 +29,9 @@ COMPLETE = "fqcheck: interrupted; the new report is complete"
 def _start(point: str, spec: Path, out: Path, jobs: str = "2") -> subprocess.Popen[str]:
     env = {k: v for k, v in os.environ.items() if k != "FQCHECK_DEBUG"}
     env["FQCHECK_JOBS"] = jobs  # one figure worker beside the PDF layout
+    # a report is dated by its run's start; runs compared byte for byte fix the date as a
+    # reproducible build does
+    env.setdefault("SOURCE_DATE_EPOCH", "1700000000")
     return subprocess.Popen([sys.executable, str(KILLABLE), point, "run", str(spec),
                              "--out", str(out), "--no-cache"], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, cwd=spec.parent, env=env,

@@ -91,9 +91,9 @@ def test_a_file_that_appears_during_the_run_is_not_lost(
     previous = {p.name: p.read_bytes() for p in out.iterdir()}
     real_write = pipeline.write_report
 
-    def write_report(results: Any, tmp: Path) -> None:
+    def write_report(results: Any, tmp: Path, **options: Any) -> None:
         (out / "notes.txt").write_text("written while the report was being drawn\n")
-        real_write(results, tmp)
+        real_write(results, tmp, **options)
 
     monkeypatch.setattr(pipeline, "write_report", write_report)
     rc, err = _run(tmp_path, out, capsys)

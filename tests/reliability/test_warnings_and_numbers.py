@@ -64,11 +64,11 @@ def test_a_warning_outside_the_pipeline_is_one_line(tmp_path: Path,
                                                     monkeypatch: pytest.MonkeyPatch) -> None:
     real_write = writer.write_report
 
-    def write_report(results: Any, out_dir: Path) -> None:
+    def write_report(results: Any, out_dir: Path, **options: Any) -> None:
         for _ in range(3):  # said once
             warnings.warn("a library\nwarning over\nthree lines", UserWarning, stacklevel=1)
         logging.getLogger("weasyprint").warning("Ignored `x: y` at 1:2,\nunknown property")
-        real_write(results, out_dir)
+        real_write(results, out_dir, **options)
 
     monkeypatch.setattr(pipeline, "write_report", write_report)
     rc = cli.main(["run", str(_spec(tmp_path, model_spec("Library warnings"))),
