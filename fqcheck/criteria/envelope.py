@@ -124,9 +124,9 @@ class EnvelopeClaim:
             return (f"the difference's {conf} confidence band lies wholly outside "
                     + "; ".join(parts) + f" ({largest})")
         if self.outcome == PASS:
-            a, b = float(self.omega.min()), float(self.omega.max())
-            over = (f"{lo:g}-{hi:g} rad/s" if a <= lo * (1 + 1e-9) and b >= hi * (1 - 1e-9)
-                    else f"{a:.3g}-{b:.3g} rad/s, the part of the required {lo:g}-{hi:g} "
+            w_lo, w_hi = float(self.omega.min()), float(self.omega.max())
+            over = (f"{lo:g}-{hi:g} rad/s" if w_lo <= lo * (1 + 1e-9) and w_hi >= hi * (1 - 1e-9)
+                    else f"{w_lo:.3g}-{w_hi:.3g} rad/s, the part of the required {lo:g}-{hi:g} "
                     "rad/s the data's frequency grid covers")
             return (f"the difference's {conf} confidence band lies inside the MUAD envelopes "
                     f"throughout {over} ({largest})")
