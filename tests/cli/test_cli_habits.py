@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import pydantic
 import pytest
 
 from fqcheck import cli
@@ -63,12 +64,37 @@ def _same_meaning(schema: Any) -> Any:
     return out
 
 
+# What older pydantic releases leave out of a schema the newest one writes: the key
+# constraints of a bounded mapping (propertyNames) and the bounds of a constrained item
+# type inside a union (ge/le/gt/lt). Left out, the schema is looser, never different.
+_NEWER_ONLY = ("propertyNames", "ge", "le", "gt", "lt")
+
+
+def _without(schema: Any, keys: tuple[str, ...]) -> Any:
+    if isinstance(schema, list):
+        return [_without(v, keys) for v in schema]
+    if isinstance(schema, dict):
+        return {k: _without(v, keys) for k, v in schema.items() if k not in keys}
+    return schema
+
+
 def test_json_schema_names_its_dialect_and_the_committed_copy_is_current() -> None:
+    """The committed schema is written with the pinned pydantic (constraints.txt): there it
+    must be current to the meaning; with another release, current but for what that
+    release does not write (``_NEWER_ONLY``)."""
     schema = json_schema()
     assert schema["$schema"] == JSON_SCHEMA_DIALECT
     committed = json.loads((ROOT / SCHEMA_FILE).read_text(encoding="utf-8"))
-    assert _same_meaning(committed) == _same_meaning(schema), (
-        f"regenerate it: fqcheck schema > {SCHEMA_FILE}")
+    pinned = next(line.split("==", 1)[1].strip() for line in
+                  (ROOT / "constraints.txt").read_text().splitlines()
+                  if line.lower().startswith("pydantic=="))
+    if pydantic.VERSION == pinned:
+        assert _same_meaning(committed) == _same_meaning(schema), (
+            f"regenerate it: fqcheck schema > {SCHEMA_FILE}")
+    else:
+        assert (_without(_same_meaning(committed), _NEWER_ONLY)
+                == _without(_same_meaning(schema), _NEWER_ONLY)), (
+            f"regenerate it with pydantic {pinned}: fqcheck schema > {SCHEMA_FILE}")
 
 
 def test_schema_normalisation_keeps_constraints() -> None:

@@ -16,6 +16,9 @@ from fqcheck.loes.cost import error_correlation, prepare, prepare_weighted
 from tests.loes.loes_helpers import grid
 
 FORM = get_form("pitch_rate_sp")
+# np.trapezoid is numpy >= 2.0 (np.trapz before; numpy 1.26 is in the supported range)
+_trapezoid = getattr(np, "trapezoid", None) or np.trapz  # type: ignore[attr-defined]
+
 TRUE = {"K": 2.0, "inv_T_theta2": 0.9, "zeta_sp": 0.25, "omega_sp": 2.5, "tau": 0.1}
 
 
@@ -25,7 +28,7 @@ def _gauss_average(omega: np.ndarray, sd: np.ndarray) -> np.ndarray:
     for w, s in zip(omega, sd, strict=True):
         v = np.linspace(w - 6 * s, w + 6 * s, 4001)
         k = np.exp(-0.5 * ((v - w) / s) ** 2)
-        out.append(np.trapezoid(k * FORM.response(v, TRUE), v) / np.trapezoid(k, v))
+        out.append(_trapezoid(k * FORM.response(v, TRUE), v) / _trapezoid(k, v))
     return np.asarray(out)
 
 

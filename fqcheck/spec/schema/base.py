@@ -163,7 +163,13 @@ def check_free_value(value: Any, depth: int = 0) -> Any:
 
 
 #: Any YAML value, checked by ``check_free_value`` (the values of options, tolerances ...).
-FreeValue = Annotated[Any, AfterValidator(check_free_value)]
+def _free_value(value: Any) -> Any:
+    # one parameter: pydantic 2.6 passes a ValidationInfo as the second argument of a
+    # validator that has one, even a defaulted one (check_free_value's depth)
+    return check_free_value(value)
+
+
+FreeValue = Annotated[Any, AfterValidator(_free_value)]
 #: A free-form mapping (criterion options, tolerances, inline boundaries): its values are
 #: checked here and given their meaning where they are used.
 FreeMapping = Annotated[dict[Text, FreeValue], Field(max_length=MAX_PARAMS)]
