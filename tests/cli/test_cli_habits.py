@@ -88,7 +88,7 @@ def test_json_schema_names_its_dialect_and_the_committed_copy_is_current() -> No
     pinned = next(line.split("==", 1)[1].strip() for line in
                   (ROOT / "constraints.txt").read_text().splitlines()
                   if line.lower().startswith("pydantic=="))
-    if pydantic.VERSION == pinned:
+    if pinned == pydantic.VERSION:
         assert _same_meaning(committed) == _same_meaning(schema), (
             f"regenerate it: fqcheck schema > {SCHEMA_FILE}")
     else:
