@@ -188,9 +188,9 @@ def _sig(v: float, digits: int) -> str:
     return f"{mant:.{digits - 1}f}×10{str(exp).translate(_SUPERSCRIPT)}"
 
 
-def fixed(x: object, rule: tuple[str, int]) -> str:
-    """``x`` by ``rule``: ("sig", n), ("dec", n) or ("int", 0); a true minus sign, "–" for
-    None/NaN, ∞ spelled out."""
+def special_text(x: object) -> str | None:
+    """The text of a value that is not a finite number ("–" for None and NaN, yes/no, ±∞
+    spelled out, a non-number as written); None for a finite number."""
     if x is None or isinstance(x, bool):
         return "–" if x is None else ("yes" if x else "no")
     try:
@@ -201,6 +201,16 @@ def fixed(x: object, rule: tuple[str, int]) -> str:
         return "–"
     if math.isinf(v):
         return "∞" if v > 0 else "−∞"
+    return None
+
+
+def fixed(x: object, rule: tuple[str, int]) -> str:
+    """``x`` by ``rule``: ("sig", n), ("dec", n) or ("int", 0); a true minus sign, "–" for
+    None/NaN, ∞ spelled out."""
+    special = special_text(x)
+    if special is not None:
+        return special
+    v = float(x)  # type: ignore[arg-type]
     kind, n = rule
     if kind == "bool":
         return "yes" if v else "no"

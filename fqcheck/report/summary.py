@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from fqcheck.criteria.verdict import BEYOND_LEVEL_3, BoundaryRef, Verdict
+from fqcheck.report.names import special_text
 
 #: Short human titles of the registered criteria (the registry's titles are longer).
 CRITERION_TITLES = {
@@ -94,16 +95,10 @@ def sig(x: object, digits: int = 3, *, strip_zeros: bool = True) -> str:
     """``x`` to ``digits`` significant digits (``0.08``, ``20.4``; with ``strip_zeros``
     False ``0.08000``, as table columns want), a true minus sign, "–" for None/NaN,
     ±∞ spelled out."""
-    if x is None or isinstance(x, bool):
-        return "–" if x is None else ("yes" if x else "no")
-    try:
-        v = float(x)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        return str(x)
-    if math.isnan(v):
-        return "–"
-    if math.isinf(v):
-        return "∞" if v > 0 else "−∞"
+    special = special_text(x)
+    if special is not None:
+        return special
+    v = float(x)  # type: ignore[arg-type]
     if v == 0:
         return "0"
     if 1e-4 <= abs(v) < 1e6:
