@@ -4,7 +4,8 @@
 one form to one frequency response, or several forms sharing one denominator to
 several responses (seed: q and nz with Eqs. 4 and 5) and returns a ``FitResult``.
 
-Search (never presents a local minimum found from one start as the answer):
+Search (never presents a local minimum found from one start as the answer; ``n_samples=0``
+polishes the data/user start alone, for a refit from a known solution):
 
 1. ``n_samples`` scrambled-Sobol points (fixed seed) in the optimizer variables of the
    free parameters other than gains and delays (ln for frequencies and inverse time
@@ -147,7 +148,7 @@ def _candidates(prob: Problem, n_samples: int, seed: int) -> tuple[list[dict[str
     centre = {p.name: float(p.from_x(float(np.mean(p.sample_box(prob.fit_range)))))
               for p in sampled}
     rows.append({**centre, **data, **{n: v for n, v in user.items() if n in centre}})
-    if sampled:
+    if sampled and n_samples > 0:
         u = qmc.Sobol(len(sampled), scramble=True, seed=seed).random(n_samples)
         boxes = np.array([p.sample_box(prob.fit_range) for p in sampled])
         xs = boxes[:, 0] + u * (boxes[:, 1] - boxes[:, 0])

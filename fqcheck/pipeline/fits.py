@@ -129,7 +129,7 @@ def fit_one(spec: Spec, fid: str, responses: Mapping[str, freqresp.FrequencyResp
             frs, _form_of(f.form, fid), (f.range[0], f.range[1]), fixed=dict(fixed_values),
             bounds=dict(f.bounds), initial=dict(initial), convention=conv,
             coherence_threshold=threshold, name=fid, labels=list(f.response_ids),
-            share=tuple(f.share), **({"n_samples": 1, "n_polish": 1} if quick else {}))
+            share=tuple(f.share), **({"n_samples": 0, "n_polish": 1} if quick else {}))
 
     parts = {"id": fid, "fit": f.model_dump(mode="json"), "fixed": dict(fixed),
              "sources": {k: [r, s] for k, (r, s) in sorted(sources.items())},
@@ -157,7 +157,8 @@ def _propagated(fit: loes.FitResult, fixed: Mapping[str, float],
 
     The fit is conditional on each fixed value f; with sigma_f its source's standard error,
     the first-order change of a free parameter p is dp = p(f + sigma_f) - p(f), found by
-    refitting from the solution with f moved by sigma_f (one refit per reference), and
+    refitting from the solution with f moved by sigma_f (one refit per reference, polished
+    from the solution alone: a global search there would only find the same basin), and
     stderr_p^2 = stderr_p,conditional^2 + sum_f dp^2 (sources taken as independent). The
     correlation matrix stays conditional."""
     moved = {k: s for k, (_, s) in sources.items() if math.isfinite(s) and s > 0}

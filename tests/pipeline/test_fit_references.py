@@ -159,7 +159,7 @@ def test_the_uncertainty_of_a_referenced_value_is_propagated(results) -> None:
 
     def refit(fx, initial, quick=False):
         return loes.fit([qf], "pitch_rate_4th", (0.3, 10), fixed=dict(fx),
-                        initial=dict(initial), **({"n_samples": 1, "n_polish": 1} if quick
+                        initial=dict(initial), **({"n_samples": 0, "n_polish": 1} if quick
                                                   else {}))
 
     got = _propagated(cond, fixed, {"inv_T_theta2": ("fits.sp.inv_T_theta2", sigma)}, refit)
