@@ -90,7 +90,7 @@ def comparison_figure(
     candidate/baseline ratio on the common coherent grid with the claim's simultaneous
     confidence band (``band``: omega, gain low/high dB, phase half-width deg) and the
     MUAD envelopes, scaled to the data."""
-    fig = _new_figure(3.05)
+    fig = _new_figure(2.5)
     fig.patch.set_visible(False)
     h = fig.get_figheight()
     top, bottom = 1.0 - 0.30 / h, 0.36 / h
@@ -113,12 +113,12 @@ def comparison_figure(
         ref = ref or (fr.omega, p)
         units = units or _units_label(fr)
     ax_c.axhline(coherence_min, color="#555555", linestyle=":", linewidth=0.9)
-    ax_g.set_ylabel("gain, dB")
+    ax_g.set_ylabel("|H|, dB")
     if units:
         ax_g.text(0.99, 0.96, f"gain, dB{units}", transform=ax_g.transAxes, ha="right",
                   va="top", fontsize=6.5, bbox={"facecolor": "white", "edgecolor": "none",
                                                 "pad": 1.0, "alpha": 0.85})
-    ax_p.set_ylabel("phase, deg")
+    ax_p.set_ylabel("∠H, deg")
     ax_c.set_ylabel("γ²")
     ax_c.set_ylim(0.0, 1.05)
     ax_c.set_xlabel("frequency ω, rad/s")
@@ -173,8 +173,8 @@ def comparison_figure(
     r_g.text(0.99, 0.96, f"{comparison.candidate} / {comparison.baseline}",
              transform=r_g.transAxes, ha="right", va="top", fontsize=6.5,
              bbox={"facecolor": "white", "edgecolor": "none", "pad": 1.0, "alpha": 0.85})
-    r_g.set_ylabel("gain ratio, dB")
-    r_p.set_ylabel("phase difference, deg")
+    r_g.set_ylabel("ratio, dB")
+    r_p.set_ylabel("Δφ, deg")
     r_p.set_xlabel("frequency ω, rad/s")
     r_g.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, frameon=False,
                handletextpad=0.4,

@@ -177,7 +177,8 @@ def _decorate(ax: Axes, fig: Figure, x_labels: bool) -> None:
     size = matplotlib.rcParams["ytick.labelsize"]
     height_pt = ax.get_position().height * fig.get_figheight() * 72
     # a label every 2.5 font sizes at most (matplotlib's "auto" allows two: crowded)
-    nbins = int(np.clip(height_pt // (3.0 * size), 3, 7))
+    # (a strip such as the coherence axes gets two: 0, 0.5 and 1 would overprint)
+    nbins = int(np.clip(height_pt // (3.0 * size), 3, 7)) if height_pt >= 4.5 * size else 2
     major_y = _in(np.asarray(MaxNLocator(nbins=nbins, steps=[1, 2, 5, 10])
                              .tick_values(y0, y1)), y0, y1)
     _grid_line(ax, minor_x, True, color="#e3e3e3", linewidth=0.3)
@@ -292,8 +293,9 @@ def _draw_bode(ax_g: Axes, ax_p: Axes, ax_c: Axes, fit: FitResult, i: int,
     ax_g.text(0.99, 0.96, f"{fr.output}/{fr.input} ({rid})" + (f", dB{units}" if units else ""),
               transform=ax_g.transAxes, ha="right", va="top", fontsize=6.5,
               bbox={"facecolor": "white", "edgecolor": "none", "pad": 1.0, "alpha": 0.85})
-    ax_g.set_ylabel("gain, dB")
-    ax_p.set_ylabel("phase, deg")
+    # short labels: a full "phase, deg" is taller than a 1.85 in block's phase axes
+    ax_g.set_ylabel("|H|, dB")
+    ax_p.set_ylabel("∠H, deg")
     ax_c.set_ylabel("γ²")
     ax_c.set_ylim(0.0, 1.05)
     ax_c.set_xlabel("frequency ω, rad/s")
@@ -336,8 +338,8 @@ def _draw_mismatch(ax_g: Axes, ax_p: Axes, fit: FitResult, i: int,
     ax_g.text(0.99, 0.96, "HOS − LOES mismatch", transform=ax_g.transAxes, ha="right", va="top",
               fontsize=6.5, bbox={"facecolor": "white", "edgecolor": "none", "pad": 1.0,
                                   "alpha": 0.85})
-    ax_g.set_ylabel("gain, dB")
-    ax_p.set_ylabel("phase, deg")
+    ax_g.set_ylabel("ΔG, dB")
+    ax_p.set_ylabel("Δφ, deg")
     ax_p.set_xlabel("frequency ω, rad/s")
     if legend:
         ax_g.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, frameon=False,
@@ -428,7 +430,7 @@ def fit_figure(
     """One figure per fit: for each response, its Bode plot with the LOES (left: gain,
     phase, coherence) beside the HOS/LOES mismatch with the MUAD envelopes (right)."""
     n = max(1, len(fit.responses))
-    block_in = 2.15
+    block_in = 1.85
     fig = _new_figure(block_in * n + 0.05)
     fig.patch.set_visible(False)
     env, w_env = _muad_env(envelopes)

@@ -66,7 +66,7 @@ def comparison_view(c: Comparison, i: int, results: Results, figures: Figures,
         f"Comparison {c.id}. Left: {c.baseline} (baseline, solid, ○) and {c.candidate} "
         "(candidate, dashed, □), each side's LOES dotted where it is a fit; the compared band "
         "shaded, points of low coherence ×. Right: candidate/baseline gain ratio and phase "
-        f"difference on the common coherent grid with the {pct} simultaneous confidence band "
+        f"difference Δφ on the common coherent grid with the {pct} simultaneous confidence band "
         "the claim was tested on (shaded)"
         + (" and the MUAD envelopes (dash-dot)." if envelopes is not None else "."),
         functools.partial(compare_plots.comparison_figure, c, b_fr, c_fr, b_fit, c_fit,

@@ -4,6 +4,7 @@ standard errors and units (K's from the response's units), the checks on the fit
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable, Mapping
 from typing import Any
 
@@ -151,7 +152,8 @@ def fit_view(fit: FitResult, results: Results, figures: Figures, tables: Counter
     lo, hi = fit.range
     rng = f"{names.fixed(lo, ('sig', 3))}–{names.fixed(hi, ('sig', 3))} rad/s"
     figure = figures.add(
-        f"Fit {fit.name}: measured response and LOES (left), HOS − LOES mismatch at the "
+        f"Fit {fit.name}: gain |H|, phase ∠H and coherence γ² of the measured response "
+        f"with the LOES (left); HOS − LOES mismatch ΔG, Δφ at the "
         f"{fit.convention.n_points} cost points"
         + (" with the MUAD envelopes" if envelopes is not None else "")
         + f" (right); fit range {rng} shaded, γ² < {fit.coherence_threshold:g} marked ×.",
@@ -171,7 +173,8 @@ def fit_view(fit: FitResult, results: Results, figures: Figures, tables: Counter
         "cost": names.fixed(fit.cost, ("sig", 3)), "rating": fit.rating,
         "converged": fit.converged, "message": sentence(mend(fit.message)),
         "n_starts": fit.n_starts, "n_best_basin": fit.n_best_basin,
-        "ill_posed": fit.ill_posed, "warnings": [sentence(mend(w)) for w in fit.warnings],
+        "ill_posed": fit.ill_posed,
+        "warnings": [sentence(mend(_named(fit, w))) for w in fit.warnings],
         "per_response": [{"response": r.response, "cost": names.fixed(r.cost, ("sig", 3))}
                          for r in fit.per_response],
         "params": rows,
@@ -205,3 +208,12 @@ def condition_value(v: object) -> str:
     if isinstance(v, bool) or not isinstance(v, int | float):
         return str(v)
     return f"{v:g}".replace("-", "−")
+
+
+def _named(fit: FitResult, text: str) -> str:
+    """``text`` with each ``<response>.<param>`` key of ``fit`` as the parameter tables
+    print it ("1/T_nz1 (nzx_orig_climb)"), longest first so no key splits another."""
+    for name in sorted((n for n in fit.params if "." in n), key=len, reverse=True):
+        text = re.sub(rf"(?<![\w.]){re.escape(name)}(?![\w])", names.symbol(name), text)
+    return text
+

@@ -91,6 +91,24 @@ def test_writes_the_report(run: tuple[Results, Path]) -> None:
     assert json.loads((out / "results.json").read_text()) == results_to_json(run[0])
 
 
+def test_the_report_is_24_pages_at_most_and_keeps_every_item(run: tuple[Results, Path]
+                                                              ) -> None:
+    """Issue 16: at most 24 pages, and no item lost on the way: every fit's figure and
+    parameter table, every check and every comparison is in the PDF's text."""
+    from pypdf import PdfReader
+
+    results, out = run
+    reader = PdfReader(out / "report.pdf")
+    assert len(reader.pages) <= 24
+    text = " ".join(" ".join((p.extract_text() or "").split()) for p in reader.pages)
+    for fid in results.fits:
+        assert f"Fit {fid}:" in text and f"Parameters of {fid}" in text, fid
+    for no, check in enumerate(results.checks, start=1):
+        assert f"check {no}, {check.id}" in text, check.id
+    for comparison in results.comparisons:
+        assert f"Comparison {comparison.id}." in text, comparison.id
+
+
 def test_golden(results_json: dict) -> None:
     """results.json pinned with per-key tolerances (regenerate: FQCHECK_UPDATE_GOLDEN=1)."""
     check_golden(results_json, "campaign_717_column", GOLDEN_TOLERANCES, drop=GOLDEN_DROP)
