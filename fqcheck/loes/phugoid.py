@@ -49,6 +49,42 @@ def _basis(t: np.ndarray, zeta: float, omega: float) -> np.ndarray:
     return np.column_stack([e * np.cos(wd * t), e * np.sin(wd * t), np.ones_like(t), t])
 
 
+def _grid_start(t: np.ndarray, y: np.ndarray, wd_grid: np.ndarray) -> tuple[float, float]:
+    """(zeta, omega) of the grid point (zeta in 0, 0.05, 0.15, 0.3; omega_d on ``wd_grid``)
+    whose least-squares fit of the basis leaves the smallest residual sum of squares.
+
+    Every grid point at once: with P the projection off the trend columns (1, t'), the
+    RSS of the 4-column fit is |Py|^2 - r^T G^-1 r with G the 2x2 Gram matrix of the
+    projected oscillation columns Pc, Ps and r = (Pc.Py, Ps.Py): the same minimum as
+    one ``lstsq`` per point, in a few array operations. Only a start is wanted, so the
+    record is thinned to about 2000 samples (over 20 per period at the grid's top
+    frequency of 100 cycles per record); the fit that follows uses every sample."""
+    stride = max(1, t.size // 2000)
+    t, y = t[::stride], y[::stride]
+    q, _ = np.linalg.qr(np.column_stack([np.ones_like(t), t]))
+    y_p = y - q @ (q.T @ y)
+    phase = np.outer(t, wd_grid)
+    cos_wd, sin_wd = np.cos(phase), np.sin(phase)
+    best = (np.inf, 0.0, 0.0)
+    for zeta0 in (0.0, 0.05, 0.15, 0.3):
+        om = wd_grid / np.sqrt(1 - zeta0**2)
+        e = np.exp(-zeta0 * np.outer(t, om))
+        c = e * cos_wd
+        sn = e * sin_wd
+        c -= q @ (q.T @ c)
+        sn -= q @ (q.T @ sn)
+        g11, g12, g22 = np.sum(c * c, 0), np.sum(c * sn, 0), np.sum(sn * sn, 0)
+        r1, r2 = y_p @ c, y_p @ sn
+        det = g11 * g22 - g12**2
+        with np.errstate(divide="ignore", invalid="ignore"):
+            explained = (g22 * r1**2 - 2 * g12 * r1 * r2 + g11 * r2**2) / det
+        rss = np.where(det > 1e-12 * g11 * g22, y_p @ y_p - explained, np.inf)
+        k = int(np.argmin(rss))
+        if rss[k] < best[0]:
+            best = (float(rss[k]), zeta0, float(om[k]))
+    return best[1], best[2]
+
+
 def fit_phugoid(time_s: np.ndarray, signal: np.ndarray, t_release: float,
                 t_end: float | None = None) -> PhugoidResult:
     """Fit the damped oscillation plus linear trend to ``signal`` after ``t_release``."""
@@ -68,16 +104,7 @@ def fit_phugoid(time_s: np.ndarray, signal: np.ndarray, t_release: float,
     dt = float(np.median(np.diff(t)))
     # Grid: from one cycle per record to ten samples per cycle, log-spaced.
     wd_grid = np.geomspace(2 * np.pi / span, min(np.pi / (5 * dt), 200 * np.pi / span), 300)
-    best = (np.inf, 0.0, 0.0)
-    for zeta0 in (0.0, 0.05, 0.15, 0.3):
-        for wd in wd_grid:
-            om = wd / np.sqrt(1 - zeta0**2)
-            B = _basis(t, zeta0, om)
-            coef, *_ = np.linalg.lstsq(B, y, rcond=None)
-            rss = float(np.sum((y - B @ coef) ** 2))
-            if rss < best[0]:
-                best = (rss, zeta0, om)
-    _, zeta0, om0 = best
+    zeta0, om0 = _grid_start(t, y, wd_grid)
     coef0, *_ = np.linalg.lstsq(_basis(t, zeta0, om0), y, rcond=None)
 
     def resid(p: np.ndarray) -> np.ndarray:

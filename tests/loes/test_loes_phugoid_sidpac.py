@@ -34,6 +34,31 @@ def test_phugoid_from_pull_and_release(omega, zeta):
         fit_phugoid(t, y, 419.5)
 
 
+def test_the_grid_start_is_the_per_point_least_squares_minimum():
+    """The vectorised grid (projection off the trend, 2x2 normal equations) picks the grid
+    point that one ``lstsq`` per point would pick, here on a record short enough that
+    nothing is thinned."""
+    from fqcheck.loes.phugoid import _grid_start
+
+    rng = np.random.default_rng(7)
+    t = np.arange(0.0, 150.0, 0.1)
+    y = (np.exp(-0.011 * t) * (0.8 * np.cos(0.105 * t) - 0.3 * np.sin(0.105 * t))
+         + 0.1 - 0.001 * t + 0.05 * rng.standard_normal(t.size))
+    grid = np.geomspace(2 * np.pi / t[-1], 0.6, 120)
+    best = (np.inf, 0.0, 0.0)
+    for zeta in (0.0, 0.05, 0.15, 0.3):
+        for wd in grid:
+            om = wd / np.sqrt(1 - zeta**2)
+            e = np.exp(-zeta * om * t)
+            basis = np.column_stack([e * np.cos(wd * t), e * np.sin(wd * t), np.ones_like(t), t])
+            coef, *_ = np.linalg.lstsq(basis, y, rcond=None)
+            rss = float(np.sum((y - basis @ coef) ** 2))
+            if rss < best[0]:
+                best = (rss, zeta, om)
+    zeta0, om0 = _grid_start(t, y, grid)
+    assert (zeta0, om0) == pytest.approx(best[1:], rel=1e-12)
+
+
 def test_sidpac_fdoe_time_history_to_pitch_rate_sp():
     """Time history to LOES with fqcheck's own estimator, noisy channel ``z``.
 
