@@ -44,10 +44,25 @@ def _ratios(form: Form, omega: np.ndarray, values: Values, kernel_sd: np.ndarray
             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(a, sign of the moment, ln H, H(omega + a) / H, H(omega - a) / H)."""
     a = np.sqrt(3.0) * np.minimum(np.abs(kernel_sd), MAX_RELATIVE_SD * np.asarray(omega))
-    l0 = form.log_response(omega, values)
-    ep = np.exp(form.log_response(omega + a, values) - l0)
-    em = np.exp(form.log_response(omega - a, values) - l0)
-    return a, np.sign(kernel_sd), l0, ep, em
+    # the three abscissae in one evaluation: the forms' cost is per call, not per point
+    l0, lp, lm = _split(form.log_response(_nodes(omega, a), values), np.shape(omega))
+    return a, np.sign(kernel_sd), l0, np.exp(lp - l0), np.exp(lm - l0)
+
+
+def _nodes(omega: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """(omega, omega + a, omega - a) end to end along the frequency (last) axis, which a
+    batch of parameter values (shape (n, 1)) broadcasts against."""
+    w, a = np.broadcast_arrays(np.asarray(omega, dtype=float), a)
+    return np.concatenate([w, w + a, w - a], axis=-1)
+
+
+def _split(x: np.ndarray, shape: tuple[int, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The three thirds of ``x`` along its last axis, as :func:`_nodes` put them."""
+    n = shape[-1] if shape else 1
+    x = np.asarray(x)
+    if x.shape[-1] != 3 * n:  # a constant derivative (e.g. of the gain) broadcast
+        x = np.broadcast_to(x, (*x.shape[:-1], 3 * n))
+    return x[..., :n], x[..., n:2 * n], x[..., 2 * n:]
 
 
 def log_response(form: Form, omega: np.ndarray, values: Values,
@@ -71,11 +86,12 @@ def gain_phase(form: Form, omega: np.ndarray, values: Values,
 def dlog(form: Form, omega: np.ndarray, values: Values,
          kernel_sd: np.ndarray) -> dict[str, np.ndarray]:
     """d ln H_s / dp for every parameter p."""
-    d0 = form.dlog(omega, values)
     if not np.any(kernel_sd != 0):
-        return d0
+        return form.dlog(omega, values)
     a, sign, _, ep, em = _ratios(form, omega, values, kernel_sd)
-    dp, dm = form.dlog(omega + a, values), form.dlog(omega - a, values)
+    shape = np.shape(omega)
+    nodes = {p: _split(v, shape) for p, v in form.dlog(_nodes(omega, a), values).items()}
     c = sign * _C1
     total = 1.0 + c * (ep + em - 2.0)
-    return {p: ((1.0 - 2.0 * c) * d0[p] + c * (ep * dp[p] + em * dm[p])) / total for p in d0}
+    return {p: ((1.0 - 2.0 * c) * d0 + c * (ep * dp + em * dm)) / total
+            for p, (d0, dp, dm) in nodes.items()}
