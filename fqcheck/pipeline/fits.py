@@ -19,6 +19,7 @@ from fqcheck.errors import FqcheckError
 from fqcheck.loes.phugoid import PhugoidResult
 from fqcheck.pipeline.cache import NO_CACHE, StageCache, array_digest
 from fqcheck.pipeline.campaign import convention, frozen, tell
+from fqcheck.pipeline.workers import Item, Workers
 from fqcheck.spec import Spec
 from fqcheck.spec.schema import CustomForm
 
@@ -100,13 +101,43 @@ def _form_of(form: str | list[str] | CustomForm, fid: str) -> str | loes.Form | 
 def fit(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
         phugoids: Mapping[str, PhugoidResult], cache: StageCache = NO_CACHE
         ) -> Mapping[str, loes.FitResult]:
-    """Every fit, in dependency order (a fixed value may name an earlier fit's result)."""
+    """Every fit, in dependency order (a fixed value may name an earlier fit's result).
+
+    The fits run in worker processes (``workers``), each as soon as the fits it references
+    have finished; their results are taken in dependency order, so an error (a reference
+    that cannot be resolved, a fit that raises) is the one a serial run raises."""
+    order = list(spec.fit_order)
     out: dict[str, loes.FitResult] = {}
-    for i, fid in enumerate(spec.fit_order):
-        tell("fit", fid, i, len(spec.fit_order))
-        fixed, sources = resolve_fixed(spec, fid, phugoids, out)
-        out[fid] = fit_one(spec, fid, responses, fixed, cache, sources)
+    started: dict[str, Item[loes.FitResult]] = {}
+    refused: dict[str, FqcheckError] = {}
+
+    def one(fid: str, fixed: Mapping[str, float],
+            sources: Mapping[str, tuple[str, float]]) -> loes.FitResult:
+        return fit_one(spec, fid, responses, fixed, cache, sources)
+
+    with Workers(one, len(order), cache) as pool:
+        for i, fid in enumerate(order):
+            for ready in order[i:]:
+                if (ready in started or ready in refused
+                        or not references(spec, ready) <= out.keys()):
+                    continue
+                try:
+                    fixed, sources = resolve_fixed(spec, ready, phugoids, out)
+                except FqcheckError as err:
+                    refused[ready] = err
+                    continue
+                started[ready] = pool.submit(ready, fixed, sources)
+            if fid in refused:
+                raise refused[fid]
+            tell("fit", fid, i, len(order))
+            out[fid] = started[fid].result()
     return frozen(out)
+
+
+def references(spec: Spec, fid: str) -> set[str]:
+    """The fits whose results fit ``fid`` fixes values from."""
+    return {v.split(".", 2)[1] for v in spec.fits[fid].fixed.values()
+            if isinstance(v, str) and v.startswith("fits.")}
 
 
 def fit_one(spec: Spec, fid: str, responses: Mapping[str, freqresp.FrequencyResponse],

@@ -14,6 +14,7 @@ from fqcheck.freqresp import units as fr_units
 from fqcheck.freqresp.grid import merge_points
 from fqcheck.pipeline.cache import NO_CACHE, StageCache, array_digest
 from fqcheck.pipeline.campaign import Data, convention, frozen, tell
+from fqcheck.pipeline.workers import Workers
 from fqcheck.spec import Spec
 from fqcheck.spec.schema import ModelDataset
 
@@ -45,11 +46,18 @@ def grid(spec: Spec, rid: str, band: tuple[float, float] | None) -> np.ndarray:
 
 def identify(spec: Spec, data: Data, cache: StageCache = NO_CACHE
              ) -> Mapping[str, freqresp.FrequencyResponse]:
-    """Every response of the spec (:func:`identify_one`)."""
+    """Every response of the spec (:func:`identify_one`), in worker processes
+    (``workers``); taken in spec order, so an error is the one a serial run raises."""
     out = {}
-    for i, rid in enumerate(spec.responses):
-        tell("identify", rid, i, len(spec.responses))
-        out[rid] = identify_one(spec, data, rid, cache)
+
+    def one(rid: str) -> freqresp.FrequencyResponse:
+        return identify_one(spec, data, rid, cache)
+
+    with Workers(one, len(spec.responses), cache) as pool:
+        items = {rid: pool.submit(rid) for rid in spec.responses}
+        for i, rid in enumerate(spec.responses):
+            tell("identify", rid, i, len(spec.responses))
+            out[rid] = items[rid].result()
     return frozen(out)
 
 

@@ -69,7 +69,7 @@ def _run_pickled(index: int) -> Outcome:
     return out
 
 
-def _worker_init(parent: int) -> None:
+def worker_init(parent: int) -> None:
     """In each worker: Ctrl-C is the parent's to answer, and the worker ends with the
     parent (killed, it cannot end its workers; they would wait for work for ever)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -99,7 +99,7 @@ def processes_wanted(n_jobs: int) -> int:
     return max(1, min(n, n_jobs))
 
 
-def _can_fork() -> bool:
+def can_fork() -> bool:
     return "fork" in multiprocessing.get_all_start_methods()
 
 
@@ -131,12 +131,12 @@ class PendingSVGs:
         self._futures: list[Future[Outcome]] = []
         total = processes_wanted(len(jobs) + 1) if processes is None else max(1, processes)
         workers = min(total - 1 if beside else total, len(jobs))
-        if workers >= (1 if beside else 2) and _can_fork():
+        if workers >= (1 if beside else 2) and can_fork():
             _JOBS = self._jobs
             try:
                 self._pool = ProcessPoolExecutor(
                     workers, mp_context=multiprocessing.get_context("fork"),
-                    initializer=_worker_init, initargs=(os.getpid(),))
+                    initializer=worker_init, initargs=(os.getpid(),))
                 # submitted in document order: the layout asks for them in that order; with
                 # fork every worker starts at the first submit, holding _JOBS
                 self._futures = [self._pool.submit(_run_pickled, i)
