@@ -20,6 +20,7 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from fqcheck.errors import FitError
+from fqcheck.freqresp.blas import one_blas_thread
 
 
 @dataclass(frozen=True)
@@ -87,7 +88,14 @@ def _grid_start(t: np.ndarray, y: np.ndarray, wd_grid: np.ndarray) -> tuple[floa
 
 def fit_phugoid(time_s: np.ndarray, signal: np.ndarray, t_release: float,
                 t_end: float | None = None) -> PhugoidResult:
-    """Fit the damped oscillation plus linear trend to ``signal`` after ``t_release``."""
+    """Fit the damped oscillation plus linear trend to ``signal`` after ``t_release``
+    (BLAS on one thread, ``freqresp.blas``: the same numbers on any machine)."""
+    with one_blas_thread():
+        return _fit_phugoid(time_s, signal, t_release, t_end)
+
+
+def _fit_phugoid(time_s: np.ndarray, signal: np.ndarray, t_release: float,
+                 t_end: float | None) -> PhugoidResult:
     t_all = np.asarray(time_s, float)
     y_all = np.asarray(signal, float)
     if t_all.shape != y_all.shape or t_all.ndim != 1:
