@@ -32,6 +32,8 @@ from fqcheck.report.plots import (
     _new_figure,
     _styled,
     _units_label,
+    label_above,
+    legend_row,
 )
 
 
@@ -90,10 +92,11 @@ def comparison_figure(
     candidate/baseline ratio on the common coherent grid with the claim's simultaneous
     confidence band (``band``: omega, gain low/high dB, phase half-width deg) and the
     MUAD envelopes, scaled to the data."""
-    fig = _new_figure(2.5)
+    # legends (two rows) in the top 0.27 in, the panels' labels in the 0.15 in below them
+    fig = _new_figure(2.62)
     fig.patch.set_visible(False)
     h = fig.get_figheight()
-    top, bottom = 1.0 - 0.30 / h, 0.36 / h
+    top, bottom = 1.0 - 0.42 / h, 0.36 / h
     left = _block_axes(fig, 0.075, 0.485, top, bottom, (3.0, 3.0, 1.3))
     right = _block_axes(fig, 0.585, 0.99, top, bottom, (1.0, 1.0))
     ax_g, ax_p, ax_c = left
@@ -115,15 +118,11 @@ def comparison_figure(
     ax_c.axhline(coherence_min, color="#555555", linestyle=":", linewidth=0.9)
     ax_g.set_ylabel("|H|, dB")
     if units:
-        ax_g.text(0.99, 0.96, f"gain, dB{units}", transform=ax_g.transAxes, ha="right",
-                  va="top", fontsize=6.5, bbox={"facecolor": "white", "edgecolor": "none",
-                                                "pad": 1.0, "alpha": 0.85})
+        label_above(ax_g, f"gain, dB{units}")
     ax_p.set_ylabel("∠H, deg")
     ax_c.set_ylabel("γ²")
     ax_c.set_ylim(0.0, 1.05)
     ax_c.set_xlabel("frequency ω, rad/s")
-    ax_g.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=2, frameon=False,
-                fontsize=5.8, handlelength=1.8, columnspacing=0.8, borderaxespad=0.1)
 
     r_g, r_p = right
     w = comparison.omega
@@ -170,15 +169,12 @@ def comparison_figure(
             ax.set_xlim(w[0] / 1.6, w[-1] * 1.6)
     r_g.set_ylim(*limits[0])
     r_p.set_ylim(*limits[1])
-    r_g.text(0.99, 0.96, f"{comparison.candidate} / {comparison.baseline}",
-             transform=r_g.transAxes, ha="right", va="top", fontsize=6.5,
-             bbox={"facecolor": "white", "edgecolor": "none", "pad": 1.0, "alpha": 0.85})
+    label_above(r_g, f"{comparison.candidate} / {comparison.baseline}")
     r_g.set_ylabel("ratio, dB")
     r_p.set_ylabel("Δφ, deg")
     r_p.set_xlabel("frequency ω, rad/s")
-    r_g.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, frameon=False,
-               handletextpad=0.4,
-               fontsize=5.8, handlelength=1.8, columnspacing=0.8, borderaxespad=0.1)
     _finish_block(fig, left)
     _finish_block(fig, right)
+    legend_row(fig, ax_g, 2, 5.8)
+    legend_row(fig, r_g, 3, 5.8)
     return fig

@@ -185,7 +185,12 @@ def _sig(v: float, digits: int) -> str:
             text = f"{v:.{decimals - 1}f}"
         return text
     mant = v / 10.0 ** exp
-    return f"{mant:.{digits - 1}f}×10{str(exp).translate(_SUPERSCRIPT)}"
+    return f"{mant:.{digits - 1}f}×10{times_ten_exponent(exp)}"
+
+
+def times_ten_exponent(exp: int) -> str:
+    """The exponent of a power of ten as superscript digits ("⁻⁵")."""
+    return str(exp).translate(_SUPERSCRIPT)
 
 
 def special_text(x: object) -> str | None:

@@ -205,8 +205,8 @@ def _layout(fig: Figure, axes: np.ndarray) -> None:
     ncols = axes.shape[1]
     fig.patch.set_visible(False)  # the page is white: one node less per figure
     fig.subplots_adjust(
-        left=0.085 if ncols == 1 else 0.075, right=0.985, top=1.0 - 0.25 / h,
-        bottom=0.42 / h, hspace=0.12, wspace=0.22,
+        left=0.085 if ncols == 1 else 0.075, right=0.985, top=1.0 - 0.36 / h,
+        bottom=0.42 / h, hspace=0.12, wspace=0.22,  # the top: legend row, labels above axes
     )
     # fixed label and title positions: aligned, and no per-draw layout search
     x_label = -0.075 if ncols == 1 else -0.16
@@ -262,7 +262,7 @@ def _units_label(fr: FrequencyResponse) -> str:
 
 
 def _draw_bode(ax_g: Axes, ax_p: Axes, ax_c: Axes, fit: FitResult, i: int,
-               fr: FrequencyResponse | None, rid: str, thr: float, legend: bool) -> None:
+               fr: FrequencyResponse | None, rid: str, thr: float) -> None:
     """Gain, phase and coherence of response ``i`` of ``fit`` with its LOES, the fit range
     shaded and low-coherence points marked ×."""
     lo, hi = fit.range
@@ -290,24 +290,18 @@ def _draw_bode(ax_g: Axes, ax_p: Axes, ax_c: Axes, fit: FitResult, i: int,
     ax_g.plot(dense, lg, **LOES, label="LOES")
     ax_p.plot(dense, lp, **LOES)
     units = _units_label(fr)
-    ax_g.text(0.99, 0.96, f"{fr.output}/{fr.input} ({rid})" + (f", dB{units}" if units else ""),
-              transform=ax_g.transAxes, ha="right", va="top", fontsize=6.5,
-              bbox={"facecolor": "white", "edgecolor": "none", "pad": 1.0, "alpha": 0.85})
+    label_above(ax_g, f"{fr.output}/{fr.input} ({rid})" + (f", dB{units}" if units else ""))
     # short labels: a full "phase, deg" is taller than a 1.85 in block's phase axes
     ax_g.set_ylabel("|H|, dB")
     ax_p.set_ylabel("∠H, deg")
     ax_c.set_ylabel("γ²")
     ax_c.set_ylim(0.0, 1.05)
     ax_c.set_xlabel("frequency ω, rad/s")
-    if legend:
-        ax_g.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=4, frameon=False,
-                    fontsize=6.0, handlelength=1.8, columnspacing=0.9, borderaxespad=0.1)
 
 
 def _draw_mismatch(ax_g: Axes, ax_p: Axes, fit: FitResult, i: int,
                    fr: FrequencyResponse | None, thr: float,
-                   env: Mapping[str, np.ndarray] | None, w_env: np.ndarray,
-                   legend: bool) -> None:
+                   env: Mapping[str, np.ndarray] | None, w_env: np.ndarray) -> None:
     """HOS/LOES mismatch at the cost points (○) and on the coherent grid (line), with
     the MUAD envelopes."""
     rf = fit.per_response[i]
@@ -335,15 +329,10 @@ def _draw_mismatch(ax_g: Axes, ax_p: Axes, fit: FitResult, i: int,
         ax_g.plot(w_env, env["lower_gain_db"], **ENVELOPE)
         ax_p.plot(w_env, env["upper_phase_deg"], **ENVELOPE)
         ax_p.plot(w_env, env["lower_phase_deg"], **ENVELOPE)
-    ax_g.text(0.99, 0.96, "HOS − LOES mismatch", transform=ax_g.transAxes, ha="right", va="top",
-              fontsize=6.5, bbox={"facecolor": "white", "edgecolor": "none", "pad": 1.0,
-                                  "alpha": 0.85})
+    label_above(ax_g, "HOS − LOES mismatch")
     ax_g.set_ylabel("ΔG, dB")
     ax_p.set_ylabel("Δφ, deg")
     ax_p.set_xlabel("frequency ω, rad/s")
-    if legend:
-        ax_g.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=3, frameon=False,
-                    fontsize=6.0, handlelength=1.8, columnspacing=0.9, borderaxespad=0.1)
 
 
 def _muad_env(envelopes: Envelopes | None) -> tuple[Mapping[str, np.ndarray] | None, np.ndarray]:
@@ -367,8 +356,9 @@ def bode_figure(
     thr = fit.coherence_threshold if coherence_min is None else coherence_min
     for i, rid in enumerate(fit.responses):
         ax_g, ax_p, ax_c = axes[:, i]
-        _draw_bode(ax_g, ax_p, ax_c, fit, i, responses.get(rid), rid, thr, i == 0)
+        _draw_bode(ax_g, ax_p, ax_c, fit, i, responses.get(rid), rid, thr)
     _layout(fig, axes)
+    legend_row(fig, axes[0, 0], 4)
     return fig
 
 
@@ -388,8 +378,9 @@ def mismatch_figure(
     thr = fit.coherence_threshold if coherence_min is None else coherence_min
     for i, rf in enumerate(fit.per_response):
         ax_g, ax_p = axes[:, i]
-        _draw_mismatch(ax_g, ax_p, fit, i, responses.get(rf.response), thr, env, w_env, i == 0)
+        _draw_mismatch(ax_g, ax_p, fit, i, responses.get(rf.response), thr, env, w_env)
     _layout(fig, axes)
+    legend_row(fig, axes[0, 0], 3)
     return fig
 
 
@@ -431,23 +422,50 @@ def fit_figure(
     phase, coherence) beside the HOS/LOES mismatch with the MUAD envelopes (right)."""
     n = max(1, len(fit.responses))
     block_in = 1.85
-    fig = _new_figure(block_in * n + 0.05)
+    fig = _new_figure(LEGEND_ROW_IN + block_in * n + 0.05)
     fig.patch.set_visible(False)
     env, w_env = _muad_env(envelopes)
     thr = fit.coherence_threshold
     h = fig.get_figheight()
+    firsts: list[Axes] = []
     for i, rid in enumerate(fit.responses):
-        top = 1.0 - (i * block_in + 0.22) / h
-        bottom = 1.0 - ((i + 1) * block_in - 0.36) / h
+        # each block: its label row (0.22 in) above the axes; the legends above them all
+        top = 1.0 - (LEGEND_ROW_IN + i * block_in + 0.22) / h
+        bottom = 1.0 - (LEGEND_ROW_IN + (i + 1) * block_in - 0.36) / h
         left_axes = _block_axes(fig, 0.075, 0.485, top, bottom, (3.0, 3.0, 1.1))
         right_axes = _block_axes(fig, 0.585, 0.99, top, bottom, (1.0, 1.0))
         fr = responses.get(rid)
-        _draw_bode(left_axes[0], left_axes[1], left_axes[2], fit, i, fr, rid, thr, i == 0)
+        _draw_bode(left_axes[0], left_axes[1], left_axes[2], fit, i, fr, rid, thr)
         if i < len(fit.per_response):
-            _draw_mismatch(right_axes[0], right_axes[1], fit, i, fr, thr, env, w_env, i == 0)
+            _draw_mismatch(right_axes[0], right_axes[1], fit, i, fr, thr, env, w_env)
         _finish_block(fig, left_axes)
         _finish_block(fig, right_axes)
+        if i == 0:
+            firsts = [left_axes[0], right_axes[0]]
+    for ax, ncol in zip(firsts, (4, 3), strict=False):
+        legend_row(fig, ax, ncol)
     return fig
+
+
+#: The row at a figure's top that holds its legends (labels sit above each axes block, so
+#: that neither covers data).
+LEGEND_ROW_IN = 0.17
+
+
+def label_above(ax: Axes, text: str) -> None:
+    """``text`` right-aligned just above ``ax`` (never over the data)."""
+    pad = ScaledTranslation(0, 2.0 / 72, ax.figure.dpi_scale_trans)
+    ax.text(1.0, 1.0, text, transform=ax.transAxes + pad, ha="right", va="bottom",
+            fontsize=6.3, color="#222222")
+
+
+def legend_row(fig: Figure, ax: Axes, ncol: int, fontsize: float = 6.0) -> None:
+    """The legend of ``ax``'s artists in the figure's top row, from ``ax``'s left edge."""
+    handles, labels = ax.get_legend_handles_labels()
+    if handles:
+        fig.legend(handles, labels, loc="upper left", ncol=ncol, frameon=False,
+                   bbox_to_anchor=(ax.get_position().x0 - 0.01, 1.0), fontsize=fontsize,
+                   handlelength=1.8, columnspacing=0.9, borderaxespad=0.1, handletextpad=0.4)
 
 
 def to_svg(fig: Figure, fig_id: str) -> str:

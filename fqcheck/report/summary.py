@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from fqcheck.criteria.verdict import BEYOND_LEVEL_3, BoundaryRef, Verdict
-from fqcheck.report.names import special_text
+from fqcheck.report.names import special_text, times_ten_exponent
 
 #: Short human titles of the registered criteria (the registry's titles are longer).
 CRITERION_TITLES = {
@@ -92,9 +92,9 @@ EnvelopeArrays = Callable[[np.ndarray], Mapping[str, np.ndarray]]
 
 
 def sig(x: object, digits: int = 3, *, strip_zeros: bool = True) -> str:
-    """``x`` to ``digits`` significant digits (``0.08``, ``20.4``; with ``strip_zeros``
-    False ``0.08000``, as table columns want), a true minus sign, "–" for None/NaN,
-    ±∞ spelled out."""
+    """``x`` to ``digits`` significant digits (``0.08``, ``20.4``, ``1.23×10⁷``; with
+    ``strip_zeros`` False ``0.08000``, as table columns want), a true minus sign, "–" for
+    None/NaN, ±∞ spelled out."""
     special = special_text(x)
     if special is not None:
         return special
@@ -106,8 +106,11 @@ def sig(x: object, digits: int = 3, *, strip_zeros: bool = True) -> str:
         s = f"{round(v, decimals):.{decimals}f}"
         if strip_zeros and "." in s:
             s = s.rstrip("0").rstrip(".")
-    else:
-        s = f"{v:.{digits - 1}e}"
+    else:  # the report never prints e-notation: 1.23×10⁷, 1×10⁻⁵
+        mant, exp = f"{v:.{digits - 1}e}".split("e")
+        if strip_zeros and "." in mant:
+            mant = mant.rstrip("0").rstrip(".")
+        s = f"{mant}×10{times_ten_exponent(int(exp))}"
     return s.replace("-", "−")
 
 

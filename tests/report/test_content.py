@@ -69,7 +69,7 @@ def test_values_with_standard_errors_and_units(results: Results, pages: list[str
     k = fit.params["K"]
     val, err = names.value_pm(k.value, k.stderr)
     assert f"K {val} {err} in/lb" in text
-    assert "e-0" not in text and "e+0" not in text  # never e-notation
+    assert not re.search(r"\de[-−+]?0", text)  # never e-notation (a true minus too)
 
 
 def test_boundaries_printed_once_and_referenced(results: Results, pages: list[str]) -> None:

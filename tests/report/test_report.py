@@ -152,7 +152,7 @@ def test_mismatch_and_bode_plot_the_fit(results: Results) -> None:
 def test_parameter_table_marks_fixed_and_at_bound(html: str) -> None:
     # T_theta2 of the q fits is fixed at 1.4 s: its value, no error, "fixed"
     assert re.search(r'<td class="id">T_θ2</td><td class="num">1.400</td><td class="num">–</td>'
-                     r'<td class="units">s</td><td class="num small">–</td><td>fixed</td>', html)
+                     r'<td class="units">s</td><td class="small">–</td><td>fixed</td>', html)
     assert re.search(r'<tr class="at-bound"><td class="id">τ_e</td>', html)
     assert "<td>at bound</td>" in html
 

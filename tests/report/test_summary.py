@@ -35,7 +35,7 @@ def test_sig_digits_and_signs() -> None:
     assert sig(0.25, 3) == "0.25"  # trailing zeros dropped
     assert sig(-1.286238863, 3) == "−1.29"  # a true minus sign
     assert sig(float("nan")) == "–" and sig(None) == "–"
-    assert sig(12345678.0) == "1.23e+07"
+    assert sig(12345678.0) == "1.23×10⁷" and sig(1e-5) == "1×10⁻⁵"
 
 
 def test_key_numbers_with_units() -> None:
