@@ -251,12 +251,17 @@ def statement(name: str, value: object, units: str | None = None) -> str:
 
 def value_pm(value: float, stderr: float | None) -> tuple[str, str]:
     """(value, stderr) rounded together: the stderr to two significant digits and the
-    value to the same decimal place (``0.0797``, ``0.0012``); without a finite stderr,
-    the value to four significant digits and "–"."""
+    value to the same decimal place (``0.0797``, ``0.0012``); an error below the value's
+    sixth digit: six significant digits and the error as a power of ten (``0.700000``,
+    ``1.5×10⁻¹⁶``); without a finite stderr, the value to four significant digits and "–"."""
     if stderr is None or not math.isfinite(stderr) or stderr <= 0 or not math.isfinite(value):
         return fixed(value, ("sig", 4)), "–"
     exp = math.floor(math.log10(stderr))
     decimals = max(1 - exp, 0)
+    if decimals > 8 or stderr < 1e-5 * abs(value):
+        # an error below the value's sixth digit (a fit to an exact model): six
+        # significant digits and the error as a power of ten, not 17 decimals
+        return fixed(value, ("sig", 6)), fixed(stderr, ("sig", 2))
     if exp >= 1:  # an error of tens: round both to integers
         return fixed(round(value), ("int", 0)), fixed(round(stderr, 1 - exp), ("int", 0))
     return (f"{value:.{decimals}f}".replace("-", "−"), f"{stderr:.{decimals}f}")

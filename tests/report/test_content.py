@@ -183,6 +183,9 @@ def test_names_and_rounding() -> None:
     assert names.value_pm(0.079654, 0.0012345) == ("0.0797", "0.0012")
     assert names.value_pm(20.401, 0.036) == ("20.401", "0.036")
     assert names.value_pm(1234.5, 56.0) == ("1234", "56")
+    # a fit to an exact model: not 17 decimals
+    assert names.value_pm(0.6999999999999996, 1.5e-16) == ("0.700000", "1.5×10⁻¹⁶")
+    assert names.value_pm(0.0, 3e-12) == ("0", "3.0×10⁻¹²")
     assert names.fixed(7.69e-05, ("sig", 3)) == "7.69×10⁻⁵"
     assert names.fixed(2.0, ("sig", 3)) == "2.00"  # one rule per quantity: 2.00 beside 1.45
     assert names.fixed(-0.5, ("dec", 1)) == "−0.5"
