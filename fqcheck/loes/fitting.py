@@ -63,6 +63,8 @@ OTHER_BASIN_DIST = 0.05
 ILL_POSED_REL = 0.05
 ILL_POSED_ABS = 0.01
 N_FINAL = 4  # stage-1 solutions polished to convergence
+ABANDON_COST = 10.0  # a crawling start this many times the best cost ...
+ABANDON_PROGRESS = 0.2  # ... that fell less than this fraction in a segment stops
 
 
 def _canonical(prob: Problem, values: dict[str, float]) -> dict[str, float]:
@@ -134,6 +136,28 @@ def _polish(prob: Problem, start: Mapping[str, float], max_nfev: int) -> Solutio
     r = prob.residual(v)
     cost = float(r @ r) if np.all(np.isfinite(r)) else np.inf
     return Solution(cost, v, int(res.status), str(res.message))
+
+
+def _stage_one(prob: Problem, start: Mapping[str, float], nfree: int, best: float
+               ) -> Solution:
+    """A start polished on stage 1's budget of 25 (n_free + 1) evaluations, in segments of
+    6 (n_free + 1): a start still unconverged after a segment, costing over
+    ``ABANDON_COST`` times the best converged so far and less than ``ABANDON_PROGRESS``
+    below its cost a segment earlier, is left where it is. Such starts crawl along a
+    bound at hundreds of times the best cost and took most of a fit's time (717_column,
+    all seven campaigns: none of them came within 80x of the best)."""
+    segment = 6 * (nfree + 1)
+    left = 25 * (nfree + 1)
+    sol = _polish(prob, start, min(segment, left))
+    left -= segment
+    while sol.status == 0 and np.isfinite(sol.cost) and left > 0:
+        before = sol.cost
+        sol = _polish(prob, sol.values, min(segment, left))
+        left -= segment
+        if (sol.status == 0 and sol.cost > ABANDON_COST * best
+                and sol.cost > (1.0 - ABANDON_PROGRESS) * before):
+            break
+    return sol
 
 
 def _candidates(prob: Problem, n_samples: int, seed: int) -> tuple[list[dict[str, float]],
@@ -243,7 +267,13 @@ def _fit(
             picks += quarter[np.linspace(0, len(quarter) - 1, n_pol - half).astype(int)].tolist()
         picks = list(dict.fromkeys(picks))
         # Stage 1: every pick on a short budget; stage 2: the best few to convergence.
-        sols = [_polish(prob, cands[k], 25 * (nfree + 1)) for k in picks]
+        sols = []
+        best = np.inf
+        for k in picks:
+            sol = _stage_one(prob, cands[k], nfree, best)
+            if sol.status > 0:
+                best = min(best, sol.cost)
+            sols.append(sol)
         sols.sort(key=lambda s: s.cost)
         for j in range(min(N_FINAL, len(sols))):
             if sols[j].status == 0 and np.isfinite(sols[j].cost):
