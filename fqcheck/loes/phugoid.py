@@ -7,8 +7,10 @@ After the release (t' = t - t_release >= 0) the free response is fitted with
 
 (amplitude A = sqrt(a^2 + b^2)), by least squares over (zeta, omega, a, b, b0, b1)
 started from a grid over omega_d (the nonlinear parameters) with the linear ones
-solved exactly at each grid point.  Standard errors: s^2 (J^T J)^-1 with
-s^2 = RSS / (n - 6) (white residuals assumed; coloured noise makes them optimistic).
+solved exactly at each grid point.  Standard errors: the sandwich with a modelled noise
+covariance (``coloured_covariance``): the residual after a release is correlated over
+seconds (turbulence, the short period), where s^2 (J^T J)^-1 with white residuals
+assumed was 12-18x too small (``benchmarks/phugoid_coverage.py``).
 The seed identifies the phugoid this way and then fixes omega_ph, zeta_ph in the LOES.
 """
 
@@ -17,6 +19,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import stats
 from scipy.optimize import least_squares
 
 from fqcheck.errors import FitError
@@ -48,6 +51,71 @@ def _basis(t: np.ndarray, zeta: float, omega: float) -> np.ndarray:
     wd = omega * np.sqrt(max(1.0 - zeta**2, 1e-12))
     e = np.exp(-zeta * omega * t)
     return np.column_stack([e * np.cos(wd * t), e * np.sin(wd * t), np.ones_like(t), t])
+
+
+def coloured_covariance(jac: np.ndarray, resid: np.ndarray, block: int) -> np.ndarray:
+    """Covariance of a least-squares estimate whose noise is serially correlated.
+
+    cov = A^-1 J^T Sigma J A^-1 with A = J^T J and Sigma the noise covariance. The noise is
+    modelled, not read off the residual's products with J (those vanish at the optimum,
+    J^T r = 0, so any lag window of them is biased low: 1.4-1.7x in
+    ``benchmarks/phugoid_coverage.py``). The record is cut into blocks of ``block``
+    samples, short against the regressors' period, so that J^T e = sum_b d J_b e_b with
+    J_b, e_b block means; an AR(p) model of the residual's block means (Yule-Walker,
+    Levinson-Durbin, p <= 8 by BIC) gives their autocovariance and
+    J^T Sigma J = d^2 J_b^T Toeplitz(gamma) J_b, Sigma scaled by tr / (tr - tr(P Sigma)) for
+    the noise the fit absorbed (P the hat matrix; n_b / (n_b - k) for white noise, for which
+    the whole is s^2 (J^T J)^-1), and by (t_0.975(nu) / z_0.975)^2 with nu the effective
+    degrees of freedom of the noise variance, so that +-1.96 sigma is a 95 % interval when
+    the noise is correlated over a fair part of the record."""
+    n, k = jac.shape
+    d = max(1, int(block))
+    nb = n // d
+    jb = jac[: nb * d].reshape(nb, d, k).mean(axis=1)
+    rb = resid[: nb * d].reshape(nb, d).mean(axis=1)
+    gamma = _ar_autocovariance(rb - rb.mean(), nb)
+    sigma_b = gamma[np.abs(np.subtract.outer(np.arange(nb), np.arange(nb)))]
+    meat = d * d * (jb.T @ sigma_b @ jb)
+    bread = np.linalg.inv(jac.T @ jac)
+    # the residual lacks the noise the fit absorbed, E r^T r = tr(Sigma) - tr(P Sigma) with
+    # P the hat matrix: Sigma scaled back by tr / (tr - tr P), n / (n - k) for white noise
+    hat_sigma = jb @ np.linalg.solve(jb.T @ jb, jb.T @ sigma_b)
+    total = float(np.trace(sigma_b))
+    scale = total / max(total - float(np.trace(hat_sigma)), 1e-12 * total)
+    # and the variance estimate rests on few independent values when the noise is
+    # correlated over much of the record: Student's t with the effective degrees of freedom
+    # (tr Sigma)^2 / tr(Sigma^2) - k, as the 1.96 of a normal interval (squared)
+    dof = max(total**2 / float(np.sum(sigma_b * sigma_b)) - k, 1.0)
+    t_ratio = float(stats.t.ppf(0.975, dof) / stats.norm.ppf(0.975))
+    return np.asarray(bread @ meat @ bread * scale * t_ratio**2)
+
+
+def _ar_autocovariance(x: np.ndarray, n_lags: int, p_max: int = 8) -> np.ndarray:
+    """Autocovariance at lags 0 .. n_lags - 1 of the AR(p) model of ``x`` whose order
+    (0 .. ``p_max``) has the least BIC, n ln(innovation variance) + p ln n (AIC's 2 p chose
+    spurious orders on white noise: stated errors 11 % noisy, 4 % low)."""
+    n = x.size
+    c = np.array([x[: n - lag] @ x[lag:] / n for lag in range(p_max + 1)])
+    best = (n * np.log(max(c[0], 1e-300)), np.zeros(0), c[0])
+    phi = np.zeros(0)
+    var = c[0]
+    for p in range(1, min(p_max, n // 4) + 1):  # Levinson-Durbin
+        if var <= 0:
+            break
+        kappa = (c[p] - phi @ c[p - 1:0:-1]) / var
+        phi = np.concatenate([phi - kappa * phi[::-1], [kappa]])
+        var *= 1.0 - kappa**2
+        bic = n * np.log(max(var, 1e-300)) + p * np.log(n)
+        if bic < best[0]:
+            best = (bic, phi.copy(), var)
+    _, phi, var = best
+    # the model's spectrum on a fine grid; its inverse transform is the autocovariance
+    m = 1 << int(np.ceil(np.log2(8 * max(n_lags, 16))))
+    w = 2 * np.pi * np.arange(m // 2 + 1) / m
+    a = np.ones(w.size, dtype=complex)
+    for j, ph in enumerate(phi):
+        a -= ph * np.exp(-1j * (j + 1) * w)
+    return np.asarray(np.fft.irfft(var / np.abs(a) ** 2, m)[:n_lags])
 
 
 def _grid_start(t: np.ndarray, y: np.ndarray, wd_grid: np.ndarray) -> tuple[float, float]:
@@ -130,8 +198,11 @@ def _fit_phugoid(time_s: np.ndarray, signal: np.ndarray, t_release: float,
     n, k = t.size, len(res.x)
     rss = float(res.fun @ res.fun)
     try:
-        cov = np.linalg.inv(res.jac.T @ res.jac) * rss / (n - k)
-        se = np.sqrt(np.diag(cov))
+        wd = res.x[1] * np.sqrt(max(1.0 - res.x[0] ** 2, 1e-12))
+        # blocks of 1/40 of the damped period, at least 200 over the record
+        block = min(2 * np.pi / wd / 40.0, span / 200.0) / dt
+        se = np.sqrt(np.diag(coloured_covariance(np.asarray(res.jac), np.asarray(res.fun),
+                                                 int(block))))
     except np.linalg.LinAlgError:
         se = np.full(k, np.nan)
     z, w, a, b, b0, b1 = res.x

@@ -34,6 +34,61 @@ def test_phugoid_from_pull_and_release(omega, zeta):
         fit_phugoid(t, y, 419.5)
 
 
+def _released(rng: np.random.Generator, tau_s: float | None) -> tuple[np.ndarray, np.ndarray]:
+    """300 s at 50 Hz after a release: phugoid (0.09 rad/s, 0.06) and a trim drift, plus
+    white noise (``tau_s`` None) or first-order noise correlated over ``tau_s``."""
+    t = np.arange(0.0, 300.0, 0.02)
+    wd = 0.09 * np.sqrt(1 - 0.06**2)
+    y = np.exp(-0.06 * 0.09 * t) * (2.0 * np.cos(wd * t) + 0.5 * np.sin(wd * t)) + 0.3 - 0.002 * t
+    if tau_s is None:
+        return t, y + 0.02 * rng.standard_normal(t.size)
+    a = np.exp(-0.02 / tau_s)
+    e = 0.02 * np.sqrt(1 - a * a) * rng.standard_normal(t.size)
+    return t, y + signal.lfilter([1.0], [1.0, -a], e)
+
+
+def test_white_noise_errors_are_the_textbook_ones():
+    """For white noise the modelled covariance is s^2 (J^T J)^-1 (here computed apart)."""
+    rng = np.random.default_rng(11)
+    ratios = []
+    for _ in range(10):
+        t, y = _released(rng, None)
+        res = fit_phugoid(t, y, 0.0)
+        wd = res.omega_ph * np.sqrt(1 - res.zeta_ph**2)
+        h = 1e-6
+        def model(z: float, w: float, t=t, y=y) -> np.ndarray:
+            d = w * np.sqrt(1 - z**2)
+            e = np.exp(-z * w * t)
+            b = np.column_stack([e * np.cos(d * t), e * np.sin(d * t), np.ones_like(t), t])
+            return b @ np.linalg.lstsq(b, y, rcond=None)[0]
+        e = np.exp(-res.zeta_ph * res.omega_ph * t)
+        jac = np.column_stack([
+            (model(res.zeta_ph + h, res.omega_ph) - model(res.zeta_ph - h, res.omega_ph)) / 2 / h,
+            (model(res.zeta_ph, res.omega_ph + h) - model(res.zeta_ph, res.omega_ph - h)) / 2 / h,
+            e * np.cos(wd * t), e * np.sin(wd * t), np.ones_like(t), t])
+        r = y - model(res.zeta_ph, res.omega_ph)
+        cov = np.linalg.inv(jac.T @ jac) * (r @ r) / (t.size - 6)
+        ratios.append([res.zeta_ph_stderr / np.sqrt(cov[0, 0]),
+                       res.omega_ph_stderr / np.sqrt(cov[1, 1])])
+    assert np.mean(ratios, axis=0) == pytest.approx([1.0, 1.0], abs=0.07)
+
+
+def test_coloured_noise_errors_cover_the_truth():
+    """Noise correlated over 3 s (turbulence, the short period in the residual): the
+    textbook errors were 18x too small and held the truth 8 % of the time; the modelled
+    noise covariance (benchmarks/phugoid_coverage.py: 88-90 % at 100 runs)."""
+    rng = np.random.default_rng(5)
+    err, se = [], []
+    for _ in range(40):
+        t, y = _released(rng, 3.0)
+        res = fit_phugoid(t, y, 0.0)
+        err.append(res.omega_ph - 0.09)
+        se.append(res.omega_ph_stderr)
+    err, se = np.array(err), np.array(se)
+    assert np.mean(np.abs(err) < 1.96 * se) >= 0.8
+    assert 0.8 <= np.std(err) / np.mean(se) <= 1.35
+
+
 def test_the_grid_start_is_the_per_point_least_squares_minimum():
     """The vectorised grid (projection off the trend, 2x2 normal equations) picks the grid
     point that one ``lstsq`` per point would pick, here on a record short enough that
