@@ -3,7 +3,8 @@ before any work (a bad one is exit 2 naming it), the report uses them.
 
 - ``SOURCE_DATE_EPOCH``: the date stamped into the report (reproducible-builds
   convention): whole seconds since 1970-01-01 UTC, 0 to 253402300799 (9999-12-31).
-- ``FQCHECK_JOBS``: processes for the report (1 = serial), a whole number >= 1.
+- ``FQCHECK_JOBS``: processes for identification, fits and the report's figures (1 =
+  serial, in this process), a whole number >= 1.
 """
 
 from __future__ import annotations
