@@ -53,7 +53,8 @@ def _basis(t: np.ndarray, zeta: float, omega: float) -> np.ndarray:
     return np.column_stack([e * np.cos(wd * t), e * np.sin(wd * t), np.ones_like(t), t])
 
 
-def coloured_covariance(jac: np.ndarray, resid: np.ndarray, block: int) -> np.ndarray:
+def coloured_covariance(jac: np.ndarray, resid: np.ndarray, block: int
+                        ) -> tuple[np.ndarray, bool]:
     """Covariance of a least-squares estimate whose noise is serially correlated.
 
     cov = A^-1 J^T Sigma J A^-1 with A = J^T J and Sigma the noise covariance. The noise is
@@ -63,39 +64,64 @@ def coloured_covariance(jac: np.ndarray, resid: np.ndarray, block: int) -> np.nd
     samples, short against the regressors' period, so that J^T e = sum_b d J_b e_b with
     J_b, e_b block means; an AR(p) model of the residual's block means (Yule-Walker,
     Levinson-Durbin, p <= 8 by BIC) gives their autocovariance and
-    J^T Sigma J = d^2 J_b^T Toeplitz(gamma) J_b, Sigma scaled by tr / (tr - tr(P Sigma)) for
-    the noise the fit absorbed (P the hat matrix; n_b / (n_b - k) for white noise, for which
-    the whole is s^2 (J^T J)^-1), and by (t_0.975(nu) / z_0.975)^2 with nu the effective
-    degrees of freedom of the noise variance, so that +-1.96 sigma is a 95 % interval when
-    the noise is correlated over a fair part of the record."""
+    J^T Sigma J = d^2 J_b^T Toeplitz(gamma) J_b. The residual is (I - P) e, P the hat
+    matrix, so the model is fitted to the residual's autocovariance plus what (I - P) takes
+    off under the model, to a fixed point (1 % in the variance, at most
+    ``CORRECTION_STEPS``; n / (n - k) of s^2 for white noise, for which the whole is
+    s^2 (J^T J)^-1). Then (t_0.975(nu) / z_0.975)^2 with nu the effective degrees of
+    freedom of the noise variance, so that +-1.96 sigma is a 95 % interval when the noise
+    is correlated over a fair part of the record. Returns (covariance, whether the
+    correction settled)."""
     n, k = jac.shape
     d = max(1, int(block))
     nb = n // d
     jb = jac[: nb * d].reshape(nb, d, k).mean(axis=1)
     rb = resid[: nb * d].reshape(nb, d).mean(axis=1)
-    gamma = _ar_autocovariance(rb - rb.mean(), nb)
-    sigma_b = gamma[np.abs(np.subtract.outer(np.arange(nb), np.arange(nb)))]
+    lag = np.abs(np.subtract.outer(np.arange(nb), np.arange(nb)))
+    # The residual is (I - P) e, P the hat matrix: it lacks the noise the fit absorbed,
+    # which sits where the regressors are (the phugoid's frequency, the trend's). So the
+    # AR model is fitted to the residual's autocovariance plus what the projection took
+    # off it under the model itself, repeated to a fixed point (bias-corrected Yule-Walker;
+    # for white noise this is the n / (n - k) of s^2).
+    keep = np.eye(nb) - jb @ np.linalg.solve(jb.T @ jb, jb.T)
+    observed = np.array([rb[: nb - m] @ rb[m:] / nb for m in range(AR_MAX_ORDER + 1)])
+    acov = observed
+    settled = False
+    for _ in range(CORRECTION_STEPS):
+        sigma_b = _ar_autocovariance(acov, nb)[lag]
+        seen = keep @ sigma_b @ keep
+        expected = np.array([np.trace(seen, m) / nb for m in range(AR_MAX_ORDER + 1)])
+        before, acov = acov[0], observed + (sigma_b[0, : AR_MAX_ORDER + 1] - expected)
+        if abs(acov[0] - before) <= 1e-2 * abs(acov[0]):
+            settled = True
+            break
+    sigma_b = _ar_autocovariance(acov, nb)[lag]
     meat = d * d * (jb.T @ sigma_b @ jb)
     bread = np.linalg.inv(jac.T @ jac)
-    # the residual lacks the noise the fit absorbed, E r^T r = tr(Sigma) - tr(P Sigma) with
-    # P the hat matrix: Sigma scaled back by tr / (tr - tr P), n / (n - k) for white noise
-    hat_sigma = jb @ np.linalg.solve(jb.T @ jb, jb.T @ sigma_b)
-    total = float(np.trace(sigma_b))
-    scale = total / max(total - float(np.trace(hat_sigma)), 1e-12 * total)
     # and the variance estimate rests on few independent values when the noise is
     # correlated over much of the record: Student's t with the effective degrees of freedom
     # (tr Sigma)^2 / tr(Sigma^2) - k, as the 1.96 of a normal interval (squared)
+    total = float(np.trace(sigma_b))
     dof = max(total**2 / float(np.sum(sigma_b * sigma_b)) - k, 1.0)
     t_ratio = float(stats.t.ppf(0.975, dof) / stats.norm.ppf(0.975))
-    return np.asarray(bread @ meat @ bread * scale * t_ratio**2)
+    return np.asarray(bread @ meat @ bread * t_ratio**2), settled
 
 
-def _ar_autocovariance(x: np.ndarray, n_lags: int, p_max: int = 8) -> np.ndarray:
-    """Autocovariance at lags 0 .. n_lags - 1 of the AR(p) model of ``x`` whose order
-    (0 .. ``p_max``) has the least BIC, n ln(innovation variance) + p ln n (AIC's 2 p chose
-    spurious orders on white noise: stated errors 11 % noisy, 4 % low)."""
-    n = x.size
-    c = np.array([x[: n - lag] @ x[lag:] / n for lag in range(p_max + 1)])
+AR_MAX_ORDER = 8
+#: Steps of the noise model's bias correction at most; where it has not settled by then
+#: (a record of one or two phugoid periods whose noise the trend and the oscillation
+#: absorb) it grows with every step, and the errors of the last are a cautious reading.
+CORRECTION_STEPS = 8
+
+
+def _ar_autocovariance(acov: np.ndarray, n_lags: int) -> np.ndarray:
+    """Autocovariance at lags 0 .. n_lags - 1 of the AR(p) model with the sample
+    autocovariance ``acov`` (lags 0 .. p_max, over n_lags values), p (0 .. p_max) of least
+    BIC, n ln(innovation variance) + p ln n (AIC's 2 p chose spurious orders on white
+    noise: stated errors 11 % noisy, 4 % low)."""
+    n = n_lags
+    c = np.asarray(acov, dtype=float)
+    p_max = c.size - 1
     best = (n * np.log(max(c[0], 1e-300)), np.zeros(0), c[0])
     phi = np.zeros(0)
     var = c[0]
@@ -103,6 +129,8 @@ def _ar_autocovariance(x: np.ndarray, n_lags: int, p_max: int = 8) -> np.ndarray
         if var <= 0:
             break
         kappa = (c[p] - phi @ c[p - 1:0:-1]) / var
+        if abs(kappa) >= 1.0:  # not a stationary model: stop at the last one that was
+            break
         phi = np.concatenate([phi - kappa * phi[::-1], [kappa]])
         var *= 1.0 - kappa**2
         bic = n * np.log(max(var, 1e-300)) + p * np.log(n)
@@ -201,14 +229,20 @@ def _fit_phugoid(time_s: np.ndarray, signal: np.ndarray, t_release: float,
         wd = res.x[1] * np.sqrt(max(1.0 - res.x[0] ** 2, 1e-12))
         # blocks of 1/40 of the damped period, at least 200 over the record
         block = min(2 * np.pi / wd / 40.0, span / 200.0) / dt
-        se = np.sqrt(np.diag(coloured_covariance(np.asarray(res.jac), np.asarray(res.fun),
-                                                 int(block))))
+        cov, settled = coloured_covariance(np.asarray(res.jac), np.asarray(res.fun),
+                                           int(block))
+        se = np.sqrt(np.diag(cov))
     except np.linalg.LinAlgError:
-        se = np.full(k, np.nan)
+        se, settled = np.full(k, np.nan), True
+    message = str(res.message)
+    if not settled:
+        message += ("; the record's noise could not be told apart from the phugoid and the "
+                    f"trend (its model did not settle in {CORRECTION_STEPS} steps): the "
+                    "standard errors are a cautious reading")
     z, w, a, b, b0, b1 = res.x
     return PhugoidResult(
         omega_ph=float(w), zeta_ph=float(z), omega_ph_stderr=float(se[1]),
         zeta_ph_stderr=float(se[0]), amplitude=float(np.hypot(a, b)),
         trend=(float(b0), float(b1)), rms_residual=float(np.sqrt(rss / n)), n_points=int(n),
-        t_release=float(t_release), converged=bool(res.status > 0), message=str(res.message),
+        t_release=float(t_release), converged=bool(res.status > 0), message=message,
     )
