@@ -39,6 +39,8 @@ class PhugoidResult:
     t_release: float
     converged: bool = True
     message: str = ""
+    #: False where the noise model's correction did not settle: the errors are cautious
+    errors_settled: bool = True
 
     @property
     def period_s(self) -> float:
@@ -245,4 +247,5 @@ def _fit_phugoid(time_s: np.ndarray, signal: np.ndarray, t_release: float,
         zeta_ph_stderr=float(se[0]), amplitude=float(np.hypot(a, b)),
         trend=(float(b0), float(b1)), rms_residual=float(np.sqrt(rss / n)), n_points=int(n),
         t_release=float(t_release), converged=bool(res.status > 0), message=message,
+        errors_settled=settled,
     )

@@ -130,8 +130,24 @@ def fit(spec: Spec, responses: Mapping[str, freqresp.FrequencyResponse],
             if fid in refused:
                 raise refused[fid]
             tell("fit", fid, i, len(order))
-            out[fid] = started[fid].result()
+            out[fid] = _with_phugoid_notes(spec, fid, phugoids, started[fid].result())
     return frozen(out)
+
+
+def _with_phugoid_notes(spec: Spec, fid: str, phugoids: Mapping[str, PhugoidResult],
+                        fit: loes.FitResult) -> loes.FitResult:
+    """``fit`` with a warning for each phugoid it fixes values from whose standard errors
+    are a cautious reading (``PhugoidResult.errors_settled``)."""
+    notes = []
+    for ref in sorted({v.split(".", 2)[1] for v in spec.fits[fid].fixed.values()
+                       if isinstance(v, str) and v.startswith("phugoid.")}):
+        ph = phugoids.get(ref)
+        if ph is not None and not ph.errors_settled:
+            notes.append(f"phugoid {ref}: the record's noise could not be told apart from "
+                         "the phugoid and the trend, so the standard errors of its omega and "
+                         "zeta (and what they add here) are a cautious reading, not a settled "
+                         "one")
+    return replace(fit, warnings=(*fit.warnings, *notes)) if notes else fit
 
 
 def references(spec: Spec, fid: str) -> set[str]:

@@ -356,14 +356,9 @@ def _pdf_section(pdf: Path, title: str) -> str:
     for i, (name, page) in enumerate(top):
         if name.endswith(title):
             # sections flow on: the next one may start on this one's last page, so that
-            # page is read and cut at the next section's heading
-            nxt = top[i + 1] if i + 1 < len(top) else None
-            stop = nxt[1] if nxt is not None else len(reader.pages) - 1
-            text = "\n".join(reader.pages[k].extract_text() for k in range(page, stop + 1))
-            if nxt is not None:
-                head = text.rfind(nxt[0])
-                text = text[:head] if head > 0 else text
-            return text
+            # page is read too (whole: a figure's text comes out after the page's body)
+            stop = top[i + 1][1] if i + 1 < len(top) else len(reader.pages) - 1
+            return "\n".join(reader.pages[k].extract_text() for k in range(page, stop + 1))
     raise AssertionError(f"no section {title!r} in the PDF outline: {[n for n, _ in top]}")
 
 

@@ -89,6 +89,29 @@ def test_coloured_noise_errors_cover_the_truth():
     assert 0.8 <= np.std(err) / np.mean(se) <= 1.35
 
 
+def test_noise_as_slow_as_the_phugoid_gives_cautious_errors_and_says_so():
+    """140 s (two periods) with noise correlated over 30 s: the trend and the oscillation
+    absorb the noise, the model's correction does not settle in most records, and those
+    say so (and carry larger errors than the settled ones of 300 s with 3 s noise)."""
+    rng = np.random.default_rng(3)
+    unsettled = []
+    for _ in range(10):
+        t = np.arange(0.0, 140.0, 0.02)
+        wd = 0.09 * np.sqrt(1 - 0.06**2)
+        y = np.exp(-0.0054 * t) * (2 * np.cos(wd * t) + 0.5 * np.sin(wd * t)) + 0.3 - 0.002 * t
+        a = np.exp(-0.02 / 30.0)
+        y = y + signal.lfilter([1.0], [1.0, -a], 0.05 * np.sqrt(1 - a * a)
+                               * rng.standard_normal(t.size))
+        res = fit_phugoid(t, y, 0.0)
+        if not res.errors_settled:
+            unsettled.append(res)
+            assert "cautious" in res.message
+    assert len(unsettled) >= 5
+    settled = fit_phugoid(*_released(np.random.default_rng(5), 3.0), 0.0)
+    assert settled.errors_settled and "cautious" not in settled.message
+    assert min(r.omega_ph_stderr for r in unsettled) > settled.omega_ph_stderr
+
+
 def test_the_grid_start_is_the_per_point_least_squares_minimum():
     """The vectorised grid (projection off the trend, 2x2 normal equations) picks the grid
     point that one ``lstsq`` per point would pick, here on a record short enough that
