@@ -40,6 +40,7 @@ def mend(text: str, category: str = "") -> str:
     s = text.replace("+/-", "±").replace("+-", "±").replace("`", "")
     s = s.replace(">=", "≥").replace("<=", "≤").replace("^2", "²")
     s = re.sub(r"\bpi\b", "π", s)
+    s = re.sub(r"(?<=\d )sigma\b", "σ", s)  # "+1 sigma", "2 sigma"
     s = re.sub(r"\bw_min\b", "ω_min", s)
     s = re.sub(r"\bdphi\b", "Δφ", s)
     s = re.sub(r"\bdG\b", "ΔG", s)

@@ -200,6 +200,7 @@ def test_words_mend_without_changing_numbers() -> None:
     assert "ζ_sp 0.5761 vs 0.574 (−0.4 %; −0.002126 ± 0.037)" in out
     assert "bandwidth.B.level_1/2/3.region" in out and "<" not in out
     assert words.mend("over 0.3-10 rad/s") == "over 0.3–10 rad/s"
+    assert words.mend("refitted at +1 sigma; the sigma_f") == "refitted at +1 σ; the sigma_f"
     assert words.record_factor("a: about 12.9x the record length (or 13x the sweeps); b: "
                                "about 21.4x the record length (or 22x the sweeps)") == (21.4, 22)
 
