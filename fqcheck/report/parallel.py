@@ -100,7 +100,10 @@ def processes_wanted(n_jobs: int) -> int:
 
 
 def can_fork() -> bool:
-    return "fork" in multiprocessing.get_all_start_methods()
+    """Whether worker processes can be forked here: ``fork`` exists and this process is
+    not a daemon (multiprocessing refuses a daemon children: a pool, a Dask nanny)."""
+    return ("fork" in multiprocessing.get_all_start_methods()
+            and not multiprocessing.current_process().daemon)
 
 
 def _serial(jobs: Sequence[Job], index: int) -> Outcome:

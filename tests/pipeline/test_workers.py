@@ -102,3 +102,22 @@ def test_a_parallel_campaign_is_the_serial_one_bit_for_bit(monkeypatch: pytest.M
                                                            ) -> None:
     """md11_bare_airframe: measured responses, phugoid references, a simultaneous fit."""
     assert _numbers(monkeypatch, "2") == _numbers(monkeypatch, "1")
+
+
+def _in_a_daemon(queue: object) -> None:
+    with Workers(_pid, 4, processes=2) as pool:
+        queue.put((pool.parallel, [pool.submit(i).result() for i in range(4)]))  # type: ignore[attr-defined]
+
+
+@needs_fork
+def test_a_daemon_process_runs_its_items_itself() -> None:
+    """multiprocessing forbids a daemon children: its items run in it, serially."""
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("fork")
+    queue = ctx.Queue()
+    p = ctx.Process(target=_in_a_daemon, args=(queue,), daemon=True)
+    p.start()
+    parallel, pids = queue.get(timeout=60)
+    p.join(timeout=60)
+    assert not parallel and pids == [p.pid] * 4
