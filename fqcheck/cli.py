@@ -30,53 +30,23 @@ if __name__ == "__main__" or os.path.basename(sys.argv[0] if sys.argv else "") =
 
 import argparse  # noqa: E402
 import json  # noqa: E402
-import logging  # noqa: E402
 import threading  # noqa: E402
-import unicodedata  # noqa: E402
-import warnings  # noqa: E402
 from collections.abc import Iterator, Sequence  # noqa: E402
 from contextlib import contextmanager  # noqa: E402
 from pathlib import Path  # noqa: E402
 from types import FrameType  # noqa: E402
-from typing import TYPE_CHECKING, Any, NoReturn  # noqa: E402
+from typing import TYPE_CHECKING, NoReturn  # noqa: E402
 
 from fqcheck import __version__  # noqa: E402
+from fqcheck.cli_help import EXIT_CODES, HELP  # noqa: E402
 from fqcheck.errors import FqcheckError, ReportError  # noqa: E402
+from fqcheck.terminal import Messages as _Messages  # noqa: E402
+from fqcheck.terminal import say as _say  # noqa: E402
 
 if TYPE_CHECKING:
     from fqcheck.report.results import Results
 
 EXIT_PASS, EXIT_FAIL, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
-
-
-# control, surrogate, private-use, unassigned, line and paragraph separator characters
-_ESCAPED = {"Cc", "Cs", "Co", "Cn", "Zl", "Zp"}
-
-
-def safe(text: object) -> str:
-    """``text`` on one line, its control and bidirectional-formatting characters escaped
-    (``\\x1b``, ``\\u202e``), so nothing from a spec can drive the terminal."""
-    out = []
-    for ch in str(text):
-        cat = unicodedata.category(ch)
-        if cat in _ESCAPED or (cat == "Cf" and ch != "\u200d"):  # keep the emoji joiner
-            code = ord(ch)
-            out.append(f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}")
-        else:
-            out.append(ch)
-    return "".join(out)
-
-
-def _say(line: str, stream: Any = None) -> None:
-    """Print one line; characters the stream cannot encode are shown as escapes."""
-    stream = stream if stream is not None else sys.stdout
-    text = safe(line)
-    encoding = getattr(stream, "encoding", None) or "utf-8"
-    try:
-        text.encode(encoding)
-    except (UnicodeEncodeError, LookupError):
-        text = text.encode("ascii", "backslashreplace").decode("ascii")
-    print(text, file=stream, flush=True)
 
 
 class _Interrupts:
@@ -103,48 +73,6 @@ class _Interrupts:
             # the command is done: a Ctrl-C while the interpreter exits changes nothing
             signal.signal(signal.SIGINT, signal.SIG_IGN if previous is _interrupted_at_start_up
                           else previous)
-
-
-class _Messages:
-    """Warnings and log records as single ``fqcheck: warning:`` lines, each said once."""
-
-    def __init__(self) -> None:
-        self.said: set[str] = set()
-
-    def warn(self, text: str) -> None:
-        line = "fqcheck: warning: " + " ".join(str(text).split())
-        if line not in self.said:
-            self.said.add(line)
-            _say(line, sys.stderr)
-
-    def showwarning(self, message: Warning | str, category: type[Warning], filename: str,
-                    lineno: int, file: Any = None, line: str | None = None) -> None:
-        self.warn(f"{message} ({category.__name__}, {Path(filename).name}:{lineno})")
-
-    @contextmanager
-    def installed(self) -> Iterator[None]:
-        previous = warnings.showwarning
-        warnings.showwarning = self.showwarning
-        handler = _LogHandler(self)
-        root = logging.getLogger()
-        root.addHandler(handler)
-        try:
-            yield
-        finally:
-            root.removeHandler(handler)
-            warnings.showwarning = previous
-
-
-class _LogHandler(logging.Handler):
-    def __init__(self, messages: _Messages) -> None:
-        super().__init__(logging.WARNING)
-        self.messages = messages
-
-    def emit(self, record: logging.LogRecord) -> None:
-        try:
-            self.messages.warn(f"{record.name}: {record.getMessage()}")
-        except Exception:  # a log message that cannot be formatted is not worth a crash
-            self.handleError(record)
 
 
 _interrupts = _Interrupts()
@@ -398,69 +326,6 @@ class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
         _say(f"fqcheck: error: {self.prog}: {message} (hint: {self.prog} --help)", sys.stderr)
         raise SystemExit(EXIT_BAD_INPUT)
-
-
-EXIT_CODES = """\
-exit codes:
-  0  the campaign's claim passes (every required check and comparison, at the stated
-     confidence)
-  1  the run completed but the claim fails or is inconclusive (the report says which
-     items and why)
-  2  bad input: one line naming the file, line and key; nothing written
-  3  a bug in fqcheck (one line; FQCHECK_DEBUG=1 shows the traceback)"""
-
-HELP = {
-    "run": ("run campaign specs and write their reports",
-            "Identify the frequency responses, fit the LOES, evaluate the criteria and the\n"
-            "comparisons, and write report.pdf, report.html and results.json into the report\n"
-            "directory (replaced atomically; nothing is written when the input is bad).\n"
-            "Several specs, or a directory, run as a programme with an index of verdicts.",
-            "examples:\n"
-            "  fqcheck run specs/717_column.yaml               # -> reports/717_column/\n"
-            "  fqcheck run specs/717_column.yaml --out /tmp/r  # another directory\n"
-            "  fqcheck run specs/ --jobs 2                     # a programme, reports/index.html\n"
-            "  fqcheck run specs/717_column.yaml --no-cache    # recompute every stage\n\n"
-            + EXIT_CODES + "\n  (a programme exits with the worst code of its campaigns)"),
-    "validate": ("check a spec (--full: run it, writing nothing)",
-                 "Parse and validate the spec (keys, types, units, references, data files\n"
-                 "present, every check's criterion options and boundaries) without reading\n"
-                 "the data; prints what it declares. With --full,\n"
-                 "also read the data and run every stage without writing a report: whatever\n"
-                 "run would refuse (a window longer than the record, a fit range with no\n"
-                 "coherent point), validate --full refuses.",
-                 "examples:\n"
-                 "  fqcheck validate specs/717_column.yaml         # the spec, in under a second\n"
-                 "  fqcheck validate --full specs/717_column.yaml  # and the data, every stage\n\n"
-                 "exit codes:\n"
-                 "  0  the spec is valid\n"
-                 "  2  it is not: one line naming the file, line and key\n"
-                 "  3  a bug in fqcheck"),
-    "init": ("write a starter spec from a data file",
-             "Read a record (CSV, MATLAB, HDF5, Parquet) and write a starter spec: its\n"
-             "columns as channels, the time column and sample rate, the sweep segments found\n"
-             "in the record, the units the header states, and comments on what to fill in.",
-             "examples:\n"
-             "  fqcheck init data/flight_001.csv                # -> flight_001.yaml\n"
-             "  fqcheck init data/flight_001.csv --out specs/flight_001.yaml\n"
-             "  fqcheck init data/flight_001.csv --out -        # print it\n\n"
-             "exit codes:\n"
-             "  0  the spec was written (then: fqcheck validate it)\n"
-             "  2  bad input (the record cannot be read, the spec exists: --force)\n"
-             "  3  a bug in fqcheck"),
-    "schema": ("print the spec's JSON Schema",
-               "The JSON Schema of a campaign spec, for editors (yaml-language-server:\n"
-               "  # yaml-language-server: $schema=fqcheck-spec.schema.json).",
-               "examples:\n"
-               "  fqcheck schema > fqcheck-spec.schema.json\n\n"
-               "exit codes:\n  0  printed\n  3  a bug in fqcheck"),
-    "criteria": ("list the criteria and every boundary with its document, edition and "
-                 "paragraph/table/figure",
-                 "Every criterion id a check may name, its title and references, and each\n"
-                 "boundary it reads under --standard with its value, confidence and source.",
-                 "examples:\n  fqcheck criteria\n  fqcheck criteria --standard MIL-F-8785C "
-                 "--criterion cap --sources\n\nexit codes:\n  0  printed\n"
-                 "  2  an unknown criterion\n  3  a bug in fqcheck"),
-}
 
 
 def _cmd_init(args: argparse.Namespace) -> int:
