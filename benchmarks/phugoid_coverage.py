@@ -4,8 +4,10 @@ Known system: a pull-and-release whose pitch attitude after the release is the p
 (omega 0.09 rad/s, zeta 0.06) plus a slow trim drift, sampled at 50 Hz for 300 s; noise
 (a) white, (b) coloured: a first-order (AR(1)) process with a correlation time of
 ``--tau`` s (default 3 s: turbulence and the short-period's own response in the residual),
-(c) both. For each noise ``--runs`` realisations (default 200, fixed seeds), the fit's
-omega_ph and zeta_ph against the truth: the fraction inside the estimate +- 1.96 stated
+(c) both, (d) gust: white noise through the phugoid itself (turbulence driving the
+aircraft: noise resonant at the fitted frequency) over a little sensor noise. For each
+noise ``--runs`` realisations (default 200, fixed seeds), the fit's omega_ph and zeta_ph
+against the truth: the fraction inside the estimate +- 1.96 stated
 standard errors (a 95 % interval should hold 95 %: a binomial 95 % band of +-3 % at 200
 runs), and the ratio of the Monte Carlo scatter to the mean stated error.
 
@@ -17,6 +19,7 @@ from __future__ import annotations
 import sys
 
 import numpy as np
+from scipy import signal
 
 from fqcheck.loes import fit_phugoid
 
@@ -32,6 +35,12 @@ def record(rng: np.random.Generator, noise: str, tau_s: float) -> tuple[np.ndarr
     n = np.zeros_like(t)
     if noise in ("white", "both"):
         n += 0.02 * rng.standard_normal(t.size)
+    if noise == "gust":
+        # turbulence driving the aircraft: white noise through the phugoid itself (resonant
+        # at the fitted frequency), over 0.005 rad of sensor noise
+        sys_ph = signal.lti([OMEGA**2], [1.0, 2 * ZETA * OMEGA, OMEGA**2])
+        _, g, _ = signal.lsim(sys_ph, rng.standard_normal(t.size), t)
+        n += 0.1 * g / np.std(g) + 0.005 * rng.standard_normal(t.size)
     if noise in ("coloured", "both"):
         a = np.exp(-1.0 / (RATE_HZ * tau_s))
         e = 0.02 * np.sqrt(1 - a * a) * rng.standard_normal(t.size)
@@ -50,7 +59,7 @@ def main() -> None:
           f"{runs} runs per noise; coloured: AR(1), {tau_s:g} s")
     print(f"{'noise':>9s} {'omega: in 95 %':>15s} {'scatter/stated':>15s} "
           f"{'zeta: in 95 %':>14s} {'scatter/stated':>15s}")
-    for noise in ("white", "coloured", "both"):
+    for noise in ("white", "coloured", "both", "gust"):
         rng = np.random.default_rng(20261224)
         z_w, z_z, e_w, e_z, s_w, s_z = [], [], [], [], [], []
         for _ in range(runs):
