@@ -220,7 +220,10 @@ def _fit_phugoid(time_s: np.ndarray, signal: np.ndarray, t_release: float,
     lb = np.array([-0.9, om0 / 3, -np.inf, -np.inf, -np.inf, -np.inf])
     ub = np.array([0.95, om0 * 3, np.inf, np.inf, np.inf, np.inf])
     try:
-        res = least_squares(resid, p0, bounds=(lb, ub), x_scale="jac", method="trf")
+        # tight tolerances: the errors below depend on the residual, which must not depend
+        # on where a looser stop happened to land (the BLAS of another numpy moved it 1e-4)
+        res = least_squares(resid, p0, bounds=(lb, ub), x_scale="jac", method="trf",
+                            ftol=1e-12, xtol=1e-12, gtol=1e-12)
     except (ValueError, np.linalg.LinAlgError) as e:
         return PhugoidResult(om0, zeta0, np.nan, np.nan, float(np.hypot(*coef0[:2])),
                              (float(coef0[2]), float(coef0[3])), np.nan, int(t.size),

@@ -28,7 +28,10 @@ GOLDEN_DROP = (
 # relative for values that are never near zero, absolute for correlations (in [-1, 1]),
 # differences, margins and curves in dB and degrees, which are near zero as often as not.
 GOLDEN_TOLERANCES = {
-    "fits.*.params.*.stderr": (1e-5, 1e-12),
+    # errors: a phugoid whose noise model does not settle (717_column orig_climb) carries
+    # another BLAS's last bits into its error at 4e-5 (numpy 1.26 against 2.4), and from
+    # there into the errors of the fits fixed from it and of their comparisons
+    "fits.*.params.*.stderr": (1e-4, 1e-12),
     "fits.*.params.*": (1e-6, 1e-10),
     "fits.*.correlation.*": (0.0, 1e-6),
     "fits.*.cost": (1e-6, 1e-9),
@@ -39,6 +42,8 @@ GOLDEN_TOLERANCES = {
     "checks.*.margin": (0.0, 1e-6),
     "checks.*.values.*": (1e-6, 1e-7),
     "comparisons.*.param_differences.*.difference": (0.0, 1e-5),
+    "comparisons.*.param_differences.*.sigma": (1e-4, 1e-9),
+    "comparisons.*.param_differences.*.resolvable": (1e-4, 1e-9),
     "comparisons.*.param_differences.*": (1e-6, 1e-9),
     "comparisons.*.details.*": (1e-6, 1e-6),
     "*": (1e-6, 1e-9),
