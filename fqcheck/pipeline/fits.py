@@ -139,8 +139,7 @@ def _with_phugoid_notes(spec: Spec, fid: str, phugoids: Mapping[str, PhugoidResu
     """``fit`` with a warning for each phugoid it fixes values from whose standard errors
     are a cautious reading (``PhugoidResult.errors_settled``)."""
     notes = []
-    for ref in sorted({v.split(".", 2)[1] for v in spec.fits[fid].fixed.values()
-                       if isinstance(v, str) and v.startswith("phugoid.")}):
+    for ref in sorted(references(spec, fid, "phugoid")):
         ph = phugoids.get(ref)
         if ph is not None and not ph.errors_settled:
             notes.append(f"phugoid {ref}: the record's noise could not be told apart from "
@@ -150,10 +149,11 @@ def _with_phugoid_notes(spec: Spec, fid: str, phugoids: Mapping[str, PhugoidResu
     return replace(fit, warnings=(*fit.warnings, *notes)) if notes else fit
 
 
-def references(spec: Spec, fid: str) -> set[str]:
-    """The fits whose results fit ``fid`` fixes values from."""
+def references(spec: Spec, fid: str, section: str = "fits") -> set[str]:
+    """The ids of the ``section`` ("fits" or "phugoid") whose results fit ``fid`` fixes
+    values from."""
     return {v.split(".", 2)[1] for v in spec.fits[fid].fixed.values()
-            if isinstance(v, str) and v.startswith("fits.")}
+            if isinstance(v, str) and v.startswith(f"{section}.")}
 
 
 def fit_one(spec: Spec, fid: str, responses: Mapping[str, freqresp.FrequencyResponse],
