@@ -16,7 +16,6 @@ result depends only on its inputs (the cache, ``pipeline.cache``, keys it on the
 from __future__ import annotations
 
 import json
-import warnings
 from collections.abc import Callable, Collection, Mapping
 from pathlib import Path
 from typing import Any, TypeVar
@@ -26,7 +25,7 @@ from fqcheck.criteria.registry import CRITERION_IDS
 from fqcheck.data import Finding
 from fqcheck.freqresp.blas import one_blas_thread
 from fqcheck.pipeline import datasets, fits, responses
-from fqcheck.pipeline.cache import NO_CACHE, StageCache
+from fqcheck.pipeline.cache import NO_CACHE, StageCache, recorded_warnings
 from fqcheck.pipeline.campaign import Data, Progress, freeze, progress_to, silent
 from fqcheck.pipeline.checks import check_all
 from fqcheck.pipeline.comparisons import compare_all
@@ -109,9 +108,7 @@ def _stage(warned: list[Finding], section: str, doing: str, step: Callable[..., 
            *args: Any) -> T:
     """``step(*args)``, its warnings recorded in ``warned`` as findings of ``section`` (one
     per distinct warning)."""
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", RuntimeWarning)
-        warnings.simplefilter("always", UserWarning)
+    with recorded_warnings() as caught:
         out = step(*args)
     seen: set[tuple[str, str]] = set()
     for w in caught:

@@ -30,7 +30,7 @@ import os
 import pickle
 import tempfile
 import warnings
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -160,9 +160,7 @@ class StageCache:
             self.hits += 1
             return hit  # type: ignore[return-value]
         self.misses += 1
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always", RuntimeWarning)
-            warnings.simplefilter("always", UserWarning)
+        with recorded_warnings() as caught:
             value = compute()
         for w in caught:  # passed on, for the stage to report (pipeline.run)
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
@@ -178,3 +176,13 @@ class StageCache:
 
 
 NO_CACHE = StageCache(None)
+
+
+@contextlib.contextmanager
+def recorded_warnings() -> Iterator[list[warnings.WarningMessage]]:
+    """The warnings raised in the block, every RuntimeWarning and UserWarning each time
+    (the stages report them as findings: ``pipeline.run``)."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", RuntimeWarning)
+        warnings.simplefilter("always", UserWarning)
+        yield caught

@@ -17,7 +17,6 @@ process (``report.parallel.worker_init``).
 
 from __future__ import annotations
 
-import multiprocessing
 import os
 import warnings
 from collections.abc import Callable
@@ -26,8 +25,8 @@ from concurrent.futures.process import BrokenProcessPool
 from types import TracebackType
 from typing import Any, Generic, TypeVar
 
-from fqcheck.pipeline.cache import StageCache
-from fqcheck.report.parallel import can_fork, processes_wanted, worker_init
+from fqcheck.pipeline.cache import StageCache, recorded_warnings
+from fqcheck.report.parallel import can_fork, end_pool, fork_pool, processes_wanted
 
 R = TypeVar("R")
 
@@ -43,9 +42,7 @@ def _call(*args: Any) -> _Outcome:
     """In a worker: (ok, result, warnings raised, cache hits, cache misses) of the task."""
     assert _TASK is not None
     hits, misses = (_CACHE.hits, _CACHE.misses) if _CACHE is not None else (0, 0)
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", RuntimeWarning)
-        warnings.simplefilter("always", UserWarning)
+    with recorded_warnings() as caught:
         try:
             out = _TASK(*args)
         except Exception:  # run again in the parent, which raises it with its context
@@ -102,9 +99,7 @@ class Workers(Generic[R]):
             return
         _TASK, _CACHE = task, cache
         try:
-            self._pool = ProcessPoolExecutor(
-                n, mp_context=multiprocessing.get_context("fork"),
-                initializer=worker_init, initargs=(os.getpid(),))
+            self._pool = fork_pool(n)
             self._pool.submit(_started).result()  # fork now, while _TASK is this task's
         except (BrokenProcessPool, OSError):
             self.close()
@@ -129,13 +124,7 @@ class Workers(Generic[R]):
         """End the workers; items not yet taken are computed here when asked for."""
         if self._pool is not None:
             pool, self._pool = self._pool, None
-            processes = list(getattr(pool, "_processes", {}).values())
-            pool.shutdown(wait=False, cancel_futures=True)
-            for p in processes:
-                if p.is_alive():
-                    p.terminate()
-            for p in processes:
-                p.join(timeout=5)
+            end_pool(pool)
 
     def __enter__(self) -> Workers[R]:
         return self

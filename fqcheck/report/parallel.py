@@ -99,6 +99,25 @@ def processes_wanted(n_jobs: int) -> int:
     return max(1, min(n, n_jobs))
 
 
+def fork_pool(workers: int) -> ProcessPoolExecutor:
+    """``workers`` forked processes that ignore Ctrl-C and end with this one
+    (``worker_init``); with fork they start at the first submit."""
+    return ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork"),
+                               initializer=worker_init, initargs=(os.getpid(),))
+
+
+def end_pool(pool: ProcessPoolExecutor) -> None:
+    """Shut ``pool`` down without waiting for its unfinished work: its processes are
+    terminated (abandoned work is not waited for) and joined."""
+    processes = list(getattr(pool, "_processes", {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for p in processes:
+        if p.is_alive():
+            p.terminate()
+    for p in processes:
+        p.join(timeout=5)
+
+
 def can_fork() -> bool:
     """Whether worker processes can be forked here: ``fork`` exists and this process is
     not a daemon (multiprocessing refuses a daemon children: a pool, a Dask nanny)."""
@@ -137,9 +156,7 @@ class PendingSVGs:
         if workers >= (1 if beside else 2) and can_fork():
             _JOBS = self._jobs
             try:
-                self._pool = ProcessPoolExecutor(
-                    workers, mp_context=multiprocessing.get_context("fork"),
-                    initializer=worker_init, initargs=(os.getpid(),))
+                self._pool = fork_pool(workers)
                 # submitted in document order: the layout asks for them in that order; with
                 # fork every worker starts at the first submit, holding _JOBS
                 self._futures = [self._pool.submit(_run_pickled, i)
@@ -177,13 +194,7 @@ class PendingSVGs:
             for f in self._futures:
                 f.cancel()
             self._futures = []
-            processes = list(getattr(pool, "_processes", {}).values())
-            pool.shutdown(wait=False, cancel_futures=True)
-            for p in processes:  # abandoned figures: do not wait for them to draw
-                if p.is_alive():
-                    p.terminate()
-            for p in processes:
-                p.join(timeout=5)
+            end_pool(pool)  # abandoned figures: do not wait for them to draw
 
 
 def render_svgs(jobs: Sequence[Job], processes: int | None = None) -> list[Outcome]:
